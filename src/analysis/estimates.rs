@@ -1,0 +1,52 @@
+//! The estimated aerodynamic tables of the built-in data file, written out as TOML so that the numbers in
+//! `src/model/data/sh2f.toml` are regenerated from their stated estimate, never typed by hand
+//! (`helideck estimate-tables` prints them; a test checks the shipped file against them).
+
+use crate::model::{AeroTable, FoldedEstimate, StripEstimate};
+
+/// Azimuth step of the generated tables, deg.
+pub const TABLE_STEP_DEG: f64 = 5.0;
+
+/// Origin text of the stopped-rotor table.
+pub fn stopped_origin(e: &StripEstimate) -> String {
+    format!(
+        "estimate: strip theory on {} flat blades (chord {} m, radius {} m, lift slope {:.6} per rad on the wind \
+         component normal to each span, lift at mid-span) plus a hub drag area of {} m^2, all at the hub {} m above \
+         the c.g.; rotor axes (x along blade no. 1), azimuth psi_WB",
+        e.blades, e.chord_m, e.radius_m, e.lift_slope_per_rad, e.hub_drag_area_m2, e.hub_height_m
+    )
+}
+
+/// Origin text of the folded-rotor table.
+pub fn folded_origin(e: &FoldedEstimate) -> String {
+    format!(
+        "estimate: blades folded aft add {} m^2 of cross-flow side area centred at ({}, {}, {}) m from the c.g., no lift; \
+         body axes, azimuth psi_WA",
+        e.side_area_m2, e.centre_m[0], e.centre_m[1], e.centre_m[2]
+    )
+}
+
+/// A table as the TOML the data file holds, under header `[header]`.
+pub fn table_toml(header: &str, origin: &str, table: &AeroTable) -> String {
+    let mut s = format!("[{header}.table]\norigin = \"{origin}\"\n");
+    s.push_str("azimuth_unit = \"deg\"\n");
+    s.push_str("# azimuth, Fx Fy Fz (m^2), Mx My Mz (m^3) at alpha_d = 0, then the same per rad of alpha_d\n");
+    s.push_str("rows = [\n");
+    for (psi, v) in table.rows() {
+        let nums: Vec<String> = v.iter().map(|x| format!("{:.9}", if x.abs() < 5e-13 { 0.0 } else { *x })).collect();
+        s.push_str(&format!("  [{:.1}, {}],\n", psi.to_degrees(), nums.join(", ")));
+    }
+    s.push_str("]\n");
+    s
+}
+
+/// Both estimated tables of the SH-2F file, as TOML.
+pub fn sh2f_tables_toml() -> String {
+    let stopped = StripEstimate::SH2F;
+    let folded = FoldedEstimate::SH2F;
+    format!(
+        "{}\n{}",
+        table_toml("rotor.stopped", &stopped_origin(&stopped), &stopped.table(TABLE_STEP_DEG)),
+        table_toml("rotor.folded", &folded_origin(&folded), &folded.table(TABLE_STEP_DEG))
+    )
+}

@@ -1,0 +1,266 @@
+//! Slide, wheel lift-off and airborne criteria, margins, and what is reported past lift-off
+//! (MODEL.md section 5).
+
+use nalgebra::Vector3;
+
+use super::aircraft::{Aircraft, Wheel};
+use super::conditions::{Config, DeckState};
+use super::equilibrium::{Equilibrium, Prepared};
+
+/// Margins are clamped to this range (MODEL.md section 5).
+pub const MARGIN_FLOOR: f64 = -1000.0;
+
+/// The highest condition that applies; codes are the FMU's `status`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Status {
+    Secure = 0,
+    Sliding = 1,
+    Tipping = 2,
+    Airborne = 3,
+}
+
+impl Status {
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Secure => "secure",
+            Status::Sliding => "sliding",
+            Status::Tipping => "tipping",
+            Status::Airborne => "airborne",
+        }
+    }
+}
+
+/// Slide and lift-off margins of a 3-wheel solution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Margins {
+    /// `1 - |F_xy| / (eta mu N)`, clamped to [-1000, 1].
+    pub slide: f64,
+    /// `min_i N_i / share_i` over the 3-wheel normal loads, clamped to [-1000, 1].
+    pub liftoff: f64,
+    /// The wheel that sets the lift-off margin.
+    pub critical_wheel: Wheel,
+    /// `N = -F_z`: load pressing on the deck, N.
+    pub pressing_n: f64,
+}
+
+fn clamp_margin(m: f64) -> f64 {
+    if m.is_nan() { MARGIN_FLOOR } else { m.clamp(MARGIN_FLOOR, 1.0) }
+}
+
+/// Normal loads of a rigid helicopter on its three wheels from the applied load alone (statically
+/// determinate; used only where the compliant 3-wheel system has no solution).
+fn rigid_normal_loads(ac: &Aircraft, eq: &Equilibrium) -> [f64; 3] {
+    let gears = ac.gears(true);
+    let n = -eq.load_n.z;
+    // moment of the applied load about the c.g.-below point on the deck: M + (0,0,-h) x F ... solved for the
+    // three vertical reactions with sum N_i = n, sum y_i N_i = -Mx_g, sum x_i N_i = My_g.
+    let h = ac.cg_height_m;
+    let m_ground = eq.moment_nm + Vector3::new(0.0, 0.0, h).cross(&eq.load_n);
+    let (a, b, t) = (ac.main_ahead_m, ac.tail_behind_m(), ac.half_track_m);
+    let _ = gears;
+    // sum x N = -My_ground - ... : moments of reactions about the ground point balance the load's.
+    let my = -m_ground.y; // reactions must supply -M about y: sum (-x_i N_i) = -M_y => sum x_i N_i = M_y
+    let mx = -m_ground.x; // sum y_i N_i = -M_x
+    let tail = (a * n - (-my)) / (a + b);
+    let mains = n - tail;
+    let diff = mx / t; // N_left - N_right = (sum y N)/t
+    [0.5 * (mains - diff), 0.5 * (mains + diff), tail]
+}
+
+/// Margins of a 3-wheel solution (MODEL.md section 5).
+pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
+    let pressing_n = -eq.load_n.z;
+    let f_xy = eq.load_n.x.hypot(eq.load_n.y);
+    let capacity = cfg.friction_efficiency * cfg.friction * pressing_n;
+    let slide = if capacity > 0.0 {
+        1.0 - f_xy / capacity
+    } else if f_xy == 0.0 {
+        1.0
+    } else {
+        MARGIN_FLOOR
+    };
+    let gears = ac.gears(cfg.tail_wheel_locked);
+    let normals = if eq.converged {
+        [eq.gear_force_n[0].z, eq.gear_force_n[1].z, eq.gear_force_n[2].z]
+    } else {
+        rigid_normal_loads(ac, eq)
+    };
+    let mut liftoff = f64::INFINITY;
+    let mut critical_wheel = Wheel::Right;
+    for w in Wheel::ALL {
+        let m = normals[w as usize] / gears[w as usize].preload_n;
+        if m < liftoff {
+            liftoff = m;
+            critical_wheel = w;
+        }
+    }
+    if !eq.converged {
+        // no equilibrium exists: the helicopter is tipping whatever the rigid estimate says
+        liftoff = liftoff.min(MARGIN_FLOOR);
+    }
+    Margins { slide: clamp_margin(slide), liftoff: clamp_margin(liftoff), critical_wheel, pressing_n }
+}
+
+/// Slide and lift-off margins at the given deck state (one solve).
+pub fn margins_at(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Margins {
+    let eq = Prepared::new(ac, cfg, deck).solve();
+    margins(ac, cfg, &eq)
+}
+
+/// Everything the FMU reports for one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Assessment {
+    /// The 3-wheel solution at the present inputs.
+    pub equilibrium: Equilibrium,
+    pub margins: Margins,
+    /// Reported wheel forces (deck on helicopter, H axes): one-sided, redistributed past lift-off,
+    /// zero when airborne.
+    pub gear_force_n: [Vector3<f64>; 3],
+    /// Reported helicopter rotation and c.g. displacement (the onset values once tipping).
+    pub rotation_rad: Vector3<f64>,
+    pub displacement_m: Vector3<f64>,
+    pub slide_active: bool,
+    pub liftoff_active: bool,
+    /// The lifted wheel, when `liftoff_active`.
+    pub liftoff_wheel: Option<Wheel>,
+    /// Ship roll at which the lifted wheel's load crossed zero (other inputs as now), when found.
+    pub onset_roll_rad: Option<f64>,
+    pub status: Status,
+}
+
+/// Solves the instant and applies the criteria of MODEL.md section 5.
+pub fn assess(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Assessment {
+    let eq = Prepared::new(ac, cfg, deck).solve();
+    assess_solution(ac, cfg, deck, eq)
+}
+
+/// The criteria applied to a 3-wheel solution already computed for `deck`.
+pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equilibrium) -> Assessment {
+    let margins = margins(ac, cfg, &eq);
+    let slide_active = margins.slide <= 0.0;
+    let liftoff_active = margins.liftoff <= 0.0;
+    let airborne = margins.pressing_n <= 0.0;
+    let mut out = Assessment {
+        equilibrium: eq,
+        margins,
+        gear_force_n: eq.gear_force_n,
+        rotation_rad: eq.rotation_rad,
+        displacement_m: eq.displacement_m,
+        slide_active,
+        liftoff_active,
+        liftoff_wheel: liftoff_active.then_some(margins.critical_wheel),
+        onset_roll_rad: None,
+        status: if airborne {
+            Status::Airborne
+        } else if liftoff_active {
+            Status::Tipping
+        } else if slide_active {
+            Status::Sliding
+        } else {
+            Status::Secure
+        },
+    };
+    if liftoff_active {
+        let wheel = margins.critical_wheel;
+        if let Some((roll, onset)) = onset(ac, cfg, deck, wheel) {
+            out.onset_roll_rad = Some(roll);
+            out.rotation_rad = onset.rotation_rad;
+            out.displacement_m = onset.displacement_m;
+        }
+        out.gear_force_n = redistribute(ac, cfg, &eq, wheel);
+    }
+    if airborne {
+        out.gear_force_n = [Vector3::zeros(); 3];
+    }
+    for f in out.gear_force_n.iter_mut() {
+        f.z = f.z.max(0.0);
+    }
+    out
+}
+
+/// Past lift-off (MODEL.md section 5): the lifted wheel reports 0; the other two share the normal load
+/// by the lever rule along their support line, and the in-plane load in proportion to their normal loads.
+fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: Wheel) -> [Vector3<f64>; 3] {
+    let gears = ac.gears(cfg.tail_wheel_locked);
+    let n_total = -eq.load_n.z;
+    let mut out = [Vector3::zeros(); 3];
+    if !(n_total > 0.0) {
+        return out;
+    }
+    // centre of the normal load in the deck plane; in-plane forces act in the contact plane, so it is
+    // where the applied load's moment puts it
+    let normals = if eq.converged {
+        [eq.gear_force_n[0].z, eq.gear_force_n[1].z, eq.gear_force_n[2].z]
+    } else {
+        rigid_normal_loads(ac, eq)
+    };
+    let centre = gears
+        .iter()
+        .zip(normals)
+        .fold(nalgebra::Vector2::zeros(), |acc, (g, n)| acc + g.point_m.xy() * n)
+        / n_total;
+    let others: Vec<usize> = (0..3).filter(|&i| i != lifted as usize).collect();
+    let (j, k) = (others[0], others[1]);
+    let pj = gears[j].point_m.xy();
+    let pk = gears[k].point_m.xy();
+    let line = pk - pj;
+    let s = ((centre - pj).dot(&line) / line.norm_squared()).clamp(0.0, 1.0);
+    let in_plane = -eq.load_n.xy();
+    for (i, share) in [(j, 1.0 - s), (k, s)] {
+        let n = share * n_total;
+        out[i] = Vector3::new(in_plane.x * share, in_plane.y * share, n);
+    }
+    out
+}
+
+/// The ship roll nearest the present one, on the way back toward a level deck, at which `wheel`'s
+/// 3-wheel normal load crosses zero, with the 3-wheel solution there. `None` when the wheel is off at a
+/// level deck too (lift-off not caused by roll).
+pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: Wheel) -> Option<(f64, Equilibrium)> {
+    let share = ac.gears(cfg.tail_wheel_locked)[wheel as usize].preload_n;
+    let at = |roll: f64| {
+        let d = DeckState { roll_rad: roll, ..*deck };
+        let eq = Prepared::new(ac, cfg, &d).solve();
+        let g = if eq.converged { eq.gear_force_n[wheel as usize].z / share } else { -1.0 };
+        (g, eq)
+    };
+    let (g0, eq0) = at(0.0);
+    if !(g0 > 0.0) {
+        return None;
+    }
+    let (g1, eq1) = at(deck.roll_rad);
+    if g1 > 0.0 {
+        return Some((deck.roll_rad, eq1));
+    }
+    // Illinois regula falsi on [0, roll]: deterministic, a few solves
+    let (mut a, mut fa, mut ea) = (0.0, g0, eq0);
+    let (mut b, mut fb, mut eb) = (deck.roll_rad, g1, eq1);
+    let mut side = 0;
+    for _ in 0..80 {
+        if (b - a).abs() < 1e-10 {
+            break;
+        }
+        let c = (a * fb - b * fa) / (fb - fa);
+        let c = if c.is_finite() && (c - a) * (c - b) < 0.0 { c } else { 0.5 * (a + b) };
+        let (fc, ec) = at(c);
+        if fc > 0.0 {
+            (a, fa, ea) = (c, fc, ec);
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, fb, eb) = (c, fc, ec);
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if fc == 0.0 {
+            break;
+        }
+    }
+    // the last positive-side solution: the wheel is just on the deck there
+    let _ = (fb, eb);
+    Some((a, ea))
+}

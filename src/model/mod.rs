@@ -1,0 +1,27 @@
+//! The model room: pure Rust physics of a helicopter on three linear gear springs on a moving deck
+//! (MODEL.md). No FFI, no files, no globals, no printing; every function is a function of its arguments.
+//!
+//! ```
+//! use helideck::model::{Aircraft, Config, DeckState, assess};
+//! let ac = Aircraft::sh2f();
+//! let cfg = Config::reference(ac.friction_efficiency);
+//! let deck = DeckState { roll_rad: 10f64.to_radians(), ..Default::default() };
+//! let out = assess(&ac, &cfg, &deck);
+//! assert!(out.gear_force_n[0].z > out.gear_force_n[1].z); // starboard side down loads the right wheel
+//! ```
+
+pub mod aero;
+pub mod aircraft;
+pub mod conditions;
+pub mod criteria;
+pub mod equilibrium;
+pub mod frames;
+pub mod limits;
+
+pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
+pub use aircraft::{Aircraft, DataError, Gear, RESOURCE_FILE_NAME, SH2F_TOML, Wheel};
+pub use conditions::{Config, DeckState, InputError};
+pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
+pub use equilibrium::{Equilibrium, Prepared, solve};
+pub use frames::STANDARD_GRAVITY;
+pub use limits::{Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, limit_angles};
