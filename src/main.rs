@@ -1,1 +1,44 @@
-fn main() {}
+//! `helideck`: the command line (tools room). Degrees, knots and pounds live here, at the edge; the
+//! model and the FMU work in SI.
+
+mod tools;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "helideck", version, about = "When a helicopter on a moving ship deck will slide or tip")]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Ship roll at which the helicopter starts to slide and a wheel lifts, for one condition.
+    Thresholds(tools::thresholds::Args),
+    /// Re-fit the calibrated parameters to the reference tables and write the calibration record.
+    Calibrate(tools::calibrate::Args),
+    /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
+    EstimateTables,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Thresholds(a)) => tools::thresholds::run(&a),
+        Some(Command::Calibrate(a)) => tools::calibrate::run(&a),
+        Some(Command::EstimateTables) => {
+            print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
+            Ok(())
+        }
+        None => Err(tools::ToolError::new("no subcommand yet; try `helideck --help`")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("helideck: {e}");
+            ExitCode::from(e.code)
+        }
+    }
+}

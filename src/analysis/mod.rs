@@ -2,3 +2,4 @@
 //! the reference tables. Pure functions; printing and files belong to the tools.
 
 pub mod estimates;
+pub mod thresholds;

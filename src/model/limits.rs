@@ -51,12 +51,6 @@ pub enum Side {
     Both,
 }
 
-impl Side {
-    fn sign(self) -> f64 {
-        if self == Side::Port { -1.0 } else { 1.0 }
-    }
-}
-
 /// A first root on one side: the grid cell `[k, k+1]` holding it (k = 0 and `at_level` when the
 /// criterion is already met on a level deck) and the signed roll.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,47 @@
+//! Threshold rolls for one condition: the ship roll at which the helicopter starts to slide and at which a
+//! wheel lifts, each with the helicopter's roll and wheel loads there (the reference analysis's tables).
+
+use crate::model::{Aircraft, Config, Criterion, DeckState, Side, assess, first_root};
+
+/// The state at one threshold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThresholdPoint {
+    /// Signed ship roll, + starboard side down.
+    pub ship_roll_rad: f64,
+    /// Helicopter roll on its gear relative to the deck (`helo.roll`; the onset value past lift-off).
+    pub helo_roll_rad: f64,
+    /// Reported wheel normal loads (right, left, tail), N.
+    pub wheel_normal_n: [f64; 3],
+    /// For the slide threshold: it lies beyond the lift-off threshold on the same side.
+    pub beyond_liftoff: bool,
+}
+
+/// Both thresholds; `None` where the criterion is not reached within 60 deg.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Thresholds {
+    pub slide: Option<ThresholdPoint>,
+    pub liftoff: Option<ThresholdPoint>,
+}
+
+fn point(ac: &Aircraft, cfg: &Config, deck: &DeckState, roll: f64) -> ThresholdPoint {
+    let out = assess(ac, cfg, &DeckState { roll_rad: roll, ..*deck });
+    ThresholdPoint {
+        ship_roll_rad: roll,
+        helo_roll_rad: out.rotation_rad.x,
+        wheel_normal_n: [out.gear_force_n[0].z, out.gear_force_n[1].z, out.gear_force_n[2].z],
+        beyond_liftoff: false,
+    }
+}
+
+/// Slide and lift-off thresholds on `side` for the condition `deck` (its roll is ignored).
+pub fn thresholds(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> Thresholds {
+    let slide = first_root(ac, cfg, deck, Criterion::Slide, side);
+    let liftoff = first_root(ac, cfg, deck, Criterion::Liftoff, side);
+    let mut s = slide.map(|r| point(ac, cfg, deck, r));
+    let l = liftoff.map(|r| point(ac, cfg, deck, r));
+    if let (Some(sp), Some(lp)) = (s.as_mut(), l.as_ref()) {
+        sp.beyond_liftoff = sp.ship_roll_rad.signum() == lp.ship_roll_rad.signum()
+            && sp.ship_roll_rad.abs() > lp.ship_roll_rad.abs();
+    }
+    Thresholds { slide: s, liftoff: l }
+}
