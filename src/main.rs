@@ -19,6 +19,8 @@ enum Command {
     Thresholds(tools::thresholds::Args),
     /// Re-fit the calibrated parameters to the reference tables and write the calibration record.
     Calibrate(tools::calibrate::Args),
+    /// Allowable ship roll over relative wind direction and speed: polar chart (PNG) and CSV.
+    Envelope(tools::envelope::Args),
     /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
     EstimateTables,
 }
@@ -28,6 +30,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Thresholds(a)) => tools::thresholds::run(&a),
         Some(Command::Calibrate(a)) => tools::calibrate::run(&a),
+        Some(Command::Envelope(a)) => tools::envelope::run(&a),
         Some(Command::EstimateTables) => {
             print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
             Ok(())

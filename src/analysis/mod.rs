@@ -1,5 +1,6 @@
 //! Analyst questions answered with the model: threshold rolls for one condition, calibration against
 //! the reference tables. Pure functions; printing and files belong to the tools.
 
+pub mod envelope;
 pub mod estimates;
 pub mod thresholds;

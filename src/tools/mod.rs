@@ -1,6 +1,9 @@
 //! The tools room: command line, packaging, plots. They call the model (or the FMU) and hold no physics.
 
 pub mod calibrate;
+pub mod envelope;
+pub mod png;
+pub mod polar;
 pub mod thresholds;
 pub mod units;
 

@@ -1,0 +1,242 @@
+//! `helideck envelope`: the ship roll at which sliding and wheel lift-off would start, over relative wind
+//! direction and speed, as a SHOL-style polar chart (PNG), a CSV and a table on stdout.
+
+use clap::ValueEnum;
+use helideck::analysis::envelope::{Envelope, Grid, Limiter, SideChoice, envelope};
+use helideck::model::Side;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+use super::polar::{self, Labels, Show};
+use super::thresholds::ConditionArgs;
+use super::units::{KN_PER_MPS, kt_to_mps};
+use super::ToolError;
+
+/// Which side of a level deck the allowable roll is read on.
+#[derive(Clone, Copy, Debug, ValueEnum)]
+pub enum EnvelopeSide {
+    /// The smaller of starboard-down and port-down: the roll amplitude a ship rolling both ways may reach.
+    Both,
+    /// The side the wind loads (starboard down for a wind from port, port down for one from starboard).
+    Loaded,
+    /// Starboard side down (+ roll).
+    Starboard,
+    /// Port side down (- roll).
+    Port,
+}
+
+impl From<EnvelopeSide> for SideChoice {
+    fn from(s: EnvelopeSide) -> SideChoice {
+        match s {
+            EnvelopeSide::Both => SideChoice::Fixed(Side::Both),
+            EnvelopeSide::Loaded => SideChoice::Loaded,
+            EnvelopeSide::Starboard => SideChoice::Fixed(Side::Starboard),
+            EnvelopeSide::Port => SideChoice::Fixed(Side::Port),
+        }
+    }
+}
+
+/// Most grid points the command accepts (a 1-deg by 1-kt grid to 100 kt is 36,360).
+const MAX_POINTS: usize = 100_000;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    /// Wind directions round the circle, equally spaced from 0 (from ahead).
+    #[arg(long, default_value_t = 36)]
+    pub directions: usize,
+    /// Wind speeds, equally spaced from 0 to --max-speed-kt inclusive.
+    #[arg(long, default_value_t = 13)]
+    pub speeds: usize,
+    /// Highest relative wind speed over the deck, kt.
+    #[arg(long, default_value_t = 60.0)]
+    pub max_speed_kt: f64,
+    /// Side the allowable roll is read on (the CSV always holds both sides).
+    #[arg(long, value_enum, default_value_t = EnvelopeSide::Both)]
+    pub side: EnvelopeSide,
+    /// What the chart's colour shows.
+    #[arg(long, value_enum, default_value_t = Show::Allowable)]
+    pub show: Show,
+    /// Polar chart (PNG).
+    #[arg(long, value_name = "PNG", default_value = "envelope.png")]
+    pub out: PathBuf,
+    /// Also write every grid point as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Do not print the table on stdout.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+fn grid_of(args: &Args) -> Result<Grid, ToolError> {
+    if !(args.max_speed_kt.is_finite() && args.max_speed_kt > 0.0 && args.max_speed_kt <= 200.0) {
+        return Err(ToolError::input(format!("--max-speed-kt {}: must be in (0, 200] kt", args.max_speed_kt)));
+    }
+    if args.directions < 4 {
+        return Err(ToolError::input(format!("--directions {}: need at least 4 round the circle", args.directions)));
+    }
+    if args.speeds < 2 {
+        return Err(ToolError::input(format!("--speeds {}: need at least 2 (0 and --max-speed-kt)", args.speeds)));
+    }
+    if args.directions.saturating_mul(args.speeds) > MAX_POINTS {
+        return Err(ToolError::input(format!(
+            "--directions {} x --speeds {}: more than {MAX_POINTS} grid points",
+            args.directions, args.speeds
+        )));
+    }
+    let grid = Grid { directions: args.directions, speeds: args.speeds, max_speed_mps: kt_to_mps(args.max_speed_kt) };
+    grid.validate().map_err(ToolError::input)?;
+    Ok(grid)
+}
+
+fn deg(v: Option<f64>) -> String {
+    v.map_or(String::new(), |r| format!("{:.3}", r.to_degrees()))
+}
+
+/// The condition in one line (chart subtitle, CSV header comment).
+pub fn condition_line(c: &ConditionArgs, ac: &helideck::model::Aircraft, cfg: &helideck::model::Config) -> String {
+    format!(
+        "friction {} (eta {:.3}), rotor {}, heading on deck {} deg, tail wheel {}, lateral accel {} g, vertical accel {} g, {:.0} lbf",
+        c.friction,
+        cfg.friction_efficiency,
+        cfg.rotor.name(),
+        c.heading_deg,
+        if cfg.tail_wheel_locked { "locked" } else { "castoring" },
+        c.lat_accel_g,
+        c.vert_accel_g,
+        super::units::n_to_lbf(ac.weight_n)
+    )
+}
+
+/// CSV: one row per grid point. Rolls are signed deg (+ starboard down); empty = not reached within 60 deg.
+fn write_csv(path: &PathBuf, env: &Envelope, choice: SideChoice, condition: &str) -> Result<(), ToolError> {
+    let mut out = String::new();
+    out.push_str(&format!("# helideck envelope: {condition}\n"));
+    out.push_str("# direction_deg: relative wind FROM, deg off the bow, + toward port (90 = port beam); speed_kt: relative wind over the deck\n");
+    out.push_str("# rolls: signed ship roll, deg, + starboard side down; empty = not reached within 60 deg\n");
+    out.push_str(&format!(
+        "# allowable_roll_deg: smallest magnitude of slide and lift-off on the side(s) read ({}); allowable_side: where it lies; limited_by: slide|liftoff|none\n",
+        match choice {
+            SideChoice::Loaded => "loaded: the side the wind loads, both for a head or tail wind",
+            SideChoice::Fixed(Side::Both) => "both",
+            SideChoice::Fixed(Side::Starboard) => "starboard",
+            SideChoice::Fixed(Side::Port) => "port",
+        }
+    ));
+    out.push_str(
+        "direction_deg,speed_kt,slide_roll_stbd_deg,slide_roll_port_deg,liftoff_roll_stbd_deg,liftoff_roll_port_deg,\
+         loaded_side,allowable_side,allowable_roll_deg,limited_by\n",
+    );
+    for p in &env.points {
+        let (allow, lim, side) = p.allowable(choice);
+        out.push_str(&format!(
+            "{:.3},{:.3},{},{},{},{},{},{},{},{}\n",
+            p.direction_rad.to_degrees(),
+            p.speed_mps * KN_PER_MPS,
+            deg(p.slide.starboard),
+            deg(p.slide.port),
+            deg(p.liftoff.starboard),
+            deg(p.liftoff.port),
+            side_name(p.loaded_side()),
+            if lim == Limiter::None { "" } else { side_name(side) },
+            deg(allow),
+            lim.name()
+        ));
+    }
+    std::fs::write(path, out).map_err(|e| ToolError::new(format!("{}: {e}", path.display())))
+}
+
+fn side_name(s: Side) -> &'static str {
+    match s {
+        Side::Starboard => "starboard",
+        Side::Port => "port",
+        Side::Both => "both",
+    }
+}
+
+/// Allowable roll table: one row per direction, one column per speed; `*` marks lift-off limiting.
+fn print_table(env: &Envelope, choice: SideChoice) -> Result<(), ToolError> {
+    let g = &env.grid;
+    let mut s = String::new();
+    s.push_str("allowable ship roll, deg (smaller of slide and lift-off; * = lift-off limits, - = neither within 60 deg)\n");
+    s.push_str(&format!("{:>9} |", "wind from"));
+    for j in 0..g.speeds {
+        s.push_str(&format!("{:>6.0}", g.speed_mps(j) * KN_PER_MPS));
+    }
+    s.push_str("  kt\n");
+    s.push_str(&format!("{:->10}+{:->w$}\n", "", "", w = 6 * g.speeds + 4));
+    for i in 0..g.directions {
+        let d = g.direction_rad(i).to_degrees();
+        s.push_str(&format!("{:>5.0} deg |", d));
+        for j in 0..g.speeds {
+            let (a, lim, _) = env.at(i, j).allowable(choice);
+            let cell = match a {
+                None => "-".to_string(),
+                Some(r) => format!("{:.1}{}", r.to_degrees(), if lim == Limiter::Liftoff { "*" } else { " " }),
+            };
+            s.push_str(&format!("{cell:>6}"));
+        }
+        s.push('\n');
+    }
+    std::io::stdout().write_all(s.as_bytes())?;
+    Ok(())
+}
+
+pub fn run(args: &Args) -> Result<(), ToolError> {
+    let grid = grid_of(args)?;
+    let (ac, cfg, deck) = args.condition.resolve()?;
+    for (flag, p) in [("--out", Some(&args.out)), ("--csv", args.csv.as_ref())] {
+        if let Some(p) = p {
+            if p.is_dir() {
+                return Err(ToolError::input(format!("{flag} {}: is a directory", p.display())));
+            }
+        }
+    }
+    let bar = ProgressBar::new(grid.len() as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_style(
+            ProgressStyle::with_template("envelope {bar:40} {pos}/{len} points, {elapsed}").unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+    } else {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    let env = envelope(&ac, &cfg, &deck, &grid, &|| bar.inc(1));
+    bar.finish_and_clear();
+
+    let choice: SideChoice = args.side.into();
+    let condition = condition_line(&args.condition, &ac, &cfg);
+    if let Some(csv) = &args.csv {
+        write_csv(csv, &env, choice, &condition)?;
+    }
+    let what = match args.show {
+        Show::Allowable => "allowable ship roll",
+        Show::Slide => "ship roll at which it slides",
+        Show::Liftoff => "ship roll at which a wheel lifts off",
+        Show::Each => "ship roll at which it slides / a wheel lifts off",
+    };
+    let labels = Labels {
+        title: format!("{}: {what} versus relative wind", short_name(&ac.name)),
+        condition,
+        heading_rad: cfg.heading_rad,
+    };
+    polar::draw(&args.out, &env, choice, args.show, &labels)?;
+    if !args.quiet {
+        print_table(&env, choice)?;
+    }
+    eprintln!(
+        "helideck envelope: {} directions x {} speeds to {} kt; chart {}{}",
+        grid.directions,
+        grid.speeds,
+        args.max_speed_kt,
+        args.out.display(),
+        args.csv.as_ref().map_or(String::new(), |c| format!(", CSV {}", c.display()))
+    );
+    Ok(())
+}
+
+/// The aircraft name up to its first comma ("Kaman SH-2F Seasprite").
+pub fn short_name(name: &str) -> &str {
+    name.split(',').next().unwrap_or(name).trim()
+}
