@@ -3,3 +3,4 @@
 
 pub mod estimates;
 pub mod thresholds;
+pub mod calibration;

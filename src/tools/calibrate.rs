@@ -1,10 +1,38 @@
-//! `helideck calibrate`: re-fit and write the calibration record.
+//! `helideck calibrate`: compares the model with the reference tables, re-fits the calibrated parameters
+//! and writes the calibration record.
 
-use super::ToolError;
+use helideck::analysis::calibration::{calibration_record, parse_reference};
+use std::path::PathBuf;
+
+use super::{ToolError, load_aircraft};
 
 #[derive(clap::Args, Debug)]
-pub struct Args {}
+pub struct Args {
+    /// Reference tables (CSV).
+    #[arg(long, value_name = "FILE", default_value = "../shared/data/reference_tables_1_2.csv")]
+    pub reference: PathBuf,
+    /// Aircraft data file [default: built-in SH-2F].
+    #[arg(long, value_name = "FILE")]
+    pub aircraft: Option<PathBuf>,
+    /// Where to write the record (`-` for standard output).
+    #[arg(long, value_name = "FILE", default_value = "tests/records/CALIBRATION.md")]
+    pub out: PathBuf,
+}
 
-pub fn run(_args: &Args) -> Result<(), ToolError> {
-    Err(ToolError::new("calibrate: not written yet"))
+pub fn run(args: &Args) -> Result<(), ToolError> {
+    let ac = load_aircraft(args.aircraft.as_deref())?;
+    let text = std::fs::read_to_string(&args.reference)
+        .map_err(|e| ToolError::input(format!("--reference {}: {e}", args.reference.display())))?;
+    let cells = parse_reference(&text).map_err(|e| ToolError::input(format!("{}: {e}", args.reference.display())))?;
+    let record = calibration_record(&ac, &cells);
+    if args.out.as_os_str() == "-" {
+        print!("{record}");
+    } else {
+        if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
+        }
+        std::fs::write(&args.out, &record).map_err(|e| ToolError::new(format!("{}: {e}", args.out.display())))?;
+        eprintln!("wrote {}", args.out.display());
+    }
+    Ok(())
 }
