@@ -401,7 +401,10 @@ fn malformed_or_impossible_data_files_are_refused_naming_the_field() {
         "rotor.stopped.table",
     );
     refused(|t| t.replacen("[air]", "[air]\nhumidity = 0.5", 1), "air");
-    refused(|t| format!("{t}\n[[[broken"), "file");
+    let broken = format!("{}\n[[[broken", helideck::model::SH2F_TOML);
+    let e = Aircraft::from_toml_str(&broken).expect_err("a syntax error is refused");
+    let last_line = broken.lines().count();
+    assert!(e.field.contains(&format!("line {last_line}")), "a syntax error names its line: {e}");
 }
 
 proptest! {
