@@ -4,3 +4,4 @@
 pub mod envelope;
 pub mod estimates;
 pub mod thresholds;
+pub mod calibration;
