@@ -21,6 +21,8 @@ enum Command {
     Calibrate(tools::calibrate::Args),
     /// Allowable ship roll over relative wind direction and speed: polar chart (PNG) and CSV.
     Envelope(tools::envelope::Args),
+    /// Figures of the thresholds versus friction, wind, heading and deck accelerations, and report.md.
+    Report(tools::report::Args),
     /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
     EstimateTables,
 }
@@ -31,6 +33,7 @@ fn main() -> ExitCode {
         Some(Command::Thresholds(a)) => tools::thresholds::run(&a),
         Some(Command::Calibrate(a)) => tools::calibrate::run(&a),
         Some(Command::Envelope(a)) => tools::envelope::run(&a),
+        Some(Command::Report(a)) => tools::report::run(&a),
         Some(Command::EstimateTables) => {
             print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
             Ok(())

@@ -2,8 +2,10 @@
 
 pub mod calibrate;
 pub mod envelope;
+pub mod linechart;
 pub mod png;
 pub mod polar;
+pub mod report;
 pub mod thresholds;
 pub mod units;
 
