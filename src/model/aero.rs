@@ -127,6 +127,12 @@ pub struct TurningRotor {
     pub moment_per_pitch_rate: Vector3<f64>,
 }
 
+impl TurningRotor {
+    fn has_alpha_derivatives(&self) -> bool {
+        self.force_per_alpha_m2 != Vector3::zeros() || self.moment_per_alpha_m3 != Vector3::zeros()
+    }
+}
+
 /// What the aerodynamic loads depend on, besides the helicopter's small rotation `r`.
 #[derive(Debug, Clone, Copy)]
 pub struct AeroInputs<'a> {
@@ -156,11 +162,14 @@ pub enum RotorSet<'a> {
 pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let v_b = h_to_body(r, &inp.air_h_mps);
     let q_d = 0.5 * inp.density_kgpm3 * v_b.norm_squared();
-    let v_xy = v_b.x.hypot(v_b.y);
-    // Disc angle of attack, + when the air flows up through the disc.
-    let alpha = if v_xy > 0.0 || v_b.z != 0.0 { v_b.z.atan2(v_xy) } else { 0.0 };
-    // Wind angle from the nose (where the air comes FROM, + toward port), in body axes.
-    let psi_wa = if v_xy > 0.0 { (-v_b.y).atan2(-v_b.x) } else { 0.0 };
+    // Disc angle of attack, + when the air flows up through the disc, and the wind angle from the nose
+    // (where the air comes FROM, + toward port) in body axes; only the tabulated sets need them.
+    let angles = || {
+        let v_xy = v_b.x.hypot(v_b.y);
+        let alpha = if v_xy > 0.0 || v_b.z != 0.0 { v_b.z.atan2(v_xy) } else { 0.0 };
+        let psi_wa = if v_xy > 0.0 { (-v_b.y).atan2(-v_b.x) } else { 0.0 };
+        (alpha, psi_wa)
+    };
 
     // Fuselage cross-flow (keeps its cos^2 dependence on deck roll), at (0, 0, z_F).
     let half_rho = 0.5 * inp.density_kgpm3;
@@ -171,6 +180,7 @@ pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vecto
     );
     let mut moment_b = Vector3::new(0.0, 0.0, inp.fuselage_height_m).cross(&force_b);
     if let Some(t) = inp.fuselage_table {
+        let (alpha, psi_wa) = angles();
         let (f, m) = t.coefficients(psi_wa, alpha);
         force_b += q_d * f;
         moment_b += q_d * m;
@@ -186,10 +196,16 @@ pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vecto
             let point_h = body_to_h(r, &rotor.point_b_m);
             force_h += lift_h + thrust_h;
             moment_h += point_h.cross(&(lift_h + thrust_h));
-            force_b += q_d * alpha * rotor.force_per_alpha_m2 + inp.pitch_rate_radps * rotor.force_per_pitch_rate;
-            moment_b += q_d * alpha * rotor.moment_per_alpha_m3 + inp.pitch_rate_radps * rotor.moment_per_pitch_rate;
+            if rotor.has_alpha_derivatives() {
+                let (alpha, _) = angles();
+                force_b += q_d * alpha * rotor.force_per_alpha_m2;
+                moment_b += q_d * alpha * rotor.moment_per_alpha_m3;
+            }
+            force_b += inp.pitch_rate_radps * rotor.force_per_pitch_rate;
+            moment_b += inp.pitch_rate_radps * rotor.moment_per_pitch_rate;
         }
         RotorSet::Stopped { table, blade_azimuth_rad } => {
+            let (alpha, psi_wa) = angles();
             let (f, m) = table.coefficients(psi_wa - blade_azimuth_rad, alpha);
             let (s, c) = blade_azimuth_rad.sin_cos();
             let turn = |v: Vector3<f64>| Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z);
@@ -197,6 +213,7 @@ pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vecto
             moment_b += q_d * turn(m);
         }
         RotorSet::Folded { table } => {
+            let (alpha, psi_wa) = angles();
             let (f, m) = table.coefficients(psi_wa, alpha);
             force_b += q_d * f;
             moment_b += q_d * m;

@@ -69,7 +69,10 @@ pub fn inertial_load(ac: &Aircraft, cfg: &Config, deck: &DeckState, frame: &Deck
 #[derive(Debug, Clone, Copy)]
 pub struct Prepared<'a> {
     pub gears: [Gear; 3],
-    pub stiffness: Matrix6<f64>,
+    /// Blocks of the gear stiffness `[[K11, K12], [K12^T, K22]]`; `K11 = sum K_i` is diagonal.
+    pub k11_inv: Vector3<f64>,
+    pub k12: Matrix3<f64>,
+    pub k22: Matrix3<f64>,
     pub inertial_force_n: Vector3<f64>,
     pub inertial_moment_nm: Vector3<f64>,
     /// `[sum F0_i ; sum p_i x F0_i]`.
@@ -97,10 +100,13 @@ impl<'a> Prepared<'a> {
             super::RotorState::Stopped => RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad },
             super::RotorState::Folded => RotorSet::Folded { table: &ac.folded },
         };
+        let k = gear_stiffness(&gears);
         let thrust = matches!(cfg.rotor, super::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
         Prepared {
             gears,
-            stiffness: gear_stiffness(&gears),
+            k11_inv: k.fixed_view::<3, 3>(0, 0).diagonal().map(|d| 1.0 / d),
+            k12: k.fixed_view::<3, 3>(0, 3).into_owned(),
+            k22: k.fixed_view::<3, 3>(3, 3).into_owned(),
             inertial_force_n,
             inertial_moment_nm,
             preload,
@@ -119,15 +125,19 @@ impl<'a> Prepared<'a> {
         }
     }
 
-    /// One linear solve for a given applied load: `(K + G(F)) x = [F + sum F0; M + sum p x F0]`.
+    /// One linear solve for a given applied load: `(K + G(F)) x = [F + sum F0; M + sum p x F0]`, with
+    /// `G = [[0, 0], [skew(F), 0]]` the destabilising moment of the load as the c.g. shifts. `K11` is diagonal,
+    /// so `u` is eliminated and a 3x3 Schur complement gives `r`:
+    /// `(K22 - A21 K11^-1 K12) r = b2 - A21 K11^-1 b1`, `A21 = K12^T + skew(F)`, `u = K11^-1 (b1 - K12 r)`.
     fn linear(&self, force: &Vector3<f64>, moment: &Vector3<f64>) -> Option<Vector6<f64>> {
-        let mut a = self.stiffness;
-        // G = [[0, 0], [skew(F), 0]]: the destabilising moment of the load as the c.g. shifts.
-        a.fixed_view_mut::<3, 3>(3, 0).add_assign(&skew(force));
-        let mut b = self.preload;
-        b.fixed_rows_mut::<3>(0).add_assign(force);
-        b.fixed_rows_mut::<3>(3).add_assign(moment);
-        let x = a.lu().solve(&b)?;
+        let b1 = self.preload.fixed_rows::<3>(0) + force;
+        let b2 = self.preload.fixed_rows::<3>(3) + moment;
+        let a21 = self.k12.transpose() + skew(force);
+        let a21_k11_inv = Matrix3::from_fn(|i, j| a21[(i, j)] * self.k11_inv[j]);
+        let schur = self.k22 - a21_k11_inv * self.k12;
+        let r = schur.try_inverse()? * (b2 - a21_k11_inv * b1);
+        let u = (b1 - self.k12 * r).component_mul(&self.k11_inv);
+        let x = Vector6::new(u.x, u.y, u.z, r.x, r.y, r.z);
         if x.iter().all(|v| v.is_finite()) { Some(x) } else { None }
     }
 
@@ -140,30 +150,41 @@ impl<'a> Prepared<'a> {
         }
     }
 
-    /// Fixed-point iteration on the aerodynamics from `r = 0` (MODEL.md section 4).
+    /// Fixed-point iteration on the aerodynamics from `r = 0` (MODEL.md section 4) until
+    /// `|delta r| < 1e-12 rad`, accelerated by Anderson mixing of depth 1 (a secant step on the last two
+    /// passes: same fixed point, about half the passes at 40 kt). The reported loads are those of the last
+    /// linear solve, so force and moment balance hold to round-off.
     pub fn solve(&self) -> Equilibrium {
         let mut r = Vector3::zeros();
+        let (mut force, mut moment) = self.loads(&r);
+        let mut previous: Option<(Vector3<f64>, Vector3<f64>)> = None;
         let mut x = Vector6::zeros();
         let mut converged = false;
         let mut passes = 0;
-        let (mut force, mut moment) = self.loads(&r);
         while passes < MAX_PASSES {
             passes += 1;
             let Some(next) = self.linear(&force, &moment) else { break };
-            let r_next = next.fixed_rows::<3>(3).into_owned();
-            let step = (r_next - r).amax();
             x = next;
-            r = r_next;
-            if !self.has_air || step < ROTATION_TOLERANCE_RAD {
+            let g = x.fixed_rows::<3>(3).into_owned();
+            let f = g - r;
+            if !self.has_air || f.amax() < ROTATION_TOLERANCE_RAD {
                 converged = true;
                 break;
             }
+            let mut r_next = g;
+            if let Some((f0, g0)) = previous {
+                let df = f - f0;
+                let d2 = df.norm_squared();
+                let gamma = f.dot(&df) / d2;
+                if d2 > 0.0 && gamma.is_finite() {
+                    r_next = g - gamma * (g - g0);
+                }
+            }
+            previous = Some((f, g));
+            r = r_next;
             (force, moment) = self.loads(&r);
         }
-        if converged {
-            // loads consistent with the final r (they differ from the last pass's by < 1e-12 rad effects)
-            (force, moment) = self.loads(&r);
-        }
+        let r = x.fixed_rows::<3>(3).into_owned();
         let u = x.fixed_rows::<3>(0).into_owned();
         let mut gear_force_n = [Vector3::zeros(); 3];
         for (out, g) in gear_force_n.iter_mut().zip(&self.gears) {
