@@ -49,22 +49,19 @@ fn clamp_margin(m: f64) -> f64 {
 
 /// Normal loads of a rigid helicopter on its three wheels from the applied load alone (statically
 /// determinate; used only where the compliant 3-wheel system has no solution).
+///
+/// About the deck point G under the c.g. the applied load has the moment `M_G = M + (0, 0, h) x F`; the
+/// in-plane tyre forces act in the deck plane and add none about G's x and y axes, so
+/// `sum N_i = -F_z`, `sum y_i N_i = -M_G,x`, `sum x_i N_i = M_G,y`, with mains at `x = a, y = -+t` and the tail
+/// wheel at `x = -b`.
 fn rigid_normal_loads(ac: &Aircraft, eq: &Equilibrium) -> [f64; 3] {
-    let gears = ac.gears(true);
     let n = -eq.load_n.z;
-    // moment of the applied load about the c.g.-below point on the deck: M + (0,0,-h) x F ... solved for the
-    // three vertical reactions with sum N_i = n, sum y_i N_i = -Mx_g, sum x_i N_i = My_g.
-    let h = ac.cg_height_m;
-    let m_ground = eq.moment_nm + Vector3::new(0.0, 0.0, h).cross(&eq.load_n);
+    let m_ground = eq.moment_nm + Vector3::new(0.0, 0.0, ac.cg_height_m).cross(&eq.load_n);
     let (a, b, t) = (ac.main_ahead_m, ac.tail_behind_m(), ac.half_track_m);
-    let _ = gears;
-    // sum x N = -My_ground - ... : moments of reactions about the ground point balance the load's.
-    let my = -m_ground.y; // reactions must supply -M about y: sum (-x_i N_i) = -M_y => sum x_i N_i = M_y
-    let mx = -m_ground.x; // sum y_i N_i = -M_x
-    let tail = (a * n - (-my)) / (a + b);
+    let tail = (a * n - m_ground.y) / (a + b);
     let mains = n - tail;
-    let diff = mx / t; // N_left - N_right = (sum y N)/t
-    [0.5 * (mains - diff), 0.5 * (mains + diff), tail]
+    let left_minus_right = -m_ground.x / t;
+    [0.5 * (mains - left_minus_right), 0.5 * (mains + left_minus_right), tail]
 }
 
 /// Margins of a 3-wheel solution (MODEL.md section 5).
@@ -199,8 +196,11 @@ fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: Wheel) ->
         .zip(normals)
         .fold(nalgebra::Vector2::zeros(), |acc, (g, n)| acc + g.point_m.xy() * n)
         / n_total;
-    let others: Vec<usize> = (0..3).filter(|&i| i != lifted as usize).collect();
-    let (j, k) = (others[0], others[1]);
+    let (j, k) = match lifted {
+        Wheel::Right => (1, 2),
+        Wheel::Left => (0, 2),
+        Wheel::Tail => (0, 1),
+    };
     let pj = gears[j].point_m.xy();
     let pk = gears[k].point_m.xy();
     let line = pk - pj;
@@ -234,7 +234,7 @@ pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: Wheel) -> Opt
     }
     // Illinois regula falsi on [0, roll]: deterministic, a few solves
     let (mut a, mut fa, mut ea) = (0.0, g0, eq0);
-    let (mut b, mut fb, mut eb) = (deck.roll_rad, g1, eq1);
+    let (mut b, mut fb) = (deck.roll_rad, g1);
     let mut side = 0;
     for _ in 0..80 {
         if (b - a).abs() < 1e-10 {
@@ -250,7 +250,7 @@ pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: Wheel) -> Opt
             }
             side = -1;
         } else {
-            (b, fb, eb) = (c, fc, ec);
+            (b, fb) = (c, fc);
             if side == 1 {
                 fa *= 0.5;
             }
@@ -260,7 +260,33 @@ pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: Wheel) -> Opt
             break;
         }
     }
-    // the last positive-side solution: the wheel is just on the deck there
-    let _ = (fb, eb);
+    // the last solution with the wheel still (just) on the deck
     Some((a, ea))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rigid_loads_balance_the_applied_load_like_the_compliant_solution_of_a_stiff_aircraft() {
+        let mut ac = Aircraft::sh2f();
+        ac.main_stiffness_npm *= 1e6;
+        ac.tail_stiffness_npm *= 1e6;
+        let cfg = Config::reference(ac.friction_efficiency);
+        let deck = DeckState {
+            roll_rad: 0.15,
+            pitch_rad: -0.04,
+            pitch_accel_radps2: 0.2,
+            accel_deck_mps2: Vector3::new(0.5, -0.7, 1.0),
+            wind_speed_mps: 15.0,
+            wind_direction_rad: 1.0,
+            ..Default::default()
+        };
+        let eq = Prepared::new(&ac, &cfg, &deck).solve();
+        let rigid = rigid_normal_loads(&ac, &eq);
+        for w in 0..3 {
+            assert!((rigid[w] - eq.gear_force_n[w].z).abs() < 1e-3 * ac.weight_n, "wheel {w}: {} vs {}", rigid[w], eq.gear_force_n[w].z);
+        }
+    }
 }
