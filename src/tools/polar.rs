@@ -424,7 +424,7 @@ fn colour_bar(area: &Area<'_>, scale: &Scale, x: i32, y0: i32, y1: i32, capped: 
     area.draw(&Rectangle::new([(x, y0), (x + width, y1)], ShapeStyle { color: INK.to_rgba(), filled: false, stroke_width: 1 }))
         .map_err(&err)?;
     let every = (n as f64 / 12.0).ceil().max(1.0) as usize;
-    for b in (0..=n).step_by(every) {
+    for b in (0..=n).filter(|b| b % every == 0 || *b == n) {
         let y = y1 - (b as f64 / n as f64 * hgt).round() as i32;
         let v = b as f64 * scale.step;
         let label = if b == n && capped { format!("≥ {v}") } else if scale.step < 1.0 { format!("{v:.1}") } else { format!("{v:.0}") };
@@ -464,7 +464,9 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
     let radius = 330;
     let disc_w = 2 * radius + 200;
     let cy = 540;
-    let (w, h) = (disc_w as u32 * fields.len() as u32 + 200, (cy + radius) as u32 + 190);
+    let centre_x = |n: usize| 75 + radius + 40 + n as i32 * disc_w;
+    let bar_x = centre_x(fields.len() - 1) + radius + 150;
+    let (w, h) = (bar_x as u32 + 110, (cy + radius) as u32 + 190);
     super::png::write(path, (w, h), |root| {
     root.draw(&Text::new(labels.title.clone(), (24, 28), bold(24.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
     root.draw(&Text::new(labels.condition.clone(), (24, 60), text(17.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
@@ -477,13 +479,12 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
     root.draw(&Text::new(format!("Ship roll {side_text}"), (24, 88), text(17.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
 
     for (n, f) in fields.iter().enumerate() {
-        let cx = 75 + radius + 40 + n as i32 * disc_w;
+        let cx = centre_x(n);
         if fields.len() > 1 {
             root.draw(&Text::new(f.caption(), (cx, 128), bold(19.0, INK, HPos::Center, VPos::Center))).map_err(&err)?;
         }
         disc(&root, env, choice, *f, &scale, (cx, cy), radius, labels.heading_rad, path)?;
     }
-    let bar_x = w as i32 - 105;
     colour_bar(&root, &scale, bar_x, cy - radius + 40, cy + radius - 40, capped, path)?;
 
     let mut notes = vec![
