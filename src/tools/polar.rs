@@ -205,6 +205,8 @@ fn disc(
     // raster: band colour, contour lines where the band changes, a heavy line where the limiter changes
     let size = (2 * radius + 1) as usize;
     let mut cell: Vec<Option<(usize, Limiter)>> = vec![None; size * size];
+    // met on a level deck already: no roll is safe
+    let mut level = vec![false; size * size];
     for y in 0..size {
         for x in 0..size {
             let (dx, dy) = (x as f64 - rr, y as f64 - rr);
@@ -215,6 +217,7 @@ fn disc(
             let psi = (-dx).atan2(-dy);
             let (v, lim) = value(field, sample(env, choice, psi, r / rr * max_mps));
             cell[y * size + x] = Some((scale.band(v), lim));
+            level[y * size + x] = v <= 0.0;
         }
     }
     for y in 0..size {
@@ -225,7 +228,10 @@ fn disc(
             let band_edge = [right, down].iter().flatten().any(|(bb, _)| *bb != b);
             // lift-off sets the limit: diagonal hatching over the band colour
             let hatched = field == Field::Allowable && lim == Limiter::Liftoff && (x + y) % 12 == 0;
-            let colour = if band_edge {
+            let cross = level[y * size + x] && ((x + y) % 8 == 0 || (x + size - y) % 8 == 0);
+            let colour = if cross {
+                RGBColor(0, 0, 0)
+            } else if band_edge {
                 shade(scale.colour(b), 0.55)
             } else if hatched {
                 shade(scale.colour(b), 0.45)
@@ -500,6 +506,17 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
         notes.push("Hatched: a wheel lifts off before the helicopter slides (lift-off sets the limit); heavy line: its boundary. Elsewhere sliding sets it.".into());
     } else if fields.contains(&Field::Allowable) {
         notes.push("Sliding sets the limit everywhere on this chart (it comes before wheel lift-off).".into());
+    }
+    let level_unsafe = env.points.iter().any(|p| fields.iter().any(|f| {
+        let (sl, li) = p.magnitudes(choice);
+        match f {
+            Field::Allowable => sl == Some(0.0) || li == Some(0.0),
+            Field::Slide => sl == Some(0.0),
+            Field::Liftoff => li == Some(0.0),
+        }
+    }));
+    if level_unsafe {
+        notes.push("Cross-hatched: no roll is safe; the helicopter slides or lifts a wheel with the deck level.".into());
     }
     if capped {
         notes.push(format!("Top colour: not reached within {:.0} deg, or at or above the top of the scale.", bound_deg()));
