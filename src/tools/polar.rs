@@ -187,18 +187,20 @@ fn bold<'a>(size: f64, colour: RGBColor, h: HPos, v: VPos) -> TextStyle<'a> {
 const INK: RGBColor = RGBColor(30, 30, 30);
 const GRID: RGBColor = RGBColor(60, 60, 60);
 
-/// One disc centred at `c` with radius `radius` px.
-fn disc(
-    area: &Area<'_>,
-    env: &Envelope,
-    choice: SideChoice,
+/// Where one disc goes and what it shows.
+#[derive(Clone, Copy)]
+struct Disc {
     field: Field,
-    scale: &Scale,
+    /// Centre, px.
     c: (i32, i32),
     radius: i32,
+    /// Helicopter heading on deck, rad, for the ship symbol.
     heading_rad: f64,
-    path: &Path,
-) -> Result<(), ToolError> {
+}
+
+/// One disc.
+fn disc(area: &Area<'_>, env: &Envelope, choice: SideChoice, scale: &Scale, d: &Disc, path: &Path) -> Result<(), ToolError> {
+    let Disc { field, c, radius, heading_rad } = *d;
     let err = draw_err(path);
     let max_mps = env.grid.max_speed_mps;
     let rr = radius as f64;
@@ -327,7 +329,7 @@ fn shade(k: RGBColor, f: f64) -> RGBColor {
 }
 
 /// Rays (deg off the bow) along which contour values are written.
-const LABEL_RAYS_DEG: [f64; 4] = [45.0, 135.0, 225.0, 315.0];
+const LABEL_RAYS_DEG: [f64; 6] = [45.0, 97.0, 135.0, 225.0, 263.0, 315.0];
 
 /// Writes each contour's value where it crosses the label rays (white box, at least 30 px apart on a ray).
 fn contour_labels(
@@ -456,11 +458,11 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
     for i in 0..env.grid.directions {
         for j in 0..env.grid.speeds {
             for f in &fields {
-                let (v, lim) = value(*f, node(env, choice, i, j));
+                let (v, _) = value(*f, node(env, choice, i, j));
                 lo = lo.min(v);
                 hi = hi.max(v);
-                capped |= lim == Limiter::None || v >= bound_deg();
-                let _ = lim;
+                // not reached within the search bound: drawn at the bound
+                capped |= v >= bound_deg();
             }
         }
     }
@@ -489,9 +491,9 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
         if fields.len() > 1 {
             root.draw(&Text::new(f.caption(), (cx, 128), bold(19.0, INK, HPos::Center, VPos::Center))).map_err(&err)?;
         }
-        disc(&root, env, choice, *f, &scale, (cx, cy), radius, labels.heading_rad, path)?;
+        disc(root, env, choice, &scale, &Disc { field: *f, c: (cx, cy), radius, heading_rad: labels.heading_rad }, path)?;
     }
-    colour_bar(&root, &scale, bar_x, cy - radius + 40, cy + radius - 40, capped, path)?;
+    colour_bar(root, &scale, bar_x, cy - radius + 40, cy + radius - 40, capped, path)?;
 
     let mut notes = vec![
         "Round the circle: relative wind direction, where the wind comes FROM, deg off the bow (P = from port, S = from starboard).".to_string(),
