@@ -21,6 +21,10 @@ enum Command {
     Calibrate(tools::calibrate::Args),
     /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
     EstimateTables,
+    /// Synthetic deck motion at the landing spot for a sea state, ship and heading to the waves (CSV).
+    Motion(tools::motion::Args),
+    /// Run a ship-motion time history through the model: outputs CSV, PNG and a summary.
+    Simulate(tools::simulate::Args),
 }
 
 fn main() -> ExitCode {
@@ -32,6 +36,8 @@ fn main() -> ExitCode {
             print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
             Ok(())
         }
+        Some(Command::Motion(a)) => tools::motion::run(&a),
+        Some(Command::Simulate(a)) => tools::simulate::run(&a),
         None => Err(tools::ToolError::new("no subcommand yet; try `helideck --help`")),
     };
     match result {

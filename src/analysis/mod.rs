@@ -2,4 +2,6 @@
 //! the reference tables. Pure functions; printing and files belong to the tools.
 
 pub mod estimates;
+pub mod motion;
+pub mod simulate;
 pub mod thresholds;

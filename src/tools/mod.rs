@@ -1,7 +1,11 @@
 //! The tools room: command line, packaging, plots. They call the model (or the FMU) and hold no physics.
 
 pub mod calibrate;
+pub mod history_plot;
+pub mod motion;
+pub mod simulate;
 pub mod thresholds;
+pub mod timeseries;
 pub mod units;
 
 use std::fmt;
