@@ -160,7 +160,7 @@ pub fn run(
 /// extra search per chunk.
 pub const CHUNK_SAMPLES: usize = 512;
 
-/// [`run`] over chunks of [`CHUNK_SAMPLES`] on the rayon thread pool. The outputs are those of [`run`] bit
+/// [`run`] over chunks of `chunk_samples` (e.g. [`CHUNK_SAMPLES`]) on the rayon thread pool. The outputs are those of [`run`] bit
 /// for bit: the model's answer does not depend on the seed (MODEL.md section 5), only its cost does.
 /// `progress` is called with the samples done by each finished chunk; an error names the earliest
 /// refused sample.
@@ -169,15 +169,17 @@ pub fn run_parallel(
     cfg: &Config,
     samples: &[Sample],
     with_limits: bool,
+    chunk_samples: usize,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<StepOutput>, SampleError> {
     use rayon::prelude::*;
+    let chunk_samples = chunk_samples.max(1);
     let chunks: Vec<Result<Vec<StepOutput>, SampleError>> = samples
-        .par_chunks(CHUNK_SAMPLES)
+        .par_chunks(chunk_samples)
         .enumerate()
         .map(|(i, chunk)| {
             let r = run(ac, cfg, chunk, with_limits, |_| {})
-                .map_err(|e| SampleError { index: e.index + i * CHUNK_SAMPLES, error: e.error });
+                .map_err(|e| SampleError { index: e.index + i * chunk_samples, error: e.error });
             progress(chunk.len());
             r
         })

@@ -2,7 +2,7 @@
 //! an optional PNG (deck roll, wheel loads, margins, slide and lift-off events) and a summary.
 
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
-use helideck::analysis::simulate::{Sample, StepOutput, Summary, intervals, run_parallel, summarize};
+use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, StepOutput, Summary, intervals, run_parallel, summarize};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::PathBuf;
@@ -131,7 +131,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     } else {
         ProgressBar::hidden()
     };
-    let outputs = run_parallel(&ac, &cfg, &samples, with_limits, &|done| bar.inc(done as u64)).map_err(|e| {
+    let outputs = run_parallel(&ac, &cfg, &samples, with_limits, CHUNK_SAMPLES, &|done| bar.inc(done as u64)).map_err(|e| {
         let where_ = match &args.motion {
             Some(p) => format!("{}:{}", p.display(), lines[e.index]),
             None => format!("embedded case, sample {}", e.index),
