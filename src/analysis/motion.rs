@@ -181,7 +181,9 @@ impl ShipModel {
 
     /// Refuses non-physical values and wrong units, naming the field.
     pub fn validate(&self) -> Result<(), ShipDataError> {
-        let checks: [(&str, &Quantity, &str, fn(f64) -> bool, &str); 13] = [
+        // (field, quantity, unit, accepted value, what is expected)
+        type Check<'a> = (&'a str, &'a Quantity, &'a str, fn(f64) -> bool, &'a str);
+        let checks: [Check; 13] = [
             ("hull.length", &self.hull.length, "m", |v| v > 0.0, "> 0"),
             ("hull.beam", &self.hull.beam, "m", |v| v > 0.0, "> 0"),
             ("hull.speed", &self.hull.speed, "m/s", |v| v >= 0.0, ">= 0"),

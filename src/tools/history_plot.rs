@@ -1,17 +1,22 @@
 //! The PNG of a time-history run: deck roll, wheel normal loads and margins over time; sliding and
 //! lift-off intervals shaded on every panel, their samples and starts marked on the roll panel.
 
-use helideck::analysis::simulate::{StepOutput, Summary};
+use helideck::analysis::simulate::{StepOutput, Summary, intervals};
 use plotters::prelude::*;
 use std::error::Error;
 use std::path::Path;
 
-use super::simulate::event_intervals;
 use super::units::n_to_lbf;
 
 const SLIDE: RGBColor = RGBColor(230, 140, 0);
 const LIFTOFF: RGBColor = RGBColor(200, 0, 40);
 const TAIL: RGBColor = RGBColor(0, 140, 70);
+
+/// A tick label with one decimal and no negative zero.
+fn tick(v: f64) -> String {
+    let s = format!("{v:.1}");
+    if s == "-0.0" { "0.0".into() } else { s }
+}
 
 fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
@@ -49,7 +54,7 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
     let panels = body.split_evenly((3, 1));
     let t0 = outputs.first().map_or(0.0, |o| o.time_s);
     let t1 = outputs.last().map_or(1.0, |o| o.time_s).max(t0 + 1e-6);
-    let (slides, lifts) = event_intervals(outputs);
+    let (slides, lifts) = (intervals(outputs, |o| o.slide_active), intervals(outputs, |o| o.liftoff_active));
 
     // Panel 1: deck roll, samples in an event marked.
     let (r0, r1) = range(outputs.iter().map(|o| o.ship_roll_rad.to_degrees()), 0.1);
@@ -58,7 +63,7 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .x_label_area_size(30)
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t1, r0..r1)?;
-    chart.configure_mesh().y_desc("ship roll, deg (+ stbd down)").x_desc("time, s").y_label_formatter(&|v| format!("{:.1}", v + 0.0)).light_line_style(WHITE.mix(0.0)).draw()?;
+    chart.configure_mesh().y_desc("ship roll, deg (+ stbd down)").x_desc("time, s").y_label_formatter(&|v| tick(*v)).light_line_style(WHITE.mix(0.0)).draw()?;
     shade(&mut chart, &slides, &lifts, r0, r1)?;
     chart
         .draw_series(LineSeries::new(outputs.iter().map(|o| (o.time_s, o.ship_roll_rad.to_degrees())), BLUE.stroke_width(1)))?
@@ -89,7 +94,7 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .x_label_area_size(30)
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t1, l0..l1)?;
-    chart.configure_mesh().y_desc("wheel normal load, lbf").x_desc("time, s").y_label_formatter(&|v| format!("{:.1}", v + 0.0)).light_line_style(WHITE.mix(0.0)).draw()?;
+    chart.configure_mesh().y_desc("wheel normal load, lbf").x_desc("time, s").y_label_formatter(&|v| tick(*v)).light_line_style(WHITE.mix(0.0)).draw()?;
     shade(&mut chart, &slides, &lifts, l0, l1)?;
     for (i, name, colour) in [(0, "gear.right.normalForce", RED), (1, "gear.left.normalForce", BLUE), (2, "gear.tail.normalForce", TAIL)] {
         chart
@@ -106,7 +111,7 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .x_label_area_size(30)
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t1, m0..1.05)?;
-    chart.configure_mesh().y_desc("margin (0 = at the limit)").x_desc("time, s").y_label_formatter(&|v| format!("{:.1}", v + 0.0)).light_line_style(WHITE.mix(0.0)).draw()?;
+    chart.configure_mesh().y_desc("margin (0 = at the limit)").x_desc("time, s").y_label_formatter(&|v| tick(*v)).light_line_style(WHITE.mix(0.0)).draw()?;
     shade(&mut chart, &slides, &lifts, m0, 1.05)?;
     chart.draw_series(LineSeries::new([(t0, 0.0), (t1, 0.0)], BLACK.stroke_width(1)))?;
     for (name, colour, f) in [

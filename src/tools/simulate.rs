@@ -2,7 +2,7 @@
 //! an optional PNG (deck roll, wheel loads, margins, slide and lift-off events) and a summary.
 
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
-use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, StepOutput, Summary, intervals, run_parallel, summarize};
+use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, StepOutput, Summary, run_parallel, summarize};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::PathBuf;
@@ -61,8 +61,17 @@ pub struct Args {
     pub json: bool,
 }
 
-/// The samples to run and a description of where they came from.
-fn samples(args: &Args) -> Result<(Vec<Sample>, Vec<usize>, String, Option<(f64, f64)>), ToolError> {
+/// The samples to run, where they came from, and the wind to apply when no option gives one.
+struct Input {
+    samples: Vec<Sample>,
+    /// File line of each sample (for messages).
+    lines: Vec<usize>,
+    label: String,
+    /// (kt, deg from the bow); `None`: the file's wind columns stand.
+    default_wind: Option<(f64, f64)>,
+}
+
+fn input(args: &Args) -> Result<Input, ToolError> {
     match &args.motion {
         Some(path) => {
             let rec = read_motion(path)?;
@@ -72,7 +81,7 @@ fn samples(args: &Args) -> Result<(Vec<Sample>, Vec<usize>, String, Option<(f64,
             let file_wind = rec.has("wind.speed") || rec.has("wind.direction");
             let label = format!("{} ({} samples{})", path.display(), rec.samples.len(), if file_wind { ", wind from the file" } else { "" });
             let default_wind = if file_wind { None } else { Some((0.0, 90.0)) };
-            Ok((rec.samples, rec.lines, label, default_wind))
+            Ok(Input { samples: rec.samples, lines: rec.lines, label, default_wind })
         }
         None => {
             let c = DEFAULT_CASE;
@@ -94,7 +103,7 @@ fn samples(args: &Args) -> Result<(Vec<Sample>, Vec<usize>, String, Option<(f64,
                 ship.name,
                 c.seed
             );
-            Ok((s, lines, label, Some((c.wind_speed_kt, c.wind_dir_deg))))
+            Ok(Input { samples: s, lines, label, default_wind: Some((c.wind_speed_kt, c.wind_dir_deg)) })
         }
     }
 }
@@ -108,7 +117,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
             }
         }
     }
-    let (mut samples, lines, label, default_wind) = samples(args)?;
+    let Input { mut samples, lines, label, default_wind } = input(args)?;
     // Wind: an option overrides the file's column; without either, the default (calm, or the embedded case's).
     let wind_speed_kt = args.wind_speed_kt.or(default_wind.map(|w| w.0));
     let wind_dir_deg = args.wind_dir_deg.or(default_wind.map(|w| w.1));
@@ -221,9 +230,4 @@ fn summary_json(s: &Summary, with_limits: bool) -> serde_json::Value {
         "max_abs_roll_deg": s.max_abs_roll_rad.to_degrees(),
         "limits": with_limits,
     })
-}
-
-/// The intervals of sliding and of lift-off, for the plot.
-pub fn event_intervals(outputs: &[StepOutput]) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
-    (intervals(outputs, |o| o.slide_active), intervals(outputs, |o| o.liftoff_active))
 }
