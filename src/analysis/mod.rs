@@ -5,3 +5,4 @@ pub mod estimates;
 pub mod motion;
 pub mod simulate;
 pub mod thresholds;
+pub mod calibration;
