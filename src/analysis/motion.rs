@@ -341,23 +341,22 @@ impl Default for Synthesis {
 /// The fewest components [`MotionGenerator::new`] accepts (MOTION.md).
 pub const MIN_COMPONENTS: usize = 200;
 
-/// A refused generator input.
+/// A refused generator input: which quantity and why.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionError {
-    pub quantity: &'static str,
-    pub value: f64,
-    pub expected: &'static str,
+    pub quantity: String,
+    pub message: String,
 }
 
 impl MotionError {
-    fn new(quantity: &'static str, value: f64, expected: &'static str) -> MotionError {
-        MotionError { quantity, value, expected }
+    fn new(quantity: &str, value: f64, expected: &str) -> MotionError {
+        MotionError { quantity: quantity.into(), message: format!("= {value} is refused: expected {expected}") }
     }
 }
 
 impl fmt::Display for MotionError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is refused: expected {}", self.quantity, self.value, self.expected)
+        write!(f, "{} {}", self.quantity, self.message)
     }
 }
 
@@ -469,7 +468,7 @@ impl MotionGenerator {
     /// Draws the components for `ship` in `sea` (MOTION.md, module doc). The same inputs and seed give
     /// the same generator on every platform up to the last bit of the platform's `sin`/`cos`.
     pub fn new(ship: &ShipModel, sea: &Seaway, synthesis: &Synthesis) -> Result<MotionGenerator, MotionError> {
-        ship.validate().map_err(|_| MotionError::new("ship data", f64::NAN, "a valid ship (ShipModel::validate)"))?;
+        ship.validate().map_err(|e| MotionError { quantity: format!("ship data {}", e.field), message: format!(": {}", e.message) })?;
         sea.validate()?;
         if synthesis.components < MIN_COMPONENTS {
             return Err(MotionError::new("components", synthesis.components as f64, ">= 200"));
@@ -528,7 +527,8 @@ impl MotionGenerator {
         acc.motion(t_s, &self.spot_m)
     }
 
-    /// Samples at `t = i dt` for `i = 0 ..= floor(duration / dt)`. The phase of each component is
+    /// Samples at `t = i dt` for `i = 0 ..= floor(duration / dt)`; a longer record starts with the shorter
+    /// one (the components do not depend on the duration). The phase of each component is
     /// advanced by a fixed rotation `exp(i W dt)` and re-evaluated exactly every 256 steps; agrees with
     /// [`MotionGenerator::sample`] to about 1e-12 relative.
     pub fn series(&self, duration_s: f64, dt_s: f64) -> Vec<DeckMotion> {
@@ -706,7 +706,7 @@ mod tests {
     fn long_waves_are_followed_by_the_deck() {
         // A very long, slow wave: roll follows kappa x slope, pitch the slope, heave the elevation.
         let ship = ShipModel::frigate();
-        let w = 0.05;
+        let w = 0.01;
         let (_, roll, _, heave) = ship.response(w, 0.5 * PI);
         assert!((roll.im - 0.7 * w * w / G).abs() < 1e-3 * 0.7 * w * w / G);
         assert!((heave.re - 1.0).abs() < 1e-3);

@@ -32,8 +32,9 @@ const PROGRESS_MIN_SAMPLES: usize = 5000;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Ship-motion CSV (`time`, `ship.roll` and optionally the other FMU inputs, SI) [default: the
-    /// embedded case: sea state 5, 30 min, beam seas, 20 kt wind from 60 deg].
+    /// Ship-motion CSV (`time`, `ship.roll` and optionally the other FMU inputs, SI; --lat-accel-g and
+    /// --vert-accel-g add a steady offset to its accelerations) [default: the embedded case: sea state 5,
+    /// 30 min, beam seas, 20 kt wind from 60 deg].
     #[arg(long, value_name = "FILE")]
     pub motion: Option<PathBuf>,
     #[command(flatten)]
