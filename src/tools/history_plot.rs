@@ -12,6 +12,10 @@ const SLIDE: RGBColor = RGBColor(230, 140, 0);
 const LIFTOFF: RGBColor = RGBColor(200, 0, 40);
 const TAIL: RGBColor = RGBColor(0, 140, 70);
 
+fn events(n: usize) -> String {
+    if n == 1 { "1 event".into() } else { format!("{n} events") }
+}
+
 /// A tick label with one decimal and no negative zero.
 fn tick(v: f64) -> String {
     let s = format!("{v:.1}");
@@ -35,15 +39,15 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
     title.draw(&Text::new(
         format!("helideck simulate: {label}"),
         (20, 10),
-        ("sans-serif", 20).into_font().color(&BLACK),
+        ("sans-serif", 18).into_font().color(&BLACK),
     ))?;
     let events = match (summary.first_slide_s, summary.first_liftoff_s) {
         (None, None) => "no sliding, no lift-off".to_string(),
         _ => format!(
-            "shaded: sliding (orange, {} events, first at {}), wheel lift-off (red, {} events, first at {}); time at risk {:.1} s ({:.2} %)",
-            summary.slide_events,
+            "shaded: sliding (orange, {}, first at {}), wheel lift-off (red, {}, first at {}); time at risk {:.1} s ({:.2} %)",
+            events(summary.slide_events),
             summary.first_slide_s.map_or("-".into(), |t| format!("{t:.1} s")),
-            summary.liftoff_events,
+            events(summary.liftoff_events),
             summary.first_liftoff_s.map_or("-".into(), |t| format!("{t:.1} s")),
             summary.time_at_risk_s,
             100.0 * summary.risk_fraction

@@ -97,11 +97,10 @@ fn input(args: &Args) -> Result<Input, ToolError> {
                 .collect();
             let lines = (0..s.len()).collect();
             let label = format!(
-                "embedded case: sea state {}, {} min, waves at {} deg (beam, from port), {}, seed {}",
+                "embedded case: sea state {}, {} min, beam seas from port ({} deg), frigate, seed {}",
                 c.sea_state,
                 c.duration_s / 60.0,
                 c.heading_to_waves_deg,
-                ship.name,
                 c.seed
             );
             Ok(Input { samples: s, lines, label, default_wind: Some((c.wind_speed_kt, c.wind_dir_deg)) })
