@@ -3,5 +3,7 @@
 
 pub mod envelope;
 pub mod estimates;
+pub mod motion;
+pub mod simulate;
 pub mod thresholds;
 pub mod calibration;

@@ -6,7 +6,11 @@ pub mod linechart;
 pub mod png;
 pub mod polar;
 pub mod report;
+pub mod history_plot;
+pub mod motion;
+pub mod simulate;
 pub mod thresholds;
+pub mod timeseries;
 pub mod units;
 
 use std::fmt;
