@@ -4,7 +4,7 @@
 //! The search works on a fixed grid of 0.01-deg cells, `roll_k = sign * k * 0.01 deg`. A cell holds the first
 //! root when its lower end has a positive margin and its upper end does not, and every coarse point
 //! (each 5 deg) below it is positive. Unseeded, the coarse points are scanned outward from a level deck and
-//! the bracketing 5-deg interval is bisected down to one cell. A seed (the cells found on the previous step)
+//! the bracketing 5-deg interval is narrowed to one cell by regula falsi on the grid. A seed (the cells found on the previous step)
 //! is only tried first: it is accepted by exactly that test, so it changes the work, not the answer, for a
 //! margin with one crossing per 5-deg interval. Inside the cell a fixed number of bisections and a final
 //! linear interpolation give the angle, from the same grid values whatever the history.
@@ -20,7 +20,7 @@ pub const MAX_CELLS: u32 = 6000;
 /// Cells per coarse interval (5 deg).
 pub const COARSE_CELLS: u32 = 500;
 /// Bisections inside the final cell before the linear interpolation.
-pub const FINAL_BISECTIONS: u32 = 2;
+pub const FINAL_BISECTIONS: u32 = 1;
 /// The search bound, rad (60 deg).
 pub const SEARCH_BOUND_RAD: f64 = MAX_CELLS as f64 * CELL_RAD;
 
@@ -92,6 +92,17 @@ impl<'a> SideGrid<'a> {
         SideGrid { ac, cfg, deck: *deck, sign, cache: [(u32::MAX, dummy); 48], used: 0, next: 0 }
     }
 
+    /// Starboard and port grids sharing the level-deck solve.
+    fn pair(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> (SideGrid<'a>, SideGrid<'a>) {
+        let mut stbd = SideGrid::new(ac, cfg, deck, 1.0);
+        let mut port = SideGrid::new(ac, cfg, deck, -1.0);
+        let level = stbd.at(0);
+        port.cache[0] = (0, level);
+        port.used = 1;
+        port.next = 1;
+        (stbd, port)
+    }
+
     fn roll(&self, k: f64) -> f64 {
         self.sign * k * CELL_RAD
     }
@@ -144,15 +155,41 @@ impl<'a> SideGrid<'a> {
             }
             let hi = (lo + COARSE_CELLS).min(limit);
             if !self.positive(c, hi) {
-                let (mut a, mut b) = (lo, hi);
-                while b - a > 1 {
-                    let mid = a + (b - a) / 2;
-                    if self.positive(c, mid) { a = mid } else { b = mid }
-                }
-                return Some(a);
+                return Some(self.cell_in(c, lo, hi, seed));
             }
             lo = hi;
         }
+    }
+
+    /// The cell `[k, k+1]` inside `[a, b]` (margin > 0 at `a`, <= 0 at `b`) where the margin changes sign:
+    /// Illinois regula falsi on the grid (a seed inside the bracket is the first guess). For a margin with
+    /// one crossing in the bracket the cell is unique, whatever the path.
+    fn cell_in(&mut self, c: Criterion, mut a: u32, mut b: u32, seed: Option<u32>) -> u32 {
+        let mut fa = c.of(&self.at(a));
+        let mut fb = c.of(&self.at(b));
+        let mut guess = seed.filter(|k| *k > a && *k < b);
+        let mut kept = 0i8;
+        while b - a > 1 {
+            let k = guess.take().unwrap_or_else(|| {
+                let x = a as f64 + fa / (fa - fb) * (b - a) as f64;
+                if x.is_finite() { (x.floor().max(0.0) as u32).clamp(a + 1, b - 1) } else { a + (b - a) / 2 }
+            });
+            let fk = c.of(&self.at(k));
+            if fk > 0.0 {
+                (a, fa) = (k, fk);
+                if kept == 1 {
+                    fb *= 0.5;
+                }
+                kept = 1;
+            } else {
+                (b, fb) = (k, fk);
+                if kept == -1 {
+                    fa *= 0.5;
+                }
+                kept = -1;
+            }
+        }
+        a
     }
 
     /// The signed roll of the root inside cell `k` (0 exactly if the criterion holds on a level deck).
@@ -192,7 +229,7 @@ fn search<'a>(
     let mut local = None;
     let grids = match grids {
         Some(g) => g,
-        None => local.insert((SideGrid::new(ac, cfg, deck, 1.0), SideGrid::new(ac, cfg, deck, -1.0))),
+        None => local.insert(SideGrid::pair(ac, cfg, deck)),
     };
     let (stbd, port) = grids;
     match side {
@@ -222,7 +259,7 @@ fn search<'a>(
 /// 60 deg with the sign of the side whose margin is lower there.
 pub fn limit_angles(ac: &Aircraft, cfg: &Config, deck: &DeckState, seed: Option<&LimitSeed>) -> LimitAngles {
     let seed = seed.copied().unwrap_or_default();
-    let mut grids = Some((SideGrid::new(ac, cfg, deck, 1.0), SideGrid::new(ac, cfg, deck, -1.0)));
+    let mut grids = Some(SideGrid::pair(ac, cfg, deck));
     let (slide, slide_cells) = search(ac, cfg, deck, Criterion::Slide, Side::Both, seed.slide, &mut grids);
     let (liftoff, liftoff_cells) = search(ac, cfg, deck, Criterion::Liftoff, Side::Both, seed.liftoff, &mut grids);
     let (stbd, port) = grids.as_mut().expect("grids set above");

@@ -43,10 +43,10 @@ pub enum TailWheelArg {
 #[derive(clap::Args, Debug, Clone)]
 pub struct ConditionArgs {
     /// Tyre-deck friction coefficient (0.7 dry, 0.5 worn, 0.3 wet, 0.15 oily).
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
     pub friction: f64,
     /// Friction-utilisation factor eta in (0, 1] [default: the aircraft file's].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub friction_efficiency: Option<f64>,
     /// Helicopter axis from the ship's axis, deg, + nose to port.
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
@@ -67,7 +67,7 @@ pub struct ConditionArgs {
     #[arg(long, value_enum, default_value_t = TailWheelArg::Locked)]
     pub tail_wheel: TailWheelArg,
     /// Gross weight, lbf [default: the aircraft file's].
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub weight_lbf: Option<f64>,
     /// Aircraft data file (TOML) [default: built-in SH-2F].
     #[arg(long, value_name = "FILE")]
@@ -120,7 +120,7 @@ pub struct Args {
     #[command(flatten)]
     pub condition: ConditionArgs,
     /// Relative wind speed over the deck, kt.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub wind_speed_kt: f64,
     /// Where the wind comes from, deg from the bow, + toward port (90 = port beam).
     #[arg(long, default_value_t = 90.0, allow_negative_numbers = true)]
