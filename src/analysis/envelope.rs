@@ -6,13 +6,15 @@
 //! port (90 deg = port beam); ship roll + is starboard side down. A wind from port pushes the helicopter
 //! toward starboard, so it loads the starboard-down side.
 //!
-//! Each grid point is four independent first-root searches ([`first_root`] on each side for each
-//! criterion), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
+//! Each grid point is the first roots of both criteria on each side ([`first_roots`], equal to
+//! [`crate::model::first_root`] per criterion and side), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
 //! the order of evaluation or the number of threads. Points are evaluated in parallel with rayon.
 
 use rayon::prelude::*;
 
-use crate::model::{Aircraft, Config, Criterion, DeckState, Side, first_root};
+use crate::model::{Aircraft, Config, DeckState, Side, first_roots};
+#[cfg(test)]
+use crate::model::{Criterion, first_root};
 
 /// The polar grid: `directions` equally spaced from 0 (wind from ahead) round the full circle, and `speeds`
 /// equally spaced from 0 to `max_speed_mps` inclusive.
@@ -207,15 +209,13 @@ impl Envelope {
 /// wind are replaced).
 pub fn point(ac: &Aircraft, cfg: &Config, deck: &DeckState, direction_rad: f64, speed_mps: f64) -> Point {
     let d = DeckState { roll_rad: 0.0, wind_speed_mps: speed_mps, wind_direction_rad: direction_rad, ..*deck };
-    let root = |c, s| first_root(ac, cfg, &d, c, s);
+    let [slide_stbd, liftoff_stbd] = first_roots(ac, cfg, &d, Side::Starboard);
+    let [slide_port, liftoff_port] = first_roots(ac, cfg, &d, Side::Port);
     Point {
         direction_rad,
         speed_mps,
-        slide: SideRolls { starboard: root(Criterion::Slide, Side::Starboard), port: root(Criterion::Slide, Side::Port) },
-        liftoff: SideRolls {
-            starboard: root(Criterion::Liftoff, Side::Starboard),
-            port: root(Criterion::Liftoff, Side::Port),
-        },
+        slide: SideRolls { starboard: slide_stbd, port: slide_port },
+        liftoff: SideRolls { starboard: liftoff_stbd, port: liftoff_port },
     }
 }
 

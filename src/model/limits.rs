@@ -215,6 +215,15 @@ pub fn first_root(ac: &Aircraft, cfg: &Config, deck: &DeckState, c: Criterion, s
     roll
 }
 
+/// The first roots of both criteria (slide, lift-off) on one side, sharing every solve between them; each
+/// equals [`first_root`] for that criterion and side.
+pub fn first_roots(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> [Option<f64>; 2] {
+    let mut grids = Some(SideGrid::pair(ac, cfg, deck));
+    let (slide, _) = search(ac, cfg, deck, Criterion::Slide, side, [None, None], &mut grids);
+    let (liftoff, _) = search(ac, cfg, deck, Criterion::Liftoff, side, [None, None], &mut grids);
+    [slide, liftoff]
+}
+
 /// Searches one criterion; returns the signed roll (None when neither side reaches it within 60 deg) and the
 /// cells found per side.
 fn search<'a>(
