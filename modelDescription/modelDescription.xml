@@ -1,0 +1,281 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  helideck FMU interface: the one source of truth for its variables.
+  build/main.rs reads this file, checks it and generates the value-reference table of src/fmi;
+  `helideck package` ships it unchanged. Names, units and signs follow shared/docs/INTERFACE.md;
+  frames and signs are those of MODEL.md section 2 (x forward, y to port, z up; deck roll positive
+  starboard side down, deck pitch positive bow down). Value references are unique across all types.
+-->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="helideck"
+  guid="d14d8536-a70b-4a53-a484-5548e6700b32"
+  description="Quasi-steady Kaman SH-2F helicopter on three linear-spring landing gears on a rolling, pitching, accelerating ship deck in a steady wind: wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles"
+  version="0.1.0"
+  generationTool="helideck modelDescription/modelDescription.xml (hand-kept, checked by build/main.rs)"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="helideck"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="kn" factor="1.9438444924406046"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+      <DisplayUnit name="gn" factor="0.10197162129779283"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="lbf" factor="0.22480894309971047"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+  </UnitDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Instance life: instantiation, mode changes, state save and restore, status changes (slide, lift-off) between steps"/>
+    <Category name="logStatusWarning" description="Calls that succeeded with a warning"/>
+    <Category name="logStatusError" description="Refused calls: illegal call sequence, bad arguments, refused values, failed steps, an internal fault caught at the C boundary (always sent)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stepSize="0.3333333333333333"/>
+
+  <ModelVariables>
+    <!-- Inputs: held over each communication step (ship motion at the motion-measurement point, wind, collective) -->
+    <!-- index 1 --><ScalarVariable name="ship.roll" valueReference="0" causality="input" variability="continuous"
+      description="Deck roll angle phi; positive = starboard side down">
+      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+    <!-- index 2 --><ScalarVariable name="ship.pitch" valueReference="1" causality="input" variability="continuous"
+      description="Deck pitch angle theta (applied before roll); positive = bow down">
+      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+    <!-- index 3 --><ScalarVariable name="ship.rollRate" valueReference="2" causality="input" variability="continuous"
+      description="Deck roll rate; positive = rolling toward starboard side down (ignored when ship.differentiateAngles)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- index 4 --><ScalarVariable name="ship.pitchRate" valueReference="3" causality="input" variability="continuous"
+      description="Deck pitch rate; positive = pitching bow down (ignored when ship.differentiateAngles)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+    <!-- index 5 --><ScalarVariable name="ship.rollAccel" valueReference="4" causality="input" variability="continuous"
+      description="Deck roll acceleration; positive = toward starboard side down (ignored when ship.differentiateAngles)">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/></ScalarVariable>
+    <!-- index 6 --><ScalarVariable name="ship.pitchAccel" valueReference="5" causality="input" variability="continuous"
+      description="Deck pitch acceleration; positive = toward bow down (ignored when ship.differentiateAngles)">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/></ScalarVariable>
+    <!-- index 7 --><ScalarVariable name="ship.accelX" valueReference="6" causality="input" variability="continuous"
+      description="Deck linear acceleration along deck x at the motion-measurement point, gravity excluded; positive = forward">
+      <Real unit="m/s2" displayUnit="gn" start="0"/></ScalarVariable>
+    <!-- index 8 --><ScalarVariable name="ship.accelY" valueReference="7" causality="input" variability="continuous"
+      description="Deck linear acceleration along deck y at the motion-measurement point, gravity excluded; positive = to port (throws the helicopter toward starboard)">
+      <Real unit="m/s2" displayUnit="gn" start="0"/></ScalarVariable>
+    <!-- index 9 --><ScalarVariable name="ship.accelZ" valueReference="8" causality="input" variability="continuous"
+      description="Deck linear acceleration along deck z at the motion-measurement point, gravity excluded; positive = up (presses the helicopter onto the deck)">
+      <Real unit="m/s2" displayUnit="gn" start="0"/></ScalarVariable>
+    <!-- index 10 --><ScalarVariable name="wind.speed" valueReference="9" causality="input" variability="continuous"
+      description="Relative wind speed over the deck; must be finite and >= 0">
+      <Real unit="m/s" displayUnit="kn" start="0" min="0"/></ScalarVariable>
+    <!-- index 11 --><ScalarVariable name="wind.direction" valueReference="10" causality="input" variability="continuous"
+      description="Direction the relative wind comes from, measured from the bow; positive toward port (pi/2 = from the port beam)">
+      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+    <!-- index 12 --><ScalarVariable name="rotor.thrust" valueReference="11" causality="input" variability="continuous"
+      description="Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only">
+      <Real unit="N" displayUnit="lbf" start="0"/></ScalarVariable>
+
+    <!-- Parameters -->
+    <!-- index 13 --><ScalarVariable name="deck.friction" valueReference="12" causality="parameter" variability="tunable" initial="exact"
+      description="Tyre-deck friction coefficient mu; >= 0 (0.5: worn deck, the reference analysis's case)">
+      <Real unit="1" start="0.5" min="0"/></ScalarVariable>
+    <!-- index 14 --><ScalarVariable name="deck.frictionEfficiency" valueReference="13" causality="parameter" variability="tunable" initial="exact"
+      description="Friction-utilisation factor eta in (0, 1]: sliding starts at |F_xy| = eta mu N (0.6998216: fitted to the reference Table 1, the data file's value; 1 = plain Coulomb)">
+      <Real unit="1" start="0.6998216" min="0" max="1"/></ScalarVariable>
+    <!-- index 15 --><ScalarVariable name="aircraft.heading" valueReference="14" causality="parameter" variability="tunable" initial="exact"
+      description="Helicopter longitudinal axis from the ship's; positive = nose to port">
+      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+    <!-- index 16 --><ScalarVariable name="aircraft.mass" valueReference="15" causality="parameter" variability="fixed" initial="exact"
+      description="Gross mass, > 0; overrides the aircraft data file's (default 12,800 lbf / g = 5805.98 kg, the reference analysis's mission gross weight)">
+      <Real unit="kg" start="5805.982675021542" min="0"/></ScalarVariable>
+    <!-- index 17 --><ScalarVariable name="rotor.state" valueReference="16" causality="parameter" variability="tunable" initial="exact"
+      description="Rotor state: 1 turning, 2 stopped (blades extended), 3 folded">
+      <Integer start="1" min="1" max="3"/></ScalarVariable>
+    <!-- index 18 --><ScalarVariable name="rotor.bladeAzimuth" valueReference="17" causality="parameter" variability="tunable" initial="exact"
+      description="Azimuth of stopped blade no. 1 from the helicopter's nose; positive toward port (rotor.state = 2 only)">
+      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+    <!-- index 19 --><ScalarVariable name="tailWheel.locked" valueReference="18" causality="parameter" variability="tunable" initial="exact"
+      description="true: tail wheel locked fore-aft (carries side force, the reference case); false: castoring (carries no side force)">
+      <Boolean start="true"/></ScalarVariable>
+    <!-- index 20 --><ScalarVariable name="spot.x" valueReference="19" causality="parameter" variability="fixed" initial="exact"
+      description="Landing spot relative to the motion-measurement point along deck x; positive = forward">
+      <Real unit="m" start="0"/></ScalarVariable>
+    <!-- index 21 --><ScalarVariable name="spot.y" valueReference="20" causality="parameter" variability="fixed" initial="exact"
+      description="Landing spot relative to the motion-measurement point along deck y; positive = to port">
+      <Real unit="m" start="0"/></ScalarVariable>
+    <!-- index 22 --><ScalarVariable name="spot.z" valueReference="21" causality="parameter" variability="fixed" initial="exact"
+      description="Landing spot (deck surface) relative to the motion-measurement point along deck z; positive = up">
+      <Real unit="m" start="0"/></ScalarVariable>
+    <!-- index 23 --><ScalarVariable name="ship.differentiateAngles" valueReference="22" causality="parameter" variability="fixed" initial="exact"
+      description="true: derive rates and accelerations from ship.roll and ship.pitch by backward differences over the previous communication step (rates 0 on the first step, accelerations 0 on the first two) instead of reading the rate and acceleration inputs">
+      <Boolean start="false"/></ScalarVariable>
+    <!-- index 24 --><ScalarVariable name="output.limits" valueReference="23" causality="parameter" variability="tunable" initial="exact"
+      description="true: compute limit.slideRoll and limit.liftoffRoll every step (a seeded search, about 10 times the cost of a step without)">
+      <Boolean start="true"/></ScalarVariable>
+
+    <!-- Outputs: the quasi-steady equilibrium for the inputs held over the last step -->
+    <!-- index 25 --><ScalarVariable name="gear.right.normalForce" valueReference="24" causality="output" variability="continuous" initial="calculated"
+      description="Deck force on the helicopter at the right main wheel, normal to the deck (H z); positive = pushing up; >= 0">
+      <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
+    <!-- index 26 --><ScalarVariable name="gear.left.normalForce" valueReference="25" causality="output" variability="continuous" initial="calculated"
+      description="Deck force on the helicopter at the left main wheel, normal to the deck (H z); positive = pushing up; >= 0">
+      <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
+    <!-- index 27 --><ScalarVariable name="gear.tail.normalForce" valueReference="26" causality="output" variability="continuous" initial="calculated"
+      description="Deck force on the helicopter at the tail wheel, normal to the deck (H z); positive = pushing up; >= 0">
+      <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
+    <!-- index 28 --><ScalarVariable name="gear.right.sideForce" valueReference="27" causality="output" variability="continuous" initial="calculated"
+      description="Tyre force on the helicopter at the right main wheel along the helicopter's y axis; positive = to port">
+      <Real unit="N" displayUnit="lbf"/></ScalarVariable>
+    <!-- index 29 --><ScalarVariable name="gear.left.sideForce" valueReference="28" causality="output" variability="continuous" initial="calculated"
+      description="Tyre force on the helicopter at the left main wheel along the helicopter's y axis; positive = to port">
+      <Real unit="N" displayUnit="lbf"/></ScalarVariable>
+    <!-- index 30 --><ScalarVariable name="gear.tail.sideForce" valueReference="29" causality="output" variability="continuous" initial="calculated"
+      description="Tyre force on the helicopter at the tail wheel along the helicopter's y axis; positive = to port (0 when castoring)">
+      <Real unit="N" displayUnit="lbf"/></ScalarVariable>
+    <!-- index 31 --><ScalarVariable name="gear.right.dragForce" valueReference="30" causality="output" variability="continuous" initial="calculated"
+      description="Tyre force on the helicopter at the right main wheel along the helicopter's x axis; positive = forward">
+      <Real unit="N" displayUnit="lbf"/></ScalarVariable>
+    <!-- index 32 --><ScalarVariable name="gear.left.dragForce" valueReference="31" causality="output" variability="continuous" initial="calculated"
+      description="Tyre force on the helicopter at the left main wheel along the helicopter's x axis; positive = forward">
+      <Real unit="N" displayUnit="lbf"/></ScalarVariable>
+    <!-- index 33 --><ScalarVariable name="gear.tail.dragForce" valueReference="32" causality="output" variability="continuous" initial="calculated"
+      description="Tyre force on the helicopter at the tail wheel along the helicopter's x axis; positive = forward (0: the tail wheel rolls fore-aft)">
+      <Real unit="N" displayUnit="lbf"/></ScalarVariable>
+    <!-- index 34 --><ScalarVariable name="helo.roll" valueReference="33" causality="output" variability="continuous" initial="calculated"
+      description="Helicopter roll on its gear relative to the deck (r_x, H axes); positive = right side down; once tipping, the value at lift-off onset">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- index 35 --><ScalarVariable name="helo.pitch" valueReference="34" causality="output" variability="continuous" initial="calculated"
+      description="Helicopter pitch on its gear relative to the deck (r_y, H axes); positive = nose down; once tipping, the value at lift-off onset">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- index 36 --><ScalarVariable name="helo.yaw" valueReference="35" causality="output" variability="continuous" initial="calculated"
+      description="Helicopter yaw on its gear relative to the deck (r_z, H axes); positive = nose to port; once tipping, the value at lift-off onset">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- index 37 --><ScalarVariable name="helo.x" valueReference="36" causality="output" variability="continuous" initial="calculated"
+      description="C.g. displacement from its level-deck position along the helicopter's x axis (H); positive = forward; once tipping, the value at lift-off onset">
+      <Real unit="m"/></ScalarVariable>
+    <!-- index 38 --><ScalarVariable name="helo.y" valueReference="37" causality="output" variability="continuous" initial="calculated"
+      description="C.g. displacement from its level-deck position along the helicopter's y axis (H); positive = to port; once tipping, the value at lift-off onset">
+      <Real unit="m"/></ScalarVariable>
+    <!-- index 39 --><ScalarVariable name="helo.z" valueReference="38" causality="output" variability="continuous" initial="calculated"
+      description="C.g. displacement from its level-deck position normal to the deck (H z); positive = up; once tipping, the value at lift-off onset">
+      <Real unit="m"/></ScalarVariable>
+    <!-- index 40 --><ScalarVariable name="slide.active" valueReference="39" causality="output" variability="discrete" initial="calculated"
+      description="Gross sliding criterion met: |F_xy| >= eta mu N (exactly slide.margin &lt;= 0); evaluated at every step">
+      <Boolean/></ScalarVariable>
+    <!-- index 41 --><ScalarVariable name="slide.margin" valueReference="40" causality="output" variability="continuous" initial="calculated"
+      description="Slide margin 1 - |F_xy| / (eta mu N), clamped to [-1000, 1]: 1 on a level still deck in calm air, 0 at the slide limit, negative beyond">
+      <Real unit="1" min="-1000" max="1"/></ScalarVariable>
+    <!-- index 42 --><ScalarVariable name="liftoff.active" valueReference="41" causality="output" variability="discrete" initial="calculated"
+      description="A wheel has lost contact (tip-off onset; exactly liftoff.margin &lt;= 0)">
+      <Boolean/></ScalarVariable>
+    <!-- index 43 --><ScalarVariable name="liftoff.wheel" valueReference="42" causality="output" variability="discrete" initial="calculated"
+      description="The lifted wheel: 0 none, 1 right, 2 left, 3 tail">
+      <Integer min="0" max="3"/></ScalarVariable>
+    <!-- index 44 --><ScalarVariable name="liftoff.margin" valueReference="43" causality="output" variability="continuous" initial="calculated"
+      description="Lift-off margin: smallest wheel load over its level-deck load in the 3-wheel solution, clamped to [-1000, 1]: 1 on a level still deck, 0 at lift-off, negative beyond">
+      <Real unit="1" min="-1000" max="1"/></ScalarVariable>
+    <!-- index 45 --><ScalarVariable name="limit.slideRoll" valueReference="44" causality="output" variability="continuous" initial="calculated"
+      description="Signed ship roll of smallest magnitude within 60 deg at which sliding would start now, every other input held; positive = starboard side down; +-60 deg (sign of the worse side) when none; 0 when limit.valid is false">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- index 46 --><ScalarVariable name="limit.liftoffRoll" valueReference="45" causality="output" variability="continuous" initial="calculated"
+      description="Signed ship roll of smallest magnitude within 60 deg at which a wheel would lift off now, every other input held; positive = starboard side down; +-60 deg (sign of the worse side) when none; 0 when limit.valid is false">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- index 47 --><ScalarVariable name="limit.valid" valueReference="46" causality="output" variability="discrete" initial="calculated"
+      description="true when limit.slideRoll and limit.liftoffRoll were computed for the last step (output.limits true); false: they read 0 and mean nothing">
+      <Boolean/></ScalarVariable>
+    <!-- index 48 --><ScalarVariable name="status" valueReference="47" causality="output" variability="discrete" initial="calculated"
+      description="0 secure, 1 sliding, 2 tipping (a wheel off), 3 airborne; the highest that applies">
+      <Integer min="0" max="3"/></ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
