@@ -582,10 +582,8 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
                     problems.add(format!("{at}: a parameter has initial=\"exact\""));
                 }
             }
-            "output" => {
-                if !matches!(initial, "calculated" | "approx" | "exact") {
-                    problems.add(format!("{at}: an output has initial calculated, approx or exact"));
-                }
+            "output" if !matches!(initial, "calculated" | "approx" | "exact") => {
+                problems.add(format!("{at}: an output has initial calculated, approx or exact"));
             }
             "independent" => problems.add(format!("{at}: no independent variable (time) is declared: it keeps libcosim's log clean")),
             _ => {}
@@ -807,7 +805,7 @@ fn generate(md: &ModelDescription, vars: &[Var]) -> String {
     }
     writeln!(w, "}}").unwrap();
     writeln!(w, "/// UnitDefinitions: (unit, [(display unit, factor, offset)]); display value = factor * SI value + offset.").unwrap();
-    writeln!(w, "pub const UNITS: &[(&str, &[(&str, f64, f64)])] = &[").unwrap();
+    writeln!(w, "pub const UNITS: &[(&str, DisplayUnits)] = &[").unwrap();
     for u in &md.units.units {
         let d: Vec<String> = u
             .display_units

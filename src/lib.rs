@@ -4,4 +4,5 @@
 //! analyst questions on top of it (thresholds, calibration); `fmi` is the FMI 2.0 Co-Simulation C ABI.
 
 pub mod analysis;
+pub mod fmi;
 pub mod model;

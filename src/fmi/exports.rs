@@ -1,0 +1,644 @@
+//! The 34 FMI 2.0 common and Co-Simulation functions, exported unmangled from the cdylib.
+//!
+//! Each is a few lines: check the pointers, check the call state against the function's allowed
+//! states, run the instance method inside `catch_unwind`, and map its result to a status (a refusal
+//! is logged, answered with fmi2Error and puts the instance into the Error state). No panic crosses
+//! the boundary; no array is read or written beyond the count the importer passed.
+#![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
+
+use std::ffi::{CStr, c_char};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use super::calls::{CallState, Function};
+use super::instance::{Answer, Instance, OK, Scalar, guid_matches, load_aircraft};
+use super::log::{Logger, log_without_instance};
+use super::snapshot::{SERIALIZED_SIZE, Snapshot};
+use super::types::*;
+use super::variables::{GUID, LOG_CATEGORIES, MODEL_IDENTIFIER};
+
+/// Last-resort report when there is no instance (hence no logger) to report through.
+fn report_without_logger(function: &str, message: &str) {
+    eprintln!("{MODEL_IDENTIFIER}: {function}: {message}");
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// The guard every instance function runs through.
+fn call(c: fmi2Component, f: Function, args: impl FnOnce() -> String, body: impl FnOnce(&mut Instance) -> Answer) -> fmi2Status {
+    if c.is_null() {
+        report_without_logger(f.name(), "the instance (fmi2Component) is NULL; answered fmi2Error");
+        return fmi2Error;
+    }
+    // SAFETY: a non-NULL fmi2Component is, by the FMI contract, a pointer fmi2Instantiate returned
+    // and fmi2FreeInstance has not yet freed; the marker check below refuses most other pointers.
+    let inst = unsafe { &mut *(c as *mut Instance) };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        if !inst.is_live() {
+            report_without_logger(f.name(), "the instance pointer is not a live helideck instance; answered fmi2Error");
+            return fmi2Error;
+        }
+        if inst.log.calls_enabled() {
+            inst.log.call(&format!("{}({})", f.name(), args()));
+        }
+        if !f.allows(inst.core.state) {
+            let msg = format!(
+                "{}: illegal call sequence: not allowed in state {} (allowed in: {}); the instance is now in the Error state",
+                f.name(),
+                inst.core.state.name(),
+                f.allowed_names()
+            );
+            inst.core.state = CallState::Error;
+            inst.log.error(&msg);
+            return fmi2Error;
+        }
+        match body(inst) {
+            Ok(status) => status,
+            Err(msg) => {
+                inst.core.state = CallState::Error;
+                inst.log.error(&format!("{}: {msg}; the instance is now in the Error state", f.name()));
+                fmi2Error
+            }
+        }
+    }));
+    match outcome {
+        Ok(status) => status,
+        Err(p) => {
+            let text = panic_text(p.as_ref());
+            // The instance was not changed by the interrupted call (updates commit last).
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.core.state = CallState::Error;
+                inst.log.error(&format!("{}: internal fault caught at the C boundary: {text}; the instance is now in the Error state", f.name()));
+            }));
+            fmi2Error
+        }
+    }
+}
+
+/// The importer's (vr, value) arrays as slices, refusing NULL arrays with a non-zero count.
+///
+/// # Safety
+/// Non-NULL pointers must point to at least `n` elements (the FMI contract).
+unsafe fn arrays<'a, A, B>(vr: *const A, n: usize, values: *const B) -> Result<(&'a [A], &'a [B]), String> {
+    if n == 0 {
+        return Ok((&[], &[]));
+    }
+    if vr.is_null() {
+        return Err(format!("vr[] is NULL but nvr = {n}"));
+    }
+    if values.is_null() {
+        return Err(format!("value[] is NULL but nvr = {n}"));
+    }
+    if n > (isize::MAX as usize) / std::mem::size_of::<B>().max(std::mem::size_of::<A>()).max(1) {
+        return Err(format!("nvr = {n} is not a possible array length"));
+    }
+    // SAFETY: checked non-NULL and length-representable; the importer guarantees n elements.
+    Ok(unsafe { (std::slice::from_raw_parts(vr, n), std::slice::from_raw_parts(values, n)) })
+}
+
+/// # Safety
+/// As [`arrays`], with `values` writable.
+unsafe fn arrays_mut<'a, A, B>(vr: *const A, n: usize, values: *mut B) -> Result<(&'a [A], &'a mut [B]), String> {
+    // SAFETY: same checks; the importer guarantees n writable elements.
+    let (v, _) = unsafe { arrays(vr, n, values as *const B)? };
+    if n == 0 {
+        return Ok((v, &mut []));
+    }
+    Ok((v, unsafe { std::slice::from_raw_parts_mut(values, n) }))
+}
+
+fn text(p: *const c_char) -> Option<String> {
+    // SAFETY: a non-NULL fmi2String is a NUL-terminated C string (FMI contract).
+    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+// -------------------------------------------------------------------------------------------------
+// Inquiry, instantiation, logging
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Creates an instance: checks the interface type, the GUID and the callbacks, and loads the
+/// aircraft from `<resources>/sh2f.toml`. Any refusal returns NULL with the reason logged (on
+/// stderr when there is no logger).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| -> fmi2Component {
+        const F: &str = "fmi2Instantiate";
+        if functions.is_null() {
+            report_without_logger(F, "the callback functions pointer is NULL; no instance created");
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL, points to the importer's fmi2CallbackFunctions; copied at once.
+        let cb = unsafe { *functions };
+        let Some(logger) = cb.logger else {
+            report_without_logger(F, "the callback functions have no logger (FMI 2.0 requires one); no instance created");
+            return std::ptr::null_mut();
+        };
+        let env = cb.componentEnvironment;
+        let refuse = |why: String| -> fmi2Component {
+            log_without_instance(Some(logger), env, instanceName, &format!("{F}: {why}; no instance created"));
+            std::ptr::null_mut()
+        };
+        let name = match text(instanceName) {
+            Some(n) if !n.is_empty() => n,
+            _ => return refuse("instanceName is NULL or empty".into()),
+        };
+        if fmuType != fmi2CoSimulation {
+            let what = if fmuType == fmi2ModelExchange { "Model Exchange".to_string() } else { format!("fmuType {fmuType}") };
+            return refuse(format!("{what} is not provided: helideck is a Co-Simulation FMU only"));
+        }
+        match text(fmuGUID) {
+            Some(g) if guid_matches(&g) => {}
+            Some(g) => return refuse(format!("GUID \"{g}\" does not match this FMU's \"{GUID}\" (modelDescription.xml and binary from different builds?)")),
+            None => return refuse(format!("fmuGUID is NULL (this FMU's is \"{GUID}\")")),
+        }
+        let Some(location) = text(fmuResourceLocation) else {
+            return refuse("fmuResourceLocation is NULL: the FMU reads its aircraft data from resources/sh2f.toml".into());
+        };
+        let (aircraft, digest, path) = match load_aircraft(&location) {
+            Ok(x) => x,
+            Err(e) => return refuse(e),
+        };
+        let logging_on = loggingOn != fmi2False;
+        let log = Logger::new(Some(logger), env, &name, logging_on);
+        let inst = match Instance::new(log, logging_on, aircraft, digest) {
+            Ok(i) => i,
+            Err(e) => return refuse(e),
+        };
+        if inst.log.enabled(super::variables::category::LOG_EVENTS) {
+            inst.log.event(&format!(
+                "instantiated: aircraft \"{}\" from {}, {:.2} kg",
+                inst.aircraft().name,
+                path.display(),
+                inst.aircraft().mass_kg()
+            ));
+        }
+        Box::into_raw(Box::new(inst)) as fmi2Component
+    }));
+    made.unwrap_or_else(|p| {
+        report_without_logger("fmi2Instantiate", &format!("internal fault caught at the C boundary: {}", panic_text(p.as_ref())));
+        std::ptr::null_mut()
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let mut ok = false;
+    call(c, Function::FreeInstance, String::new, |inst| {
+        inst.log.event("freed");
+        inst.retire();
+        ok = true;
+        OK
+    });
+    if ok {
+        // SAFETY: a live instance made by Box::into_raw in fmi2Instantiate, now retired; the
+        // importer may not use the pointer after this call.
+        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(c, Function::SetDebugLogging, || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"), |inst| {
+        let (cats, _) = unsafe { arrays(categories, nCategories, categories)? };
+        let mut names = Vec::with_capacity(cats.len());
+        for (i, p) in cats.iter().enumerate() {
+            names.push(text(*p).ok_or_else(|| format!("categories[{i}] is NULL"))?);
+        }
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        match inst.log.set(loggingOn != fmi2False, &refs) {
+            Ok(()) => OK,
+            Err(unknown) => {
+                let declared: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                inst.log.warning(&format!(
+                    "fmi2SetDebugLogging: unknown log categories {:?} ignored (declared: {})",
+                    unknown.0,
+                    declared.join(", ")
+                ));
+                Ok(fmi2Warning)
+            }
+        }
+    })
+}
+
+// -------------------------------------------------------------------------------------------------
+// Life cycle
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    toleranceDefined: fmi2Boolean,
+    tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        Function::SetupExperiment,
+        || format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}"),
+        |inst| {
+            let tol = (toleranceDefined != fmi2False).then_some(tolerance);
+            let stop = (stopTimeDefined != fmi2False).then_some(stopTime);
+            inst.setup_experiment(tol, startTime, stop)
+        },
+    )
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Function::EnterInitializationMode, String::new, |inst| inst.enter_initialization_mode())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(c, Function::ExitInitializationMode, String::new, |inst| inst.exit_initialization_mode())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, Function::Terminate, String::new, |inst| inst.terminate())
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, Function::Reset, String::new, |inst| inst.reset())
+}
+
+// -------------------------------------------------------------------------------------------------
+// Variable access
+
+unsafe fn get<T: Scalar>(c: fmi2Component, f: Function, vr: *const fmi2ValueReference, nvr: usize, value: *mut T::C) -> fmi2Status {
+    call(c, f, || format!("nvr = {nvr}"), |inst| {
+        let (vrs, out) = unsafe { arrays_mut(vr, nvr, value)? };
+        inst.get::<T>(vrs, out)
+    })
+}
+
+unsafe fn set<T: Scalar>(c: fmi2Component, f: Function, vr: *const fmi2ValueReference, nvr: usize, value: *const T::C) -> fmi2Status {
+    call(c, f, || format!("nvr = {nvr}"), |inst| {
+        let (vrs, values) = unsafe { arrays(vr, nvr, value)? };
+        inst.set::<T>(vrs, values)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    unsafe { get::<f64>(c, Function::GetReal, vr, nvr, value) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+    unsafe { get::<i32>(c, Function::GetInteger, vr, nvr, value) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    unsafe { get::<bool>(c, Function::GetBoolean, vr, nvr, value) }
+}
+
+/// helideck has no String variables: any value reference is unknown.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    call(c, Function::GetString, || format!("nvr = {nvr}"), |_| {
+        let (vrs, _) = unsafe { arrays_mut(vr, nvr, value)? };
+        match vrs.first() {
+            None => OK,
+            Some(v) => Err(no_string(*v)),
+        }
+    })
+}
+
+fn no_string(vr: u32) -> String {
+    match super::variables::lookup(vr) {
+        Some(var) => format!("value reference {vr} ({}) is a {} variable, not a String (this FMU has none)", var.name, var.ty.name()),
+        None => format!("value reference {vr} is not a variable of this FMU (it has no String variables)"),
+    }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    unsafe { set::<f64>(c, Function::SetReal, vr, nvr, value) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+    unsafe { set::<i32>(c, Function::SetInteger, vr, nvr, value) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+    unsafe { set::<bool>(c, Function::SetBoolean, vr, nvr, value) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    call(c, Function::SetString, || format!("nvr = {nvr}"), |_| {
+        let (vrs, _) = unsafe { arrays(vr, nvr, value)? };
+        match vrs.first() {
+            None => OK,
+            Some(v) => Err(no_string(*v)),
+        }
+    })
+}
+
+// -------------------------------------------------------------------------------------------------
+// FMU state
+
+/// # Safety
+/// A non-NULL `s` must be an fmi2FMUstate: the marker check refuses most other pointers.
+unsafe fn snapshot<'a>(s: fmi2FMUstate) -> Result<&'a mut Snapshot, String> {
+    if s.is_null() {
+        return Err("FMUstate is NULL".into());
+    }
+    // SAFETY: see above.
+    let snap = unsafe { &mut *(s as *mut Snapshot) };
+    if snap.is_live() { Ok(snap) } else { Err("FMUstate does not point to a live helideck FMU state (freed, or another FMU's)".into()) }
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Function::GetFMUstate, String::new, |inst| {
+        if FMUstate.is_null() {
+            return Err("the FMUstate pointer is NULL".into());
+        }
+        let snap = Snapshot::new(inst.core, inst.aircraft_digest);
+        // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
+        let slot = unsafe { &mut *FMUstate };
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        } else {
+            // FMI 2.0: a non-NULL *FMUstate is a state this FMU returned earlier, to be reused.
+            *unsafe { snapshot(*slot)? } = snap;
+        }
+        inst.log.event(&format!("FMU state saved at t = {} s", inst.core.time));
+        OK
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call(c, Function::SetFMUstate, String::new, |inst| {
+        let snap = unsafe { snapshot(FMUstate)? };
+        if snap.aircraft_digest != inst.aircraft_digest {
+            return Err("the FMU state was made with other aircraft data (resources/sh2f.toml differs)".into());
+        }
+        let core = snap.core;
+        inst.restore(&core)
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    call(c, Function::FreeFMUstate, String::new, |_| {
+        if FMUstate.is_null() {
+            return Err("the FMUstate pointer is NULL".into());
+        }
+        // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
+        let slot = unsafe { &mut *FMUstate };
+        if slot.is_null() {
+            return OK;
+        }
+        let snap = unsafe { snapshot(*slot)? };
+        snap.magic = 0;
+        // SAFETY: a live snapshot made by Box::into_raw in fmi2GetFMUstate or fmi2DeSerializeFMUstate.
+        drop(unsafe { Box::from_raw(*slot as *mut Snapshot) });
+        *slot = std::ptr::null_mut();
+        OK
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    call(c, Function::SerializedFMUstateSize, String::new, |_| {
+        unsafe { snapshot(FMUstate)? };
+        if size.is_null() {
+            return Err("the size pointer is NULL".into());
+        }
+        // SAFETY: non-NULL pointer to the importer's size_t.
+        unsafe { *size = SERIALIZED_SIZE };
+        OK
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+    call(c, Function::SerializeFMUstate, || format!("size = {size}"), |_| {
+        let snap = unsafe { snapshot(FMUstate)? };
+        if size != SERIALIZED_SIZE {
+            return Err(format!("size = {size}, but this FMU's states serialize to {SERIALIZED_SIZE} bytes (fmi2SerializedFMUstateSize)"));
+        }
+        if serializedState.is_null() {
+            return Err(format!("serializedState is NULL but size = {size}"));
+        }
+        let bytes = snap.serialize();
+        // SAFETY: the importer provides `size` writable bytes; exactly that many are written.
+        unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, SERIALIZED_SIZE) };
+        OK
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, Function::DeSerializeFMUstate, || format!("size = {size}"), |inst| {
+        if FMUstate.is_null() {
+            return Err("the FMUstate pointer is NULL".into());
+        }
+        let (bytes, _) = unsafe { arrays(serializedState as *const u8, size, serializedState)? };
+        let snap = Snapshot::deserialize(bytes).map_err(|e| format!("serialized state refused: {e}"))?;
+        if snap.aircraft_digest != inst.aircraft_digest {
+            return Err("serialized state refused: it was made with other aircraft data (resources/sh2f.toml differs)".into());
+        }
+        inst.admissible(&snap.core).map_err(|e| format!("serialized state refused: {e}"))?;
+        // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
+        let slot = unsafe { &mut *FMUstate };
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        } else {
+            *unsafe { snapshot(*slot)? } = snap;
+        }
+        OK
+    })
+}
+
+// -------------------------------------------------------------------------------------------------
+// Derivatives: not provided (the model description says so); refused with the reason.
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetDirectionalDerivative, || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"), |_| {
+        Err("not provided: the model description declares providesDirectionalDerivative=\"false\"".into())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, Function::SetRealInputDerivatives, || format!("nvr = {nvr}"), |_| {
+        Err("not provided: the model description declares canInterpolateInputs=\"false\" (inputs hold over each step)".into())
+    })
+}
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, Function::GetRealOutputDerivatives, || format!("nvr = {nvr}"), |_| {
+        Err("not provided: the model description declares maxOutputDerivativeOrder=\"0\"".into())
+    })
+}
+
+// -------------------------------------------------------------------------------------------------
+// Stepping and status
+
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    call(
+        c,
+        Function::DoStep,
+        || format!("t = {currentCommunicationPoint}, h = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
+        |inst| inst.do_step(currentCommunicationPoint, communicationStepSize),
+    )
+}
+
+/// Steps never run asynchronously, so there is never a step to cancel: always an illegal call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    call(c, Function::CancelStep, String::new, |_| Err("no asynchronous step is running (fmi2DoStep never returns fmi2Pending)".into()))
+}
+
+fn kind_name(s: fmi2StatusKind) -> String {
+    match s {
+        fmi2DoStepStatus => "fmi2DoStepStatus".into(),
+        fmi2PendingStatus => "fmi2PendingStatus".into(),
+        fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime".into(),
+        fmi2Terminated => "fmi2Terminated".into(),
+        other => format!("status kind {other} (not an fmi2StatusKind)"),
+    }
+}
+
+fn wrong_kind(s: fmi2StatusKind, wanted: &str) -> String {
+    format!("{} is not answered here ({wanted})", kind_name(s))
+}
+
+/// fmi2DoStepStatus: every step completes within fmi2DoStep, so the answer is the last step's
+/// status, fmi2OK (a failed step leaves the instance in the Error state, where this is not allowed).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    call(c, Function::GetStatus, || kind_name(s), |_| {
+        if s != fmi2DoStepStatus {
+            return Err(wrong_kind(s, "fmi2GetStatus answers fmi2DoStepStatus"));
+        }
+        if value.is_null() {
+            return Err("value is NULL".into());
+        }
+        unsafe { *value = fmi2OK };
+        OK
+    })
+}
+
+/// fmi2LastSuccessfulTime: the end of the last step (the start time before any step).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    call(c, Function::GetRealStatus, || kind_name(s), |inst| {
+        if s != fmi2LastSuccessfulTime {
+            return Err(wrong_kind(s, "fmi2GetRealStatus answers fmi2LastSuccessfulTime"));
+        }
+        if value.is_null() {
+            return Err("value is NULL".into());
+        }
+        unsafe { *value = inst.core.time };
+        OK
+    })
+}
+
+/// FMI 2.0 defines no Integer status.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+    call(c, Function::GetIntegerStatus, || kind_name(s), |_| Err(wrong_kind(s, "FMI 2.0 defines no Integer status")))
+}
+
+/// fmi2Terminated: false; the FMU never asks to end a simulation.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    call(c, Function::GetBooleanStatus, || kind_name(s), |_| {
+        if s != fmi2Terminated {
+            return Err(wrong_kind(s, "fmi2GetBooleanStatus answers fmi2Terminated"));
+        }
+        if value.is_null() {
+            return Err("value is NULL".into());
+        }
+        unsafe { *value = fmi2False };
+        OK
+    })
+}
+
+/// fmi2PendingStatus: a fixed text, since no step is ever pending.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    call(c, Function::GetStringStatus, || kind_name(s), |_| {
+        if s != fmi2PendingStatus {
+            return Err(wrong_kind(s, "fmi2GetStringStatus answers fmi2PendingStatus"));
+        }
+        if value.is_null() {
+            return Err("value is NULL".into());
+        }
+        unsafe { *value = c"no step is pending: fmi2DoStep always completes before it returns".as_ptr() };
+        OK
+    })
+}

@@ -1,0 +1,542 @@
+//! One FMU instance: the call state, every variable's value, the aircraft loaded from the resources,
+//! the importer's logger, and the FMI semantics of INTERFACE.md on top of the model.
+//!
+//! - Instantiated / Initialization Mode: values may be set; from Initialization Mode on, outputs are
+//!   computed on demand from the present inputs and parameters (a `dirty` flag avoids re-solving).
+//! - After fmi2ExitInitializationMode, outputs change only in fmi2DoStep(t, h): the inputs set before
+//!   the step hold over it, and the outputs after it are the equilibrium for them.
+//! - Every method returns `Err(message)` for a refusal; the C boundary logs it, answers fmi2Error and
+//!   puts the instance into the Error state. A refused value is never stored, and every update is
+//!   computed completely before it is committed, so an error leaves the previous values readable.
+//!
+//! Instances share nothing: no globals, so separate instances may run in separate threads.
+
+use std::path::PathBuf;
+
+use crate::model::{Aircraft, LimitSeed, RESOURCE_FILE_NAME, assess, limit_angles};
+
+use super::binding;
+use super::calls::CallState;
+use super::log::Logger;
+use super::types::*;
+use super::uri;
+use super::variables::{self, GUID, SetPhase, VarType, Values, Variable};
+
+/// Marks a live instance; checked on every call so that a foreign or stale pointer is refused
+/// rather than used where possible.
+pub const INSTANCE_MAGIC: u64 = 0x6865_6c69_6465_636b; // "helideck"
+
+/// Backward differences of ship.roll and ship.pitch for `ship.differentiateAngles` (INTERFACE.md):
+/// at step k, rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1};
+/// rates 0 on the first step, accelerations 0 on the first two.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AngleHistory {
+    /// Steps taken so far (saturates; only 0, 1 and 2+ matter).
+    pub steps: u32,
+    pub roll_rad: f64,
+    pub pitch_rad: f64,
+    pub roll_rate_radps: f64,
+    pub pitch_rate_radps: f64,
+    /// Size of the last step, s.
+    pub h_prev_s: f64,
+}
+
+/// Derived (roll rate, pitch rate, roll accel, pitch accel).
+pub type Derived = [f64; 4];
+
+impl AngleHistory {
+    /// The derivatives at a step with these angles, and the history after the step of size `h`.
+    pub fn step(&self, roll: f64, pitch: f64, h: f64) -> (Derived, AngleHistory) {
+        let (roll_rate, pitch_rate) = if self.steps >= 1 {
+            ((roll - self.roll_rad) / self.h_prev_s, (pitch - self.pitch_rad) / self.h_prev_s)
+        } else {
+            (0.0, 0.0)
+        };
+        let (roll_accel, pitch_accel) = if self.steps >= 2 {
+            ((roll_rate - self.roll_rate_radps) / self.h_prev_s, (pitch_rate - self.pitch_rate_radps) / self.h_prev_s)
+        } else {
+            (0.0, 0.0)
+        };
+        let next = AngleHistory {
+            steps: self.steps.saturating_add(1),
+            roll_rad: roll,
+            pitch_rad: pitch,
+            roll_rate_radps: roll_rate,
+            pitch_rate_radps: pitch_rate,
+            h_prev_s: h,
+        };
+        ([roll_rate, pitch_rate, roll_accel, pitch_accel], next)
+    }
+}
+
+/// Everything that determines the instance's future answers: an FMU state is a copy of this.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Core {
+    pub state: CallState,
+    pub values: Values,
+    /// Outputs not yet computed for the present values (Instantiated / Initialization Mode only).
+    pub dirty: bool,
+    pub start_time: f64,
+    /// The present communication point: where the next fmi2DoStep must start.
+    pub time: f64,
+    /// (t, h) of the last step taken.
+    pub last_step: Option<(f64, f64)>,
+    pub history: AngleHistory,
+    /// The limit search's cells from the last step (changes the work, never the answer).
+    pub seed: LimitSeed,
+}
+
+impl Core {
+    pub fn start() -> Core {
+        Core {
+            state: CallState::Instantiated,
+            values: Values::start(),
+            dirty: true,
+            start_time: 0.0,
+            time: 0.0,
+            last_step: None,
+            history: AngleHistory::default(),
+            seed: LimitSeed::default(),
+        }
+    }
+}
+
+pub struct Instance {
+    magic: u64,
+    pub log: Logger,
+    logging_on_at_start: bool,
+    /// The aircraft as read from resources/sh2f.toml, and at the `aircraft.mass` parameter.
+    base: Aircraft,
+    aircraft: Aircraft,
+    /// FNV-1a of the aircraft file: a saved state restores only into an instance of the same data.
+    pub aircraft_digest: u64,
+    pub core: Core,
+}
+
+/// Result of a method: a status to return (fmi2OK, or fmi2Warning with its message logged) or a
+/// refusal message.
+pub type Answer = Result<fmi2Status, String>;
+
+/// A status a method answers besides its value.
+pub const OK: Answer = Ok(fmi2OK);
+
+/// FNV-1a, 64 bit: the digest of the aircraft file and the checksum of a serialized state.
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// Why fmi2Instantiate refused, for the log.
+pub fn load_aircraft(resource_location: &str) -> Result<(Aircraft, u64, PathBuf), String> {
+    let dir = uri::resource_dir(resource_location)?;
+    let path = dir.join(RESOURCE_FILE_NAME);
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read the aircraft data file {}: {e} (resource location \"{resource_location}\")", path.display()))?;
+    let ac = Aircraft::from_toml_str(&text).map_err(|e| format!("aircraft data file {}: {e}", path.display()))?;
+    Ok((ac, fnv1a(text.as_bytes()), path))
+}
+
+/// How a value of each type crosses the C boundary and is kept in [`Values`].
+pub trait Scalar: Copy {
+    const TYPE: VarType;
+    /// The C type of the importer's array.
+    type C: Copy;
+    fn from_c(c: Self::C) -> Self;
+    fn to_c(self) -> Self::C;
+    fn store(self, values: &mut Values, slot: usize);
+    fn load(values: &Values, slot: usize) -> Self;
+    fn show(self) -> String;
+}
+
+impl Scalar for f64 {
+    const TYPE: VarType = VarType::Real;
+    type C = fmi2Real;
+    fn from_c(c: f64) -> f64 {
+        c
+    }
+    fn to_c(self) -> f64 {
+        self
+    }
+    fn store(self, v: &mut Values, slot: usize) {
+        v.real[slot] = self;
+    }
+    fn load(v: &Values, slot: usize) -> f64 {
+        v.real[slot]
+    }
+    fn show(self) -> String {
+        format!("{self}")
+    }
+}
+
+impl Scalar for i32 {
+    const TYPE: VarType = VarType::Integer;
+    type C = fmi2Integer;
+    fn from_c(c: fmi2Integer) -> i32 {
+        c
+    }
+    fn to_c(self) -> fmi2Integer {
+        self
+    }
+    fn store(self, v: &mut Values, slot: usize) {
+        v.integer[slot] = self;
+    }
+    fn load(v: &Values, slot: usize) -> i32 {
+        v.integer[slot]
+    }
+    fn show(self) -> String {
+        self.to_string()
+    }
+}
+
+impl Scalar for bool {
+    const TYPE: VarType = VarType::Boolean;
+    type C = fmi2Boolean;
+    /// C truth: any non-zero fmi2Boolean is true.
+    fn from_c(c: fmi2Boolean) -> bool {
+        c != fmi2False
+    }
+    fn to_c(self) -> fmi2Boolean {
+        if self { fmi2True } else { fmi2False }
+    }
+    fn store(self, v: &mut Values, slot: usize) {
+        v.boolean[slot] = self;
+    }
+    fn load(v: &Values, slot: usize) -> bool {
+        v.boolean[slot]
+    }
+    fn show(self) -> String {
+        self.to_string()
+    }
+}
+
+fn describe(vr: u32, var: &Variable) -> String {
+    format!("value reference {vr} ({}, {} {})", var.name, var.causality.name(), var.ty.name())
+}
+
+impl Instance {
+    pub fn new(log: Logger, logging_on: bool, base: Aircraft, aircraft_digest: u64) -> Result<Instance, String> {
+        let values = Values::start();
+        let aircraft = binding::aircraft_at_mass(&base, &values).map_err(|e| format!("start value refused: {e}"))?;
+        Ok(Instance {
+            magic: INSTANCE_MAGIC,
+            log,
+            logging_on_at_start: logging_on,
+            base,
+            aircraft,
+            aircraft_digest,
+            core: Core::start(),
+        })
+    }
+
+    pub fn is_live(&self) -> bool {
+        self.magic == INSTANCE_MAGIC
+    }
+
+    /// Clears the marker before the memory is freed.
+    pub fn retire(&mut self) {
+        self.magic = 0;
+    }
+
+    pub fn aircraft(&self) -> &Aircraft {
+        &self.aircraft
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // Life cycle
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Answer {
+        if !start.is_finite() {
+            return Err(format!("startTime = {start} is not finite"));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(format!("stopTime = {stop} must be finite and >= startTime = {start}"));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol >= 0.0) {
+                return Err(format!("tolerance = {tol} must be finite and >= 0"));
+            }
+        }
+        self.core.start_time = start;
+        self.core.time = start;
+        if self.log.enabled(variables::category::LOG_EVENTS) {
+            let stop = stop.map_or("none (not needed)".to_string(), |s| format!("{s} s"));
+            self.log.event(&format!("experiment: start time {start} s, stop time {stop}; tolerance unused (no integration)"));
+        }
+        OK
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Answer {
+        self.core.state = CallState::InitializationMode;
+        self.core.dirty = true;
+        self.log.event("entered Initialization Mode: outputs are computed on demand from the present inputs and parameters");
+        OK
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Answer {
+        self.refresh()?;
+        self.core.state = CallState::StepComplete;
+        self.log.event("left Initialization Mode: outputs now change only in fmi2DoStep");
+        OK
+    }
+
+    pub fn terminate(&mut self) -> Answer {
+        self.core.state = CallState::Terminated;
+        self.log.event("terminated");
+        OK
+    }
+
+    /// fmi2Reset: as if freshly instantiated (same resources, logging as at instantiation).
+    pub fn reset(&mut self) -> Answer {
+        let start = Core::start();
+        let aircraft = binding::aircraft_at_mass(&self.base, &start.values).map_err(|e| e.to_string())?;
+        self.aircraft = aircraft;
+        self.core = start;
+        self.log.reset(self.logging_on_at_start);
+        self.log.event("reset to the state after fmi2Instantiate");
+        OK
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // Computing outputs
+
+    /// Outputs for the present values, before the first step (Initialization Mode semantics):
+    /// differentiated rates and accelerations are 0 there.
+    fn refresh(&mut self) -> Result<(), String> {
+        if !self.core.dirty {
+            return Ok(());
+        }
+        let (values, _, seed) = self.evaluate(&self.core.values, None)?;
+        self.core.values = values;
+        self.core.seed = seed;
+        self.core.dirty = false;
+        Ok(())
+    }
+
+    /// The outputs for `values`; with `step = Some(h)` also the angle history after a step of size h.
+    fn evaluate(&self, values: &Values, step: Option<f64>) -> Result<(Values, AngleHistory, LimitSeed), String> {
+        let cfg = binding::config(values).map_err(|e| e.to_string())?;
+        let mut deck = binding::deck(values);
+        let mut history = self.core.history;
+        if binding::differentiate_angles(values) {
+            let derived = match step {
+                Some(h) => {
+                    let (d, next) = self.core.history.step(deck.roll_rad, deck.pitch_rad, h);
+                    history = next;
+                    d
+                }
+                None => [0.0; 4],
+            };
+            deck.roll_rate_radps = derived[0];
+            deck.pitch_rate_radps = derived[1];
+            deck.roll_accel_radps2 = derived[2];
+            deck.pitch_accel_radps2 = derived[3];
+            if let Err(e) = deck.validate() {
+                return Err(format!(
+                    "ship.differentiateAngles: the derived {e} (previous step h = {} s is too short for these angle changes)",
+                    self.core.history.h_prev_s
+                ));
+            }
+        }
+        deck.validate().map_err(|e| e.to_string())?;
+        let a = assess(&self.aircraft, &cfg, &deck);
+        let limits = binding::limits_on(values).then(|| limit_angles(&self.aircraft, &cfg, &deck, Some(&self.core.seed)));
+        let mut out = *values;
+        binding::write_outputs(&mut out, &a, limits.as_ref());
+        // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
+        // this holds it to that before anything is committed.
+        if let Some(bad) = variables::VARIABLES
+            .iter()
+            .find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
+        {
+            return Err(format!(
+                "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
+                bad.name, out.real[bad.slot]
+            ));
+        }
+        let seed = limits.map_or(self.core.seed, |l| l.seed);
+        Ok((out, history, seed))
+    }
+
+    /// fmi2DoStep(t, h): t must continue the last step (a few ulps of drift accepted).
+    pub fn do_step(&mut self, t: f64, h: f64) -> Answer {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("communicationStepSize = {h} must be finite and > 0"));
+        }
+        if !t.is_finite() {
+            return Err(format!("currentCommunicationPoint = {t} is not finite"));
+        }
+        let expected = self.core.time;
+        let (t_prev, h_prev) = self.core.last_step.unwrap_or((expected, 0.0));
+        let scale = expected.abs().max(t.abs()).max(t_prev.abs()).max(h_prev);
+        if (t - expected).abs() > 8.0 * f64::EPSILON * scale {
+            let what = match self.core.last_step {
+                Some((tp, hp)) => format!("the last step ended at {tp} + {hp} = {expected} s"),
+                None => format!("the experiment starts at {expected} s"),
+            };
+            return Err(format!(
+                "currentCommunicationPoint = {t} s does not continue the simulation: {what} (steps must follow each other; restore an FMU state to go back)"
+            ));
+        }
+        let end = t + h;
+        if !end.is_finite() {
+            return Err(format!("t + h = {t} + {h} is not finite"));
+        }
+        let before = binding::status(&self.core.values);
+        let (values, history, seed) = self.evaluate(&self.core.values, Some(h))?;
+        self.core.values = values;
+        self.core.history = history;
+        self.core.seed = seed;
+        self.core.last_step = Some((t, h));
+        self.core.time = end;
+        let after = binding::status(&values);
+        if after != before && self.log.enabled(variables::category::LOG_EVENTS) {
+            const NAMES: [&str; 4] = ["secure", "sliding", "tipping", "airborne"];
+            let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
+            self.log.event(&format!("t = {end} s: status {} -> {}", name(before), name(after)));
+        }
+        OK
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // Variable access
+
+    /// fmi2Get*: reads into `out` (same length as `vrs`).
+    pub fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T::C]) -> Answer {
+        if !vrs.is_empty() && self.core.state == CallState::InitializationMode {
+            self.refresh()?;
+        }
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let var = self.variable::<T>(*vr)?;
+            *slot = T::load(&self.core.values, var.slot).to_c();
+        }
+        OK
+    }
+
+    fn variable<T: Scalar>(&self, vr: u32) -> Result<&'static Variable, String> {
+        let var = variables::lookup(vr).ok_or_else(|| format!("value reference {vr} is not a variable of this FMU"))?;
+        if var.ty != T::TYPE {
+            return Err(format!(
+                "{} is not a {} variable (use fmi2Get/Set{})",
+                describe(vr, var),
+                T::TYPE.name(),
+                var.ty.name()
+            ));
+        }
+        Ok(var)
+    }
+
+    /// fmi2Set*: all values are checked, then all are stored, or none.
+    pub fn set<T: Scalar>(&mut self, vrs: &[u32], values: &[T::C]) -> Answer {
+        let phase = match self.core.state {
+            CallState::Instantiated => SetPhase::Instantiated,
+            CallState::InitializationMode => SetPhase::Initialization,
+            _ => SetPhase::Stepping,
+        };
+        let mut candidate = self.core.values;
+        let mut mass_changed = false;
+        for (vr, value) in vrs.iter().zip(values.iter()) {
+            let value = T::from_c(*value);
+            let var = self.variable::<T>(*vr)?;
+            if !var.settable_in(phase) {
+                let why = if var.causality == variables::Causality::Output {
+                    "an output is computed by the FMU and cannot be set".to_string()
+                } else {
+                    format!(
+                        "a {} {} can be set only before fmi2ExitInitializationMode (now: {})",
+                        var.variability.name(),
+                        var.causality.name(),
+                        self.core.state.name()
+                    )
+                };
+                return Err(format!("{}: {why}; value {} refused", describe(*vr, var), value.show()));
+            }
+            value.store(&mut candidate, var.slot);
+            mass_changed |= var.slot == variables::slot::AIRCRAFT_MASS && T::TYPE == VarType::Real;
+        }
+        if let Err(e) = binding::validate(&self.base, &candidate) {
+            let kept = variables::by_name(e.variable).map(|v| match v.ty {
+                VarType::Real => format!("{}", self.core.values.real[v.slot]),
+                VarType::Integer => self.core.values.integer[v.slot].to_string(),
+                VarType::Boolean => self.core.values.boolean[v.slot].to_string(),
+                VarType::String => String::new(),
+            });
+            return Err(format!("{e}; the previous value {} is kept", kept.unwrap_or_default()));
+        }
+        if mass_changed {
+            self.aircraft = binding::aircraft_at_mass(&self.base, &candidate).map_err(|e| e.to_string())?;
+        }
+        self.core.values = candidate;
+        if matches!(phase, SetPhase::Instantiated | SetPhase::Initialization) && !vrs.is_empty() {
+            self.core.dirty = true;
+        }
+        OK
+    }
+
+    // ---------------------------------------------------------------------------------------------
+    // FMU state
+
+    /// Replaces the whole core (fmi2SetFMUstate); the snapshot was validated when it was made.
+    pub fn restore(&mut self, core: &Core) -> Answer {
+        if binding::mass_kg(&core.values).to_bits() != binding::mass_kg(&self.core.values).to_bits() {
+            self.aircraft = binding::aircraft_at_mass(&self.base, &core.values).map_err(|e| e.to_string())?;
+        }
+        self.core = *core;
+        if self.log.enabled(variables::category::LOG_EVENTS) {
+            self.log.event(&format!("FMU state restored: {} at t = {} s", core.state.name(), core.time));
+        }
+        OK
+    }
+
+    /// Checks that a core (from a snapshot made elsewhere, or deserialized) can be restored here.
+    pub fn admissible(&self, core: &Core) -> Result<(), String> {
+        binding::validate(&self.base, &core.values).map_err(|e| format!("the state holds {e}"))?;
+        for v in variables::VARIABLES.iter().filter(|v| v.ty == VarType::Real) {
+            if !core.values.real[v.slot].is_finite() {
+                return Err(format!("the state holds {} = {}", v.name, core.values.real[v.slot]));
+            }
+        }
+        let times = [core.start_time, core.time, core.history.roll_rad, core.history.pitch_rad, core.history.roll_rate_radps, core.history.pitch_rate_radps, core.history.h_prev_s];
+        if times.iter().any(|x| !x.is_finite()) || core.last_step.is_some_and(|(t, h)| !(t.is_finite() && h.is_finite() && h > 0.0)) {
+            return Err("the state holds a non-finite time or angle history".into());
+        }
+        Ok(())
+    }
+}
+
+/// GUID check: exact, ignoring surrounding braces and letter case (some importers add braces).
+pub fn guid_matches(given: &str) -> bool {
+    let bare = given.trim().trim_start_matches('{').trim_end_matches('}');
+    bare.eq_ignore_ascii_case(GUID)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn differentiated_rates_start_at_zero_and_follow_backward_differences() {
+        let h0 = AngleHistory::default();
+        let (d1, h1) = h0.step(0.10, 0.0, 0.5);
+        assert_eq!(d1, [0.0; 4]);
+        let (d2, h2) = h1.step(0.20, -0.05, 0.25);
+        assert!((d2[0] - 0.2).abs() < 1e-15 && (d2[1] + 0.1).abs() < 1e-15, "rates over h_prev = 0.5: {d2:?}");
+        assert_eq!([d2[2], d2[3]], [0.0, 0.0], "accelerations 0 on the second step");
+        let (d3, _) = h2.step(0.25, -0.05, 0.25);
+        assert!((d3[0] - 0.2).abs() < 1e-15, "rate over h_prev = 0.25: {d3:?}");
+        assert!((d3[2] - 0.0).abs() < 1e-12 && (d3[3] - 0.4).abs() < 1e-12, "accel = (rate - previous rate) / h_prev: {d3:?}");
+    }
+
+    #[test]
+    fn guid_check_accepts_only_this_fmus_guid() {
+        assert!(guid_matches(GUID));
+        assert!(guid_matches(&format!("{{{}}}", GUID.to_uppercase())));
+        assert!(!guid_matches("00000000-0000-0000-0000-000000000000"));
+        assert!(!guid_matches(""));
+    }
+}

@@ -1,0 +1,26 @@
+//! The FMI room: helideck behind the FMI 2.0 Co-Simulation C ABI. It knows the FMI standard, not
+//! helicopters: every number it reports comes from [`crate::model`].
+//!
+//! - [`variables`]: the value-reference table, generated at build time from
+//!   `modelDescription/modelDescription.xml` (the one source of truth).
+//! - [`types`]: the C types of the FMI 2.0 headers.
+//! - [`calls`]: the call-state machine (which function is allowed in which state).
+//! - `instance`: one instance's values, semantics and life cycle; `binding` copies values between
+//!   the variable table and the model's `Config` / `DeckState` / `Assessment`.
+//! - `snapshot`: FMU states and their versioned, checksummed serialized form.
+//! - `log`: the importer's logger, with the declared log categories.
+//! - `uri`: the resource location as a file URI.
+//! - [`exports`]: the 34 `extern "C"` functions, each wrapped so no panic crosses the boundary.
+
+mod binding;
+pub mod calls;
+pub mod exports;
+mod instance;
+mod log;
+mod snapshot;
+pub mod types;
+mod uri;
+pub mod variables;
+
+pub use snapshot::{FORMAT_VERSION as STATE_FORMAT_VERSION, SERIALIZED_SIZE as SERIALIZED_STATE_SIZE};
+pub use variables::{GUID, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, VARIABLES, Variable};

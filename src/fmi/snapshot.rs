@@ -1,0 +1,254 @@
+//! FMU states (fmi2GetFMUstate / fmi2SetFMUstate) and their serialized form.
+//!
+//! A state is a copy of the instance's [`Core`] plus the digest of the aircraft file it was computed
+//! with. Its bytes (fmi2SerializeFMUstate) are a versioned, self-checking little-endian record that a
+//! fresh instance of the same FMU restores bit for bit:
+//!
+//! | offset | size | field |
+//! |---|---|---|
+//! | 0 | 8 | magic `HDKSTATE` |
+//! | 8 | 4 | format version (u32, [`FORMAT_VERSION`]) |
+//! | 12 | 36 | the FMU's GUID (ASCII) |
+//! | 48 | 4 | payload length (u32) |
+//! | 52 | n | payload: call state, flags, times, angle history, limit seed, aircraft digest, value counts, values |
+//! | 52 + n | 8 | FNV-1a 64 of every byte before it |
+//!
+//! Bytes that are truncated, padded, corrupted, of another format version or of another FMU are
+//! refused with the reason; values that pass the checksum are still validated like set values, so
+//! no byte string can bring a NaN or an out-of-range parameter into an instance.
+
+use crate::model::LimitSeed;
+
+use super::calls::CallState;
+use super::instance::{AngleHistory, Core, fnv1a};
+use super::variables::{GUID, N_BOOLEAN, N_INTEGER, N_REAL, VARIABLES, VarType, Values};
+
+pub const MAGIC: [u8; 8] = *b"HDKSTATE";
+pub const FORMAT_VERSION: u32 = 1;
+const HEADER: usize = 8 + 4 + 36 + 4;
+const PAYLOAD: usize = 1 + 1 + 8 + 8 + (1 + 8 + 8) + (4 + 5 * 8) + 4 * (1 + 4) + 8 + 3 * 2 + N_REAL * 8 + N_INTEGER * 4 + N_BOOLEAN;
+/// Length of every serialized state of this FMU version.
+pub const SERIALIZED_SIZE: usize = HEADER + PAYLOAD + 8;
+
+/// Marks a live snapshot allocated by this FMU.
+pub const SNAPSHOT_MAGIC: u64 = 0x6864_6b5f_7374_6174;
+
+/// What an `fmi2FMUstate` points to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Snapshot {
+    pub magic: u64,
+    pub core: Core,
+    pub aircraft_digest: u64,
+}
+
+impl Snapshot {
+    pub fn new(core: Core, aircraft_digest: u64) -> Snapshot {
+        Snapshot { magic: SNAPSHOT_MAGIC, core, aircraft_digest }
+    }
+
+    pub fn is_live(&self) -> bool {
+        self.magic == SNAPSHOT_MAGIC
+    }
+
+    pub fn serialize(&self) -> Vec<u8> {
+        let mut b = Vec::with_capacity(SERIALIZED_SIZE);
+        b.extend_from_slice(&MAGIC);
+        b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        b.extend_from_slice(GUID.as_bytes());
+        b.extend_from_slice(&(PAYLOAD as u32).to_le_bytes());
+        let c = &self.core;
+        b.push(c.state.code());
+        b.push(u8::from(c.dirty));
+        put_f64(&mut b, c.start_time);
+        put_f64(&mut b, c.time);
+        let (t, h) = c.last_step.unwrap_or((0.0, 0.0));
+        b.push(u8::from(c.last_step.is_some()));
+        put_f64(&mut b, t);
+        put_f64(&mut b, h);
+        let hist = &c.history;
+        b.extend_from_slice(&hist.steps.to_le_bytes());
+        for x in [hist.roll_rad, hist.pitch_rad, hist.roll_rate_radps, hist.pitch_rate_radps, hist.h_prev_s] {
+            put_f64(&mut b, x);
+        }
+        for cell in c.seed.slide.iter().chain(c.seed.liftoff.iter()) {
+            b.push(u8::from(cell.is_some()));
+            b.extend_from_slice(&cell.unwrap_or(0).to_le_bytes());
+        }
+        b.extend_from_slice(&self.aircraft_digest.to_le_bytes());
+        for n in [N_REAL, N_INTEGER, N_BOOLEAN] {
+            b.extend_from_slice(&(n as u16).to_le_bytes());
+        }
+        for x in c.values.real {
+            put_f64(&mut b, x);
+        }
+        for x in c.values.integer {
+            b.extend_from_slice(&x.to_le_bytes());
+        }
+        for x in c.values.boolean {
+            b.push(u8::from(x));
+        }
+        let sum = fnv1a(&b);
+        b.extend_from_slice(&sum.to_le_bytes());
+        debug_assert_eq!(b.len(), SERIALIZED_SIZE);
+        b
+    }
+
+    /// Reads serialized bytes; the error says what is wrong with them.
+    pub fn deserialize(bytes: &[u8]) -> Result<Snapshot, String> {
+        if bytes.len() < HEADER + 8 || bytes[..8] != MAGIC {
+            return Err(format!("the {} bytes are not a helideck FMU state (no HDKSTATE header)", bytes.len()));
+        }
+        let mut r = Reader { b: bytes, at: 8 };
+        let version = r.u32()?;
+        if version != FORMAT_VERSION {
+            return Err(format!("FMU state format version {version}; this FMU reads version {FORMAT_VERSION} only"));
+        }
+        let guid = r.take(36)?;
+        if guid != GUID.as_bytes() {
+            return Err(format!(
+                "the state belongs to another FMU (guid {}; this FMU is {GUID})",
+                String::from_utf8_lossy(guid)
+            ));
+        }
+        let payload = r.u32()? as usize;
+        if payload != PAYLOAD || bytes.len() != SERIALIZED_SIZE {
+            return Err(format!(
+                "the state is {} bytes with a payload of {payload}; a state of this FMU is {SERIALIZED_SIZE} bytes with {PAYLOAD} (truncated or padded)",
+                bytes.len()
+            ));
+        }
+        let body = &bytes[..SERIALIZED_SIZE - 8];
+        let stored = u64::from_le_bytes(bytes[SERIALIZED_SIZE - 8..].try_into().expect("8 bytes"));
+        if fnv1a(body) != stored {
+            return Err("the state's checksum does not match its bytes (corrupted)".into());
+        }
+        let state_code = r.u8()?;
+        let state = CallState::from_code(state_code).ok_or_else(|| format!("call state code {state_code} is unknown"))?;
+        let dirty = r.flag("dirty")?;
+        let start_time = r.f64()?;
+        let time = r.f64()?;
+        let has_step = r.flag("last step")?;
+        let (t, h) = (r.f64()?, r.f64()?);
+        let history = AngleHistory {
+            steps: r.u32()?,
+            roll_rad: r.f64()?,
+            pitch_rad: r.f64()?,
+            roll_rate_radps: r.f64()?,
+            pitch_rate_radps: r.f64()?,
+            h_prev_s: r.f64()?,
+        };
+        let mut cells = [None; 4];
+        for cell in &mut cells {
+            let some = r.flag("seed")?;
+            let k = r.u32()?;
+            *cell = some.then_some(k);
+        }
+        let seed = LimitSeed { slide: [cells[0], cells[1]], liftoff: [cells[2], cells[3]] };
+        let aircraft_digest = r.u64()?;
+        let counts = [r.u16()? as usize, r.u16()? as usize, r.u16()? as usize];
+        if counts != [N_REAL, N_INTEGER, N_BOOLEAN] {
+            return Err(format!("the state holds {counts:?} Real/Integer/Boolean values; this FMU has {:?}", [N_REAL, N_INTEGER, N_BOOLEAN]));
+        }
+        let mut values = Values::start();
+        for x in &mut values.real {
+            *x = r.f64()?;
+        }
+        for x in &mut values.integer {
+            *x = r.u32()? as i32;
+        }
+        for x in &mut values.boolean {
+            *x = r.flag("Boolean value")?;
+        }
+        for v in VARIABLES.iter().filter(|v| v.ty == VarType::Integer) {
+            let x = f64::from(values.integer[v.slot]);
+            if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+                return Err(format!("the state holds {} = {x}, outside its declared range", v.name));
+            }
+        }
+        let core = Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)), history, seed };
+        Ok(Snapshot::new(core, aircraft_digest))
+    }
+}
+
+fn put_f64(b: &mut Vec<u8>, x: f64) {
+    b.extend_from_slice(&x.to_bits().to_le_bytes());
+}
+
+struct Reader<'a> {
+    b: &'a [u8],
+    at: usize,
+}
+
+impl Reader<'_> {
+    fn take(&mut self, n: usize) -> Result<&[u8], String> {
+        let end = self.at.checked_add(n).filter(|&e| e <= self.b.len()).ok_or("the state ends early (truncated)")?;
+        let s = &self.b[self.at..end];
+        self.at = end;
+        Ok(s)
+    }
+    fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.take(1)?[0])
+    }
+    fn flag(&mut self, what: &str) -> Result<bool, String> {
+        match self.u8()? {
+            0 => Ok(false),
+            1 => Ok(true),
+            x => Err(format!("{what} flag byte {x} is neither 0 nor 1")),
+        }
+    }
+    fn u16(&mut self) -> Result<u16, String> {
+        Ok(u16::from_le_bytes(self.take(2)?.try_into().expect("2 bytes")))
+    }
+    fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Snapshot {
+        let mut core = Core::start();
+        core.values.real[0] = 0.1234567890123;
+        core.time = 12.5;
+        core.last_step = Some((12.0, 0.5));
+        core.seed.slide = [Some(1929), None];
+        core.history.steps = 3;
+        Snapshot::new(core, 0xdead_beef)
+    }
+
+    #[test]
+    fn serialized_state_round_trips_bit_for_bit() {
+        let s = sample();
+        let bytes = s.serialize();
+        assert_eq!(bytes.len(), SERIALIZED_SIZE);
+        assert_eq!(Snapshot::deserialize(&bytes).unwrap(), s);
+    }
+
+    #[test]
+    fn truncated_padded_corrupted_and_foreign_bytes_are_refused() {
+        let bytes = sample().serialize();
+        assert!(Snapshot::deserialize(&bytes[..bytes.len() - 1]).unwrap_err().contains("truncated"));
+        let mut padded = bytes.clone();
+        padded.push(0);
+        assert!(Snapshot::deserialize(&padded).is_err());
+        let mut flipped = bytes.clone();
+        flipped[60] ^= 0x10;
+        assert!(Snapshot::deserialize(&flipped).unwrap_err().contains("checksum"));
+        let mut version = bytes.clone();
+        version[8] = 2;
+        assert!(Snapshot::deserialize(&version).unwrap_err().contains("version"));
+        let mut guid = bytes.clone();
+        guid[12] = if guid[12] == b'0' { b'1' } else { b'0' };
+        assert!(Snapshot::deserialize(&guid).unwrap_err().contains("another FMU"));
+        assert!(Snapshot::deserialize(b"not a state").is_err());
+        assert!(Snapshot::deserialize(&[]).is_err());
+    }
+}
