@@ -21,6 +21,8 @@ enum Command {
     Calibrate(tools::calibrate::Args),
     /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
     EstimateTables,
+    /// Write the FMU, target/fmu/helideck.fmu (FMI 2.0 Co-Simulation).
+    Package(tools::package::Args),
 }
 
 fn main() -> ExitCode {
@@ -32,7 +34,9 @@ fn main() -> ExitCode {
             print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
             Ok(())
         }
-        None => Err(tools::ToolError::new("no subcommand yet; try `helideck --help`")),
+        Some(Command::Package(a)) => tools::package::run(&a),
+        // The main job: package the FMU and run the default scenario through its C ABI.
+        None => tools::default_run::run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

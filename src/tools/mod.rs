@@ -1,6 +1,10 @@
 //! The tools room: command line, packaging, plots. They call the model (or the FMU) and hold no physics.
 
 pub mod calibrate;
+pub mod default_run;
+pub mod fmu;
+pub mod fmu_docs;
+pub mod package;
 pub mod thresholds;
 pub mod units;
 

@@ -1,0 +1,268 @@
+//! The FMU's documentation (`documentation/index.html`) and the README's variable table, both
+//! generated from the one variable table (`helideck::fmi::VARIABLES`, itself generated from
+//! modelDescription.xml). The misuse table is the README's "FMU behaviour under misuse" section,
+//! taken in at compile time, so it too exists once.
+//!
+//! Self-contained (std and `helideck::fmi` only): `tests/fmu_docs.rs` includes this file to prove
+//! that the README's table is current.
+#![allow(dead_code)]
+
+use helideck::fmi::variables::{Causality, DEFAULT_STEP_SIZE, GUID, MODEL_DESCRIPTION_TEXT, UNITS, VARIABLES, Value, Variable};
+
+/// The README, as compiled in.
+pub const README: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"));
+
+/// Heading of the README section holding the variable table.
+pub const VARIABLES_HEADING: &str = "## The FMU's variables";
+/// Heading of the README section holding the misuse table.
+pub const MISUSE_HEADING: &str = "## FMU behaviour under misuse";
+
+/// The body of a `## ` section of a markdown text (up to the next `## ` heading).
+pub fn section<'a>(markdown: &'a str, heading: &str) -> Option<&'a str> {
+    let start = markdown.find(&format!("{heading}\n"))? + heading.len() + 1;
+    let rest = &markdown[start..];
+    let end = rest.find("\n## ").map_or(rest.len(), |i| i + 1);
+    Some(&rest[..end])
+}
+
+fn start_text(v: &Variable) -> String {
+    match v.start {
+        None => "calculated".into(),
+        Some(Value::Real(x)) => format!("{x}"),
+        Some(Value::Integer(x)) => x.to_string(),
+        Some(Value::Boolean(x)) => x.to_string(),
+        Some(Value::String(x)) => format!("\"{x}\""),
+    }
+}
+
+fn unit_text(v: &Variable) -> String {
+    match (v.unit, v.display_unit) {
+        (Some(u), Some(d)) => format!("{u} (display {d})"),
+        (Some(u), None) => u.to_string(),
+        _ => "-".into(),
+    }
+}
+
+fn kind_text(v: &Variable) -> String {
+    format!("{} {}, {}", v.ty.name(), v.causality.name(), v.variability.name())
+}
+
+/// One line per declared display unit: `deg = 57.29577951308232 x rad`.
+pub fn display_units_text() -> String {
+    let mut parts = Vec::new();
+    for (unit, displays) in UNITS {
+        for (d, f, _) in displays.iter() {
+            parts.push(format!("{d} = {f} x {unit}"));
+        }
+    }
+    parts.join("; ")
+}
+
+/// The README's variable table (markdown), one row per variable in model-description order.
+pub fn variables_markdown() -> String {
+    let esc = |s: &str| s.replace('|', "\\|");
+    let mut s = String::from("| name | vr | kind | unit | start | meaning and sign |\n|---|---|---|---|---|---|\n");
+    for v in &VARIABLES {
+        s.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} |\n",
+            v.name,
+            v.vr,
+            kind_text(v),
+            esc(&unit_text(v)),
+            start_text(v),
+            esc(v.description)
+        ));
+    }
+    s
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;")
+}
+
+/// Inline markdown: `code` spans and escaped pipes.
+fn inline_html(s: &str) -> String {
+    let s = html_escape(&s.replace("\\|", "|"));
+    let mut out = String::new();
+    for (i, part) in s.split('`').enumerate() {
+        if i % 2 == 1 {
+            out.push_str(&format!("<code>{part}</code>"));
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
+/// Splits a markdown table row on pipes that are not escaped.
+fn cells(row: &str) -> Vec<String> {
+    let inner = row.trim().trim_start_matches('|').trim_end_matches('|');
+    let mut out = vec![String::new()];
+    let mut chars = inner.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '\\' if chars.peek() == Some(&'|') => {
+                out.last_mut().expect("one cell").push_str("\\|");
+                chars.next();
+            }
+            '|' => out.push(String::new()),
+            _ => out.last_mut().expect("one cell").push(c),
+        }
+    }
+    out.iter().map(|c| c.trim().to_string()).collect()
+}
+
+/// Paragraphs, bullet lists and tables of simple markdown as HTML.
+pub fn markdown_html(md: &str) -> String {
+    let mut html = String::new();
+    let mut table: Vec<Vec<String>> = Vec::new();
+    let mut para: Vec<&str> = Vec::new();
+    let mut list: Vec<String> = Vec::new();
+    let flush = |html: &mut String, table: &mut Vec<Vec<String>>, para: &mut Vec<&str>, list: &mut Vec<String>| {
+        if !para.is_empty() {
+            html.push_str(&format!("<p>{}</p>\n", inline_html(&para.join(" "))));
+            para.clear();
+        }
+        if !list.is_empty() {
+            html.push_str("<ul>\n");
+            for item in list.iter() {
+                html.push_str(&format!("<li>{}</li>\n", inline_html(item)));
+            }
+            html.push_str("</ul>\n");
+            list.clear();
+        }
+        if !table.is_empty() {
+            html.push_str("<table>\n");
+            for (i, row) in table.iter().enumerate() {
+                let tag = if i == 0 { "th" } else { "td" };
+                html.push_str("<tr>");
+                for c in row {
+                    html.push_str(&format!("<{tag}>{}</{tag}>", inline_html(c)));
+                }
+                html.push_str("</tr>\n");
+            }
+            html.push_str("</table>\n");
+            table.clear();
+        }
+    };
+    for line in md.lines() {
+        let t = line.trim();
+        if t.starts_with('|') {
+            if !para.is_empty() || !list.is_empty() {
+                flush(&mut html, &mut Vec::new(), &mut para, &mut list);
+            }
+            let row = cells(t);
+            if !row.iter().all(|c| !c.is_empty() && c.chars().all(|ch| ch == '-' || ch == ':')) {
+                table.push(row);
+            }
+        } else if let Some(item) = t.strip_prefix("- ") {
+            if !table.is_empty() || !para.is_empty() {
+                flush(&mut html, &mut table, &mut para, &mut Vec::new());
+            }
+            list.push(item.to_string());
+        } else if t.is_empty() {
+            flush(&mut html, &mut table, &mut para, &mut list);
+        } else if !list.is_empty() && line.starts_with("  ") {
+            let last = list.last_mut().expect("non-empty");
+            last.push(' ');
+            last.push_str(t);
+        } else {
+            if !table.is_empty() || !list.is_empty() {
+                flush(&mut html, &mut table, &mut Vec::new(), &mut list);
+            }
+            para.push(t);
+        }
+    }
+    flush(&mut html, &mut table, &mut para, &mut list);
+    html
+}
+
+fn variables_html() -> String {
+    let mut s = String::from("<table>\n<tr><th>name</th><th>vr</th><th>kind</th><th>unit</th><th>start</th><th>meaning and sign</th></tr>\n");
+    for v in &VARIABLES {
+        s.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.name,
+            v.vr,
+            kind_text(v),
+            html_escape(&unit_text(v)),
+            start_text(v),
+            html_escape(v.description)
+        ));
+    }
+    s.push_str("</table>\n");
+    s
+}
+
+/// `documentation/index.html`.
+pub fn index_html() -> String {
+    let misuse = section(README, MISUSE_HEADING).map(markdown_html).unwrap_or_default();
+    let count = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).count();
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>helideck FMU</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.4}}table{{border-collapse:collapse}}td,th{{border:1px solid #bbb;padding:0.2em 0.5em;vertical-align:top;text-align:left}}code{{font-size:95%}}</style>
+</head><body>
+<h1>helideck {version}: helicopter on a moving ship deck (FMI 2.0 Co-Simulation)</h1>
+<p>{about}.</p>
+<p>The default aircraft is the Kaman SH-2F Seasprite at 12,800 lbf mission gross weight, on three linear
+spring landing gears (two mains, a tail wheel) on a deck that rolls, pitches and accelerates in a steady
+wind. Every communication step the FMU solves the quasi-steady equilibrium of the rigid helicopter on its
+springs under gravity, ship-motion inertia and aerodynamics (fuselage plus the turning, stopped or folded
+rotor), and reports the wheel loads, the helicopter's attitude on its gear, whether it slides or a wheel
+lifts off, how far it is from each (margins), and the ship roll at which each would start.
+The aircraft data (every number with its origin) is <code>resources/sh2f.toml</code>, read at instantiation.</p>
+
+<h2>Frames and signs</h2>
+<ul>
+<li>Right-handed everywhere: x forward, y to port (left), z up.</li>
+<li>Ship roll positive = starboard side down; ship pitch positive = bow down (pitch applied before roll).</li>
+<li>Deck accelerations are in deck axes at the motion-measurement point, gravity excluded; +y = deck accelerating to port.</li>
+<li>Wind direction = where the relative wind comes from, from the bow, positive toward port (pi/2 = port beam).</li>
+<li>Gear forces are the deck's force on the helicopter in helicopter-on-deck axes: normal = +z, side = y (+ to port), drag = x (+ forward).</li>
+<li>SI units throughout; display units deg, deg/s, deg/s2, kn, lbf and gn (standard gravity) are declared for tools.</li>
+</ul>
+
+<h2>Semantics</h2>
+<ul>
+<li>Inputs set before <code>fmi2DoStep(t, h)</code> hold over the step; the outputs after it are the equilibrium for them.
+A set between steps changes no output until the next step. Any step size (variable steps too); no stop time needed.</li>
+<li>In Initialization Mode outputs are computed on demand from the present inputs and parameters.</li>
+<li><code>ship.differentiateAngles</code> derives rates and accelerations from successive <code>ship.roll</code>/<code>ship.pitch</code>
+by backward differences over the previous step (rates 0 on the first step, accelerations 0 on the first two).</li>
+<li><code>output.limits</code> switches the limit-angle search (<code>limit.*</code>; <code>limit.valid</code> false when off).</li>
+<li>FMU state: get/set and serialize (a versioned, checksummed {size}-byte record that a fresh instance restores bit for bit).</li>
+<li>DefaultExperiment step {step} s. GUID <code>{guid}</code>.</li>
+</ul>
+
+<h2>Variables ({inputs} inputs, {params} parameters, {outputs} outputs)</h2>
+<p>Display units (display value = factor x SI value): {displays}.</p>
+{variables}
+
+<h2>Limits of the model</h2>
+<ul>
+<li>Quasi-steady: no gear or helicopter dynamics. Gear natural frequencies are far above ship-motion frequencies, so each step is a static equilibrium.</li>
+<li>Sliding is a verdict, not a motion: loads are those of the tyres holding; the slide criterion is lumped over the gear (friction-utilisation factor fitted to the reference data).</li>
+<li>Past lift-off nothing is simulated: the lifted wheel reports 0, the other two share the load by the lever rule, and <code>helo.*</code> report the onset values; the status is tipping.</li>
+<li>Limit angles are searched within 60 deg either side of a level deck.</li>
+<li>Inertias and the stopped/folded-rotor aerodynamics are estimates (marked in the data file); the turning-rotor and fuselage terms are fitted to the reference tables.</li>
+<li>Binary: Linux x86_64 (<code>binaries/linux64</code>), built against glibc 2.34 or newer.</li>
+</ul>
+
+<h2>Behaviour under misuse</h2>
+{misuse}
+</body></html>
+"#,
+        version = env!("CARGO_PKG_VERSION"),
+        about = html_escape(MODEL_DESCRIPTION_TEXT),
+        size = helideck::fmi::SERIALIZED_STATE_SIZE,
+        step = DEFAULT_STEP_SIZE,
+        guid = GUID,
+        inputs = count(Causality::Input),
+        params = count(Causality::Parameter),
+        outputs = count(Causality::Output),
+        variables = variables_html(),
+        displays = display_units_text(),
+        misuse = misuse,
+    )
+}

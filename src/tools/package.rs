@@ -1,0 +1,125 @@
+//! `helideck package`: writes the FMU, `target/fmu/helideck.fmu`, a zip archive (FMI 2.0 section 2.4)
+//! holding
+//!
+//! - `modelDescription.xml`: modelDescription/modelDescription.xml, byte for byte;
+//! - `binaries/linux64/helideck.so`: the cdylib cargo builds next to this binary (`libhelideck.so`);
+//! - `resources/sh2f.toml`: the aircraft data file the FMU loads at instantiation;
+//! - `documentation/index.html`: what it models, its variables, limits and misuse behaviour.
+
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use helideck::fmi::{MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER};
+use helideck::model::{RESOURCE_FILE_NAME, SH2F_TOML};
+use zip::write::SimpleFileOptions;
+
+use super::ToolError;
+use super::fmu_docs;
+
+#[derive(clap::Args, Debug, Default)]
+pub struct Args {
+    /// Where to write the FMU [target/fmu/helideck.fmu]
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// The FMU binary to ship [libhelideck.so beside this program]
+    #[arg(long, value_name = "FILE")]
+    pub library: Option<PathBuf>,
+}
+
+/// The cargo target folder this program runs from (`target/`), else `./target`.
+pub fn target_dir() -> PathBuf {
+    if let Some(dir) = std::env::var_os("CARGO_TARGET_DIR") {
+        return PathBuf::from(dir);
+    }
+    if let Ok(exe) = std::env::current_exe() {
+        let mut dir = exe.parent().map(Path::to_path_buf);
+        if dir.as_ref().is_some_and(|d| d.ends_with("deps")) {
+            dir = dir.and_then(|d| d.parent().map(Path::to_path_buf));
+        }
+        // target/<profile>/helideck: cargo marks its target folder with CACHEDIR.TAG
+        if let Some(target) = dir.as_ref().and_then(|d| d.parent()) {
+            if target.join("CACHEDIR.TAG").exists() {
+                return target.to_path_buf();
+            }
+        }
+    }
+    PathBuf::from("target")
+}
+
+/// Where the FMU and the default run's results go: `target/fmu`.
+pub fn fmu_dir() -> PathBuf {
+    target_dir().join("fmu")
+}
+
+/// The cdylib cargo built beside this program: `target/<profile>/libhelideck.so`.
+pub fn locate_library() -> Result<PathBuf, ToolError> {
+    let file = format!("lib{MODEL_IDENTIFIER}.so");
+    let exe = std::env::current_exe().map_err(|e| ToolError::new(format!("cannot locate this program: {e}")))?;
+    let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
+    let mut candidates = vec![dir.join(&file)];
+    if dir.ends_with("deps") {
+        if let Some(up) = dir.parent() {
+            candidates.push(up.join(&file));
+        }
+    } else {
+        candidates.push(dir.join("deps").join(&file));
+    }
+    candidates.into_iter().find(|p| p.is_file()).ok_or_else(|| {
+        ToolError::new(format!(
+            "the FMU binary {file} is not beside {} (cargo builds it with the library: run `cargo build --release`, or pass --library FILE)",
+            exe.display()
+        ))
+    })
+}
+
+pub fn run(args: &Args) -> Result<(), ToolError> {
+    let library = match &args.library {
+        Some(p) => p.clone(),
+        None => locate_library()?,
+    };
+    let out = args.out.clone().unwrap_or_else(|| fmu_dir().join(format!("{MODEL_IDENTIFIER}.fmu")));
+    package(&library, &out)?;
+    println!("wrote {}", out.display());
+    Ok(())
+}
+
+/// Writes the FMU archive.
+pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
+    let binary = std::fs::read(library).map_err(|e| ToolError::input(format!("{}: {e}", library.display())))?;
+    if binary.get(..4) != Some(b"\x7fELF") {
+        return Err(ToolError::input(format!("{}: not an ELF shared library", library.display())));
+    }
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
+    }
+    let file = File::create(out).map_err(|e| ToolError::new(format!("{}: {e}", out.display())))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let text = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+    let exe = text.unix_permissions(0o755);
+    let html = fmu_docs::index_html();
+    let entries: [(String, &[u8], SimpleFileOptions); 4] = [
+        ("modelDescription.xml".into(), MODEL_DESCRIPTION_XML.as_bytes(), text),
+        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary, exe),
+        (format!("resources/{RESOURCE_FILE_NAME}"), SH2F_TOML.as_bytes(), text),
+        ("documentation/index.html".into(), html.as_bytes(), text),
+    ];
+    let fail = |e: &dyn std::fmt::Display| ToolError::new(format!("{}: {e}", out.display()));
+    for (name, bytes, options) in entries {
+        zip.start_file(name.as_str(), options).map_err(|e| fail(&e))?;
+        zip.write_all(bytes).map_err(|e| fail(&e))?;
+    }
+    zip.finish().map_err(|e| fail(&e))?;
+    Ok(())
+}
+
+/// Unzips an FMU into `dir` (emptied first), as an importer does before loading it.
+pub fn extract(fmu: &Path, dir: &Path) -> Result<(), ToolError> {
+    if dir.exists() {
+        std::fs::remove_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
+    }
+    let file = File::open(fmu).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
+    let mut archive = zip::ZipArchive::new(file).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
+    archive.extract(dir).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
+    Ok(())
+}

@@ -1,0 +1,54 @@
+//! The README's FMU sections are generated text: the variable table must be the one the variable
+//! table (from modelDescription.xml) gives today, and the misuse table must name every refusal the
+//! ABI tests exercise.
+
+#[path = "../src/tools/fmu_docs.rs"]
+mod fmu_docs;
+
+use fmu_docs::{MISUSE_HEADING, README, VARIABLES_HEADING, section, variables_markdown};
+
+#[test]
+fn readme_variable_table_is_current_with_the_model_description() {
+    let body = section(README, VARIABLES_HEADING).expect("README has the variables section");
+    let table = variables_markdown();
+    if !body.contains(&table) {
+        let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu_variables.md");
+        std::fs::write(&out, &table).expect("write the expected table");
+        panic!("README section {VARIABLES_HEADING:?} does not hold the current variable table; the expected table is in {}", out.display());
+    }
+    for name in ["gear.right.normalForce", "ship.roll", "aircraft.mass", "status"] {
+        assert!(body.contains(&format!("`{name}`")), "{name} missing");
+    }
+}
+
+#[test]
+fn readme_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() {
+    let body = section(README, MISUSE_HEADING).expect("README has the misuse section");
+    for case in [
+        "NULL instance",
+        "illegal call sequence",
+        "nvr > 0",
+        "unknown value reference",
+        "output",
+        "fixed parameter",
+        "non-finite input",
+        "deck.frictionEfficiency",
+        "aircraft.mass",
+        "rotor.state",
+        "h <= 0",
+        "does not continue",
+        "after fmi2Terminate",
+        "Model Exchange",
+        "GUID",
+        "resources/sh2f.toml",
+        "truncated",
+        "format version",
+        "panic",
+        "threads",
+    ] {
+        assert!(body.contains(case), "misuse table lacks {case:?}");
+    }
+    let html = fmu_docs::index_html();
+    assert!(html.contains("<table>") && html.contains("illegal call sequence"), "index.html carries the misuse table");
+    assert!(html.contains("<code>gear.left.normalForce</code>"), "index.html carries the variable table");
+}
