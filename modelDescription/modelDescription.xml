@@ -65,7 +65,7 @@
 
   <LogCategories>
     <Category name="logEvents" description="Instance life: instantiation, mode changes, state save and restore, status changes (slide, lift-off) between steps"/>
-    <Category name="logStatusWarning" description="Calls that succeeded with a warning"/>
+    <Category name="logStatusWarning" description="Calls that succeeded with a warning, and why (always sent)"/>
     <Category name="logStatusError" description="Refused calls: illegal call sequence, bad arguments, refused values, failed steps, an internal fault caught at the C boundary (always sent)"/>
     <Category name="logCalls" description="Every FMI function call with its arguments (verbose)"/>
   </LogCategories>

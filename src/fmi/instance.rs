@@ -376,11 +376,11 @@ impl Instance {
         let scale = expected.abs().max(t.abs()).max(t_prev.abs()).max(h_prev);
         if (t - expected).abs() > 8.0 * f64::EPSILON * scale {
             let what = match self.core.last_step {
-                Some((tp, hp)) => format!("the last step ended at {tp} + {hp} = {expected} s"),
-                None => format!("the experiment starts at {expected} s"),
+                Some((tp, hp)) => format!("the last step ended at {tp} + {hp} s"),
+                None => "the experiment's start time".to_string(),
             };
             return Err(format!(
-                "currentCommunicationPoint = {t} s does not continue the simulation: {what} (steps must follow each other; restore an FMU state to go back)"
+                "currentCommunicationPoint = {t} s does not continue the simulation: expected {expected} s ({what}); steps must follow each other (restore an FMU state to go back)"
             ));
         }
         let end = t + h;

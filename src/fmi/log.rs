@@ -3,8 +3,8 @@
 //! The logger is a variadic C function: every message is passed as the argument of a constant `"%s"`
 //! format, so a `%` in a variable name or a path can never be read as a conversion.
 //!
-//! Which messages are sent: fmi2Error messages always (a refused call must carry its reason);
-//! warnings unless `logStatusWarning` is switched off; `logEvents` when logging is on
+//! Which messages are sent: those that explain a non-OK status (`logStatusError`,
+//! `logStatusWarning`) always, whatever the debug-logging settings; `logEvents` when logging is on
 //! (fmi2Instantiate's loggingOn, or fmi2SetDebugLogging); `logCalls` (every call, verbose) only
 //! when named in fmi2SetDebugLogging.
 
@@ -46,11 +46,12 @@ impl Logger {
     }
 
     /// fmi2SetDebugLogging: with no categories, switch every debug category (all but logCalls, which
-    /// is only switched by name); with names, switch those. Error messages cannot be switched off.
+    /// is only switched by name); with names, switch those. Status messages cannot be switched off.
     pub fn set(&mut self, on: bool, names: &[&str]) -> Result<(), UnknownCategories> {
+        let is_status = |i: usize| i == category::LOG_STATUS_ERROR || i == category::LOG_STATUS_WARNING;
         if names.is_empty() {
             for (i, e) in self.enabled.iter_mut().enumerate() {
-                if i != category::LOG_CALLS && i != category::LOG_STATUS_ERROR {
+                if i != category::LOG_CALLS && !is_status(i) {
                     *e = on;
                 }
             }
@@ -59,7 +60,7 @@ impl Logger {
         let mut unknown = Vec::new();
         for name in names {
             match LOG_CATEGORIES.iter().position(|(n, _)| n == name) {
-                Some(category::LOG_STATUS_ERROR) => {}
+                Some(i) if is_status(i) => {}
                 Some(i) => self.enabled[i] = on,
                 None => unknown.push(name.to_string()),
             }
