@@ -553,6 +553,14 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
         assert_refused(&b, s, &["fmi2DeSerializeFMUstate", needle]);
         assert!(st.is_null(), "{what}: no state made");
     }
+    // a state made with other aircraft data
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("other aircraft");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("sh2f.toml"), format!("# a copy with a different comment\n{}", helideck::model::SH2F_TOML)).unwrap();
+    let other = Instance::new(library(), "other data", helideck::fmi::GUID, &file_uri(&dir), true).expect("a valid file");
+    let (s, st) = other.deserialize(&good);
+    assert_refused(&other, s, &["other aircraft data"]);
+    assert!(st.is_null());
     // wrong sizes and NULL pointers
     let b = instance("sizes");
     let (_, mut st) = b.get_state();
@@ -565,6 +573,12 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
     assert_refused(&b, b.set_state(junk.as_mut_ptr() as fmi2FMUstate), &["not point to a live helideck FMU state"]);
     assert_eq!(b.reset(), fmi2OK);
     assert_refused(&b, unsafe { (b.api.fmi2GetFMUstate)(b.c, null_mut()) }, &["NULL"]);
+    assert_eq!(b.reset(), fmi2OK);
+    let mut foreign = junk.as_mut_ptr() as fmi2FMUstate;
+    assert_refused(&b, b.free_state(&mut foreign), &["fmi2FreeFMUstate", "not point to a live helideck FMU state"]);
+    assert_eq!(b.reset(), fmi2OK);
+    let mut n = 0usize;
+    assert_refused(&b, unsafe { (b.api.fmi2SerializedFMUstateSize)(b.c, null_mut(), &mut n) }, &["fmi2SerializedFMUstateSize", "NULL"]);
     assert_eq!(b.reset(), fmi2OK);
     assert_eq!(b.free_state(&mut st), fmi2OK);
     assert_eq!(b.free_state(&mut st), fmi2OK, "freeing a NULL state is a no-op");

@@ -477,7 +477,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
-        let (bytes, _) = unsafe { arrays(serializedState as *const u8, size, serializedState)? };
+        if serializedState.is_null() && size > 0 {
+            return Err(format!("serializedState is NULL but size = {size}"));
+        }
+        let (_, bytes) = unsafe { arrays(serializedState, size, serializedState as *const u8)? };
         let snap = Snapshot::deserialize(bytes).map_err(|e| format!("serialized state refused: {e}"))?;
         if snap.aircraft_digest != inst.aircraft_digest {
             return Err("serialized state refused: it was made with other aircraft data (resources/sh2f.toml differs)".into());
@@ -641,4 +644,30 @@ pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind
         unsafe { *value = c"no step is pending: fmi2DoStep always completes before it returns".as_ptr() };
         OK
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Aircraft;
+
+    fn boxed() -> fmi2Component {
+        let log = Logger::new(None, std::ptr::null_mut(), "unit", false);
+        let inst = Instance::new(log, false, Aircraft::sh2f(), 0).expect("instance");
+        Box::into_raw(Box::new(inst)) as fmi2Component
+    }
+
+    #[test]
+    fn a_panic_inside_a_call_is_caught_answered_fmi2error_and_leaves_the_instance_readable() {
+        let c = boxed();
+        assert_eq!(call(c, Function::SetupExperiment, String::new, |_| panic!("injected fault")), fmi2Error);
+        let inst = unsafe { &mut *(c as *mut Instance) };
+        assert_eq!(inst.core.state, CallState::Error);
+        let mut x = 0.0;
+        let v = [super::super::variables::vr::SHIP_ROLL];
+        assert_eq!(unsafe { fmi2GetReal(c, v.as_ptr(), 1, &mut x) }, fmi2OK, "Get* still allowed in the Error state");
+        assert_eq!(unsafe { fmi2Reset(c) }, fmi2OK);
+        assert_eq!(inst.core.state, CallState::Instantiated);
+        unsafe { fmi2FreeInstance(c) };
+    }
 }

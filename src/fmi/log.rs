@@ -21,9 +21,6 @@ pub struct Logger {
     enabled: [bool; LOG_CATEGORIES.len()],
 }
 
-// The environment pointer is the importer's; it is only handed back to the importer's own logger.
-unsafe impl Send for Logger {}
-
 /// Result of fmi2SetDebugLogging: names that are not declared categories.
 pub struct UnknownCategories(pub Vec<String>);
 
