@@ -2,10 +2,19 @@
 
 pub mod calibrate;
 pub mod default_run;
+pub mod envelope;
 pub mod fmu;
 pub mod fmu_docs;
+pub mod history_plot;
+pub mod linechart;
+pub mod motion;
 pub mod package;
+pub mod png;
+pub mod polar;
+pub mod report;
+pub mod simulate;
 pub mod thresholds;
+pub mod timeseries;
 pub mod units;
 
 use std::fmt;
