@@ -318,7 +318,8 @@ fn cancel_step_derivatives_and_status_queries_answer_as_the_capability_flags_say
         assert!(!CStr::from_ptr(s).to_bytes().is_empty());
     }
     assert_eq!((st, t, b), (fmi2OK, 2.0, fmi2False));
-    let refusals: [(&str, Box<dyn Fn(&Instance) -> fmi2Status>); 6] = [
+    type Probe = Box<dyn Fn(&Instance) -> fmi2Status>;
+    let refusals: [(&str, Probe); 6] = [
         ("fmi2GetIntegerStatus", Box::new(|x: &Instance| unsafe { (x.api.fmi2GetIntegerStatus)(x.c, fmi2DoStepStatus, &mut 0) })),
         ("fmi2GetRealStatus", Box::new(|x: &Instance| unsafe { (x.api.fmi2GetRealStatus)(x.c, 77, &mut 0.0) })),
         ("fmi2CancelStep", Box::new(|x: &Instance| unsafe { (x.api.fmi2CancelStep)(x.c) })),
@@ -770,7 +771,7 @@ fn bad_step_sizes_and_communication_points_are_refused_and_ulp_drift_accepted() 
         t_sum += h;
     }
     let next = 2000.0 * h;
-    let ulp = next.next_up() - next;
+    let ulp = f64::from_bits(next.to_bits() + 1) - next;
     assert_eq!(by_product.do_step(next + 4.0 * ulp, h), fmi2OK, "{}", by_product.last_message());
     assert_refused(&by_sum, by_sum.do_step(t_sum + 1e-9, h), &["does not continue", "expected"]);
     // after terminate
@@ -784,10 +785,11 @@ fn bad_step_sizes_and_communication_points_are_refused_and_ulp_drift_accepted() 
 fn physically_extreme_valid_conditions_give_finite_outputs_and_the_right_status() {
     let w = Aircraft::sh2f().weight_n;
     // (case, inputs, step, lowest and highest status that is right)
-    let cases: [(&str, &[(u32, f64)], f64, (i32, i32)); 6] = [
+    type Case<'a> = (&'a str, &'a [(u32, f64)], f64, (i32, i32));
+    let cases: [Case; 6] = [
         ("roll 89 deg", &[(vr::SHIP_ROLL, 89f64.to_radians())], 1.0, (2, 3)),
         ("roll -89 deg", &[(vr::SHIP_ROLL, -89f64.to_radians())], 1.0, (2, 3)),
-        ("200 m/s beam wind", &[(vr::WIND_SPEED, 200.0), (vr::WIND_DIRECTION, 1.5707963267948966)], 1.0, (2, 3)),
+        ("200 m/s beam wind", &[(vr::WIND_SPEED, 200.0), (vr::WIND_DIRECTION, std::f64::consts::FRAC_PI_2)], 1.0, (2, 3)),
         ("thrust twice the weight", &[(vr::ROTOR_THRUST, 2.0 * w)], 1.0, (3, 3)),
         ("deck falling at 2 g", &[(vr::SHIP_ACCEL_Z, -2.0 * STANDARD_GRAVITY)], 1.0, (3, 3)),
         ("a step of 1e9 s", &[(vr::SHIP_ROLL, 0.1)], 1e9, (0, 0)),
@@ -837,6 +839,7 @@ fn run_case(inst: &Instance, roll: f64, steps: usize) -> Vec<(Vec<u64>, Vec<i32>
 }
 
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn hundreds_of_live_instances_give_the_results_of_one_alone() {
     let rolls: Vec<f64> = (0..300).map(|i| 0.002 * i as f64).collect();
     let alone: Vec<_> = rolls.iter().map(|&r| run_case(&without_limits(instance("alone")), r, 2)).collect();

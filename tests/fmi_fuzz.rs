@@ -252,11 +252,9 @@ impl Harness<'_> {
                 let t = match o {
                     TimeOffset::Exact => self.time,
                     TimeOffset::Ulps(n) => {
-                        let mut t = self.time;
-                        for _ in 0..n.unsigned_abs() {
-                            t = if *n > 0 { t.next_up() } else { t.next_down() };
-                        }
-                        t
+                        let a = self.time.abs();
+                        let ulp = if a == 0.0 { f64::from_bits(1) } else { f64::from_bits(a.to_bits() + 1) - a };
+                        self.time + f64::from(*n) * ulp
                     }
                     TimeOffset::Seconds(d) => self.time + d,
                 };

@@ -48,7 +48,8 @@ fn readme_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() 
     ] {
         assert!(body.contains(case), "misuse table lacks {case:?}");
     }
-    let html = fmu_docs::index_html();
+    let html = fmu_docs::index_html(Some("2.35"));
     assert!(html.contains("<table>") && html.contains("illegal call sequence"), "index.html carries the misuse table");
     assert!(html.contains("<code>gear.left.normalForce</code>"), "index.html carries the variable table");
+    assert!(html.contains("glibc 2.35 or newer"), "index.html states the binary's glibc requirement");
 }

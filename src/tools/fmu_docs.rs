@@ -194,8 +194,12 @@ fn variables_html() -> String {
     s
 }
 
-/// `documentation/index.html`.
-pub fn index_html() -> String {
+/// `documentation/index.html`; `glibc` is the binary's newest glibc symbol version, when known.
+pub fn index_html(glibc: Option<&str>) -> String {
+    let platform = match glibc {
+        Some(v) => format!("Linux x86_64 (<code>binaries/linux64</code>) with glibc {v} or newer (the newest glibc symbol version the binary uses)"),
+        None => "Linux x86_64 (<code>binaries/linux64</code>)".to_string(),
+    };
     let misuse = section(README, MISUSE_HEADING).map(markdown_html).unwrap_or_default();
     let count = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).count();
     format!(
@@ -246,7 +250,7 @@ by backward differences over the previous step (rates 0 on the first step, accel
 <li>Past lift-off nothing is simulated: the lifted wheel reports 0, the other two share the load by the lever rule, and <code>helo.*</code> report the onset values; the status is tipping.</li>
 <li>Limit angles are searched within 60 deg either side of a level deck.</li>
 <li>Inertias and the stopped/folded-rotor aerodynamics are estimates (marked in the data file); the turning-rotor and fuselage terms are fitted to the reference tables.</li>
-<li>Binary: Linux x86_64 (<code>binaries/linux64</code>), built against glibc 2.34 or newer.</li>
+<li>Binary: {platform}.</li>
 </ul>
 
 <h2>Behaviour under misuse</h2>
@@ -264,5 +268,6 @@ by backward differences over the previous step (rates 0 on the first step, accel
         variables = variables_html(),
         displays = display_units_text(),
         misuse = misuse,
+        platform = platform,
     )
 }

@@ -97,7 +97,7 @@ pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
     let mut zip = zip::ZipWriter::new(file);
     let text = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
     let exe = text.unix_permissions(0o755);
-    let html = fmu_docs::index_html();
+    let html = fmu_docs::index_html(glibc_requirement(&binary).as_deref());
     let entries: [(String, &[u8], SimpleFileOptions); 4] = [
         ("modelDescription.xml".into(), MODEL_DESCRIPTION_XML.as_bytes(), text),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary, exe),
@@ -111,6 +111,30 @@ pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
     }
     zip.finish().map_err(|e| fail(&e))?;
     Ok(())
+}
+
+/// The newest glibc symbol version the binary asks for (`GLIBC_2.35`): the oldest Linux it loads on.
+pub fn glibc_requirement(binary: &[u8]) -> Option<String> {
+    const TAG: &[u8] = b"GLIBC_2.";
+    let mut best: Option<(u32, u32)> = None;
+    let mut i = 0;
+    while let Some(at) = binary[i..].windows(TAG.len()).position(|w| w == TAG) {
+        let start = i + at + TAG.len();
+        let digits = |from: usize| binary[from..].iter().take_while(|b| b.is_ascii_digit()).count();
+        let n = digits(start);
+        if n > 0 {
+            let minor: u32 = std::str::from_utf8(&binary[start..start + n]).ok()?.parse().ok()?;
+            let patch = if binary.get(start + n) == Some(&b'.') {
+                let m = digits(start + n + 1);
+                std::str::from_utf8(&binary[start + n + 1..start + n + 1 + m]).ok().and_then(|t| t.parse().ok()).unwrap_or(0)
+            } else {
+                0
+            };
+            best = best.max(Some((minor, patch)));
+        }
+        i = start;
+    }
+    best.map(|(minor, patch)| if patch > 0 { format!("2.{minor}.{patch}") } else { format!("2.{minor}") })
 }
 
 /// Unzips an FMU into `dir` (emptied first), as an importer does before loading it.

@@ -16,7 +16,7 @@ fn bench(c: &mut Criterion) {
     for (name, limits) in [("limits_off", false), ("limits_on", true)] {
         let inst = support::instance(name);
         assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
-        assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[15.4, 1.5707963267948966]), fmi2OK);
+        assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[15.4, std::f64::consts::FRAC_PI_2]), fmi2OK);
         assert_eq!(inst.initialize(), fmi2OK);
         let mut k = 0u64;
         c.bench_function(&format!("fmu_step/{name}/set_roll+doStep"), |b| {
@@ -48,7 +48,7 @@ fn bench(c: &mut Criterion) {
             let t = k as f64 * h;
             values[0] = 0.2 * (0.1 * k as f64).sin();
             values[9] = 15.4;
-            values[10] = 1.5707963267948966;
+            values[10] = std::f64::consts::FRAC_PI_2;
             let api = inst.api;
             let s = unsafe {
                 (api.fmi2SetReal)(inst.c, inputs.as_ptr(), inputs.len(), values.as_ptr())
