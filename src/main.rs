@@ -25,6 +25,8 @@ enum Command {
     Report(tools::report::Args),
     /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
     EstimateTables,
+    /// Write the FMU, target/fmu/helideck.fmu (FMI 2.0 Co-Simulation).
+    Package(tools::package::Args),
     /// Synthetic deck motion at the landing spot for a sea state, ship and heading to the waves (CSV).
     Motion(tools::motion::Args),
     /// Run a ship-motion time history through the model: outputs CSV, PNG and a summary.
@@ -44,7 +46,9 @@ fn main() -> ExitCode {
         }
         Some(Command::Motion(a)) => tools::motion::run(&a),
         Some(Command::Simulate(a)) => tools::simulate::run(&a),
-        None => Err(tools::ToolError::new("no subcommand yet; try `helideck --help`")),
+        Some(Command::Package(a)) => tools::package::run(&a),
+        // The main job: package the FMU and run the default scenario through its C ABI.
+        None => tools::default_run::run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

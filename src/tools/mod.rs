@@ -1,13 +1,17 @@
 //! The tools room: command line, packaging, plots. They call the model (or the FMU) and hold no physics.
 
 pub mod calibrate;
+pub mod default_run;
 pub mod envelope;
+pub mod fmu;
+pub mod fmu_docs;
+pub mod history_plot;
 pub mod linechart;
+pub mod motion;
+pub mod package;
 pub mod png;
 pub mod polar;
 pub mod report;
-pub mod history_plot;
-pub mod motion;
 pub mod simulate;
 pub mod thresholds;
 pub mod timeseries;
