@@ -165,7 +165,7 @@ pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vecto
     // Disc angle of attack, + when the air flows up through the disc, and the wind angle from the nose
     // (where the air comes FROM, + toward port) in body axes; only the tabulated sets need them.
     let angles = || {
-        let v_xy = v_b.x.hypot(v_b.y);
+        let v_xy = (v_b.x * v_b.x + v_b.y * v_b.y).sqrt();
         let alpha = if v_xy > 0.0 || v_b.z != 0.0 { v_b.z.atan2(v_xy) } else { 0.0 };
         let psi_wa = if v_xy > 0.0 { (-v_b.y).atan2(-v_b.x) } else { 0.0 };
         (alpha, psi_wa)

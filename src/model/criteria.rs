@@ -67,7 +67,8 @@ fn rigid_normal_loads(ac: &Aircraft, eq: &Equilibrium) -> [f64; 3] {
 /// Margins of a 3-wheel solution (MODEL.md section 5).
 pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
     let pressing_n = -eq.load_n.z;
-    let f_xy = eq.load_n.x.hypot(eq.load_n.y);
+    // sqrt of the sum of squares, not hypot: hypot@GLIBC_2.35 would raise the FMU binary's glibc floor
+    let f_xy = (eq.load_n.x * eq.load_n.x + eq.load_n.y * eq.load_n.y).sqrt();
     let capacity = cfg.friction_efficiency * cfg.friction * pressing_n;
     let slide = if capacity > 0.0 {
         1.0 - f_xy / capacity

@@ -113,7 +113,7 @@ pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
     Ok(())
 }
 
-/// The newest glibc symbol version the binary asks for (`GLIBC_2.35`): the oldest Linux it loads on.
+/// The newest glibc symbol version the binary asks for (for example `GLIBC_2.34`): the oldest Linux it loads on.
 pub fn glibc_requirement(binary: &[u8]) -> Option<String> {
     const TAG: &[u8] = b"GLIBC_2.";
     let mut best: Option<(u32, u32)> = None;
