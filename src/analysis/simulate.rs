@@ -6,7 +6,8 @@ use nalgebra::Vector3;
 
 use crate::model::{Aircraft, Assessment, Config, DeckState, InputError, LimitSeed, Status, assess, limit_angles};
 
-/// The FMU's outputs in INTERFACE.md order: the column names of a run's CSV.
+/// The FMU's outputs in INTERFACE.md order: the column names of a run's CSV (tests/fmu_docs.rs checks them
+/// against modelDescription.xml).
 pub const OUTPUT_NAMES: [&str; 24] = [
     "gear.right.normalForce",
     "gear.left.normalForce",
