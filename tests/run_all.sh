@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# The whole test suite, from a bare Debian 12 machine with the Rust toolchain and Python 3.11:
+#   bash tests/run_all.sh
+# Phases: apt packages, Python venv (.venv, pinned), release build, FMU packaging, cargo test, valgrind
+# memcheck of the ABI tests (tests/memcheck.sh, when present), pytest over tests/python (fmpy, libcosimpy,
+# ecospy). Fails on the first failing phase; prints how long each phase took. Re-running reuses the venv
+# (reinstalled only when tests/python/requirements.txt changes) and cargo's incremental target/.
+# CI (.ci/run) execs this same script.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+ROOT=$PWD
+VENV=$ROOT/.venv
+REQ=$ROOT/tests/python/requirements.txt
+# apt: libtbb12 for ecospy's libecosc.so; valgrind for tests/memcheck.sh; pkg-config, libfontconfig1-dev
+# and fonts-dejavu-core for plotters (font-kit links fontconfig; charts need a font); binutils for the
+# objdump check of the FMU's glibc needs; python3-venv in case python3 is Debian's own.
+APT_PACKAGES=(libtbb12 valgrind pkg-config libfontconfig1-dev fonts-dejavu-core binutils python3-venv)
+
+PHASES=()
+CURRENT=""
+T0=$EPOCHREALTIME
+PHASE_T0=$T0
+
+section() {
+    finish_phase
+    CURRENT=$1
+    PHASE_T0=$EPOCHREALTIME
+    printf '\n==================== %s ====================\n' "$1"
+}
+finish_phase() {
+    if [[ -n $CURRENT ]]; then
+        PHASES+=("$(awk -v n="$CURRENT" -v a="$PHASE_T0" -v b="$EPOCHREALTIME" 'BEGIN { printf "%-12s %8.1f s", n, b - a }')")
+        CURRENT=""
+    fi
+}
+summary() {
+    local rc=$?
+    local failed=$CURRENT
+    finish_phase
+    printf '\n==================== summary ====================\n'
+    printf '%s\n' "${PHASES[@]}"
+    awk -v a="$T0" -v b="$EPOCHREALTIME" 'BEGIN { printf "%-12s %8.1f s\n", "total", b - a }'
+    if [[ $rc -eq 0 ]]; then
+        echo "run_all: all phases passed"
+    else
+        echo "run_all: FAILED in phase '${failed:-setup}' (exit $rc)"
+    fi
+}
+trap summary EXIT
+
+section "machine"
+uname -srm
+echo "cores: $(nproc)"
+ldd --version | head -1
+cargo --version
+rustc --version
+
+section "apt"
+missing=()
+for p in "${APT_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [[ ${CI:-} == true || ${#missing[@]} -gt 0 ]]; then
+    SUDO=()
+    if [[ $(id -u) -ne 0 ]]; then
+        command -v sudo >/dev/null || { echo "not root and no sudo: install ${missing[*]} by hand"; exit 1; }
+        SUDO=(sudo -n)
+    fi
+    export DEBIAN_FRONTEND=noninteractive
+    "${SUDO[@]}" apt-get update -q
+    "${SUDO[@]}" apt-get install -y -q --no-install-recommends "${APT_PACKAGES[@]}"
+else
+    echo "all present: ${APT_PACKAGES[*]}"
+fi
+
+section "venv"
+PY=${PYTHON:-python3}
+"$PY" -c 'import sys; assert sys.version_info[:2] >= (3, 11), sys.version; print("python", sys.version.split()[0])'
+if ! "$VENV/bin/python" -c 'import sys' 2>/dev/null; then
+    rm -rf "$VENV"
+    "$PY" -m venv "$VENV"
+fi
+want=$(sha256sum "$REQ" | cut -d' ' -f1)
+if [[ $(cat "$VENV/.requirements.sha256" 2>/dev/null) != "$want" ]]; then
+    PIP_NO_INPUT=1 "$VENV/bin/python" -m pip install --disable-pip-version-check -q -r "$REQ"
+    echo "$want" >"$VENV/.requirements.sha256"
+else
+    echo "reusing $VENV (requirements unchanged)"
+fi
+"$VENV/bin/python" -c 'import fmpy, libcosimpy.CosimExecution, ecospy, pytest; print("fmpy", fmpy.__version__, "| pytest", pytest.__version__)'
+
+section "build"
+cargo build --release --locked
+
+section "package"
+cargo run --release --locked -- package
+test -s target/fmu/helideck.fmu || { echo "cargo run --release -- package wrote no target/fmu/helideck.fmu"; exit 1; }
+ls -l target/fmu/helideck.fmu
+
+section "cargo test"
+cargo test --release --locked
+
+section "memcheck"
+if [[ -f tests/memcheck.sh ]]; then
+    bash tests/memcheck.sh
+else
+    echo "tests/memcheck.sh not present: nothing to check"
+fi
+
+section "pytest"
+set +e
+"$VENV/bin/python" -m pytest tests/python -ra -p no:cacheprovider
+rc=$?
+set -e
+if [[ $rc -eq 5 ]]; then
+    echo "pytest collected no tests: that is a failure"
+    exit 1
+fi
+[[ $rc -eq 0 ]] || exit "$rc"
