@@ -21,8 +21,8 @@ FMU_PATH = Path(os.environ.get("HELIDECK_FMU", REPO / "target" / "fmu" / "helide
 BIN_PATH = Path(os.environ.get("HELIDECK_BIN", REPO / "target" / "release" / "helideck"))
 
 #: Gross weight of the default SH-2F: 12,800 lbf = 56,937.24 N (MODEL.md section 6, reference analysis).
-#: The FMU's aircraft.mass default is 5,805.98 kg, i.e. 56,937.21 N at g = 9.80665: the 1 N tolerance of
-#: the force balance covers the rounding of the mass to 0.01 kg.
+#: INTERFACE.md rounds the aircraft.mass default to 5,805.98 kg (56,937.21 N at g = 9.80665): the 1 N
+#: tolerance of the force balance covers that rounding.
 WEIGHT_N = 56937.24
 #: Share of the weight on the tail wheel on a level deck, a / wb (MODEL.md section 6, reference data).
 TAIL_SHARE = 0.2065
@@ -153,7 +153,7 @@ def assert_ramp_physics(r: Ramp, oracle: Thresholds, who: str) -> tuple[float, f
     assert i_s < i_l, (f"{who}: lift-off at {math.degrees(r.roll[i_l]):.3f} deg came before sliding at "
                        f"{math.degrees(r.roll[i_s]):.3f} deg")
     assert oracle.slide_roll is not None and oracle.liftoff_roll is not None, f"{who}: oracle {oracle.raw}"
-    eps = 1e-9
+    eps = 1e-7  # rad: the command's root is interpolated inside a 0.0025-deg interval; the ramp step is 0.02 deg
     for name, i, thr in (("slide", i_s, oracle.slide_roll), ("lift-off", i_l, oracle.liftoff_roll)):
         lo, hi = r.roll[i - 1], r.roll[i]
         assert lo - eps < thr <= hi + eps, (

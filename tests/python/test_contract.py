@@ -7,6 +7,7 @@ import ctypes
 import math
 import re
 import zipfile
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
@@ -56,6 +57,12 @@ DeSerializeFMUstate GetDirectionalDerivative SetRealInputDerivatives GetRealOutp
 GetStatus GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
 
 
+def raw_variables(fmu_path) -> dict:
+    """name -> attributes of each ScalarVariable as written (fmpy fills in FMI's defaults, e.g. `initial`)."""
+    root = ET.fromstring(zipfile.ZipFile(fmu_path).read("modelDescription.xml"))
+    return {sv.get("name"): sv.attrib for sv in root.iter("ScalarVariable")}
+
+
 def unit_of(v):
     return v.unit or (v.declaredType.unit if v.declaredType else None)
 
@@ -76,11 +83,11 @@ def test_model_description_header(model_description):
 
 
 @pytest.mark.parametrize("name, unit", INPUTS)
-def test_input(variables, name, unit):
+def test_input(variables, fmu_path, name, unit):
     v = variables.get(name)
     assert v is not None, f"no input {name}"
     assert (v.type, v.causality, v.variability) == ("Real", "input", "continuous"), (v.type, v.causality, v.variability)
-    assert v.initial is None, f"{name}: inputs carry no initial attribute (FMI-NOTES.md)"
+    assert "initial" not in raw_variables(fmu_path)[name], f"{name}: inputs carry no initial attribute (FMI-NOTES.md)"
     assert float(v.start) == 0.0 and unit_of(v) == unit, (v.start, unit_of(v))
 
 
@@ -90,7 +97,9 @@ def test_parameter(variables, name, type_, unit, variability, default):
     assert v is not None, f"no parameter {name}"
     assert (v.type, v.causality, v.variability, v.initial) == (type_, "parameter", variability, "exact")
     start = {"Real": float, "Integer": int, "Boolean": lambda s: str(s).lower() == "true"}[type_](v.start)
-    assert start == default, f"{name} start {v.start}, INTERFACE.md says {default}"
+    # INTERFACE.md gives Real defaults to the digits shown (aircraft.mass 5805.98 kg is 12,800 lbf / g rounded)
+    ok = math.isclose(start, default, abs_tol=0.005) if type_ == "Real" else start == default
+    assert ok, f"{name} start {v.start}, INTERFACE.md says {default}"
     assert (dimensionless(unit_of(v)) if unit is None else unit_of(v) == unit), f"{name} unit {unit_of(v)}"
 
 
@@ -100,7 +109,7 @@ def test_output(variables, model_description, name, type_, unit):
     assert v is not None, f"no output {name}"
     want_var = "continuous" if type_ == "Real" else "discrete"
     assert (v.type, v.causality, v.variability) == (type_, "output", want_var)
-    assert v.initial in (None, "calculated") and v.start is None
+    assert v.initial in (None, "calculated") and v.start is None, (v.initial, v.start)
     assert (dimensionless(unit_of(v)) if unit is None else unit_of(v) == unit), f"{name} unit {unit_of(v)}"
     assert v in [u.variable for u in model_description.outputs], f"{name} missing from ModelStructure/Outputs"
 

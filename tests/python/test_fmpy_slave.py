@@ -201,3 +201,18 @@ def test_differentiate_angles_matches_rates_given_as_inputs(new_slave):
             assert abs(a[n] - b[n]) <= 1e-9 * max(1.0, abs(b[n])), f"step {k}: {n} derived {a[n]} given {b[n]}"
         differs |= any(abs(a[n] - ignored.outputs()[n]) > 1e-6 for n in h.NORMALS)
     assert differs, "the rates made no difference to the loads: the comparison cannot detect a wrong derivation"
+
+
+def test_thrust_above_weight_is_airborne_with_unloaded_wheels(new_slave):
+    """rotor.thrust along the shaft beyond the weight lifts the helicopter: status airborne, no wheel load,
+    every output finite."""
+    s = new_slave().initialize()
+    s.step(H, **{"rotor.thrust": 1.2 * h.WEIGHT_N})
+    out = s.outputs()
+    assert out["status"] == h.AIRBORNE, f"status {out['status']} with thrust 1.2 W"
+    assert all(out[n] == 0.0 for n in h.NORMALS + h.SIDES + h.DRAGS), {n: out[n] for n in h.NORMALS}
+    assert all(math.isfinite(v) for v in out.values())
+    s.step(H, **{"rotor.thrust": 0.5 * h.WEIGHT_N})
+    out = s.outputs()
+    total = sum(out[n] for n in h.NORMALS)
+    assert out["status"] == h.SECURE and abs(total - 0.5 * h.WEIGHT_N) <= 1.0, (out["status"], total)
