@@ -118,14 +118,16 @@ def test_damaged_serialized_state_is_refused(new_slave):
     before = s.outputs()
     flipped = bytearray(blob)
     flipped[len(blob) // 2] ^= 0x5A
-    for name, bad in (("truncated", blob[:-1]), ("one byte flipped", bytes(flipped)), ("empty", b"\0")):
+    for name, bad in (("truncated", blob[:-1]), ("one byte flipped", bytes(flipped)), ("one byte", b"\0")):
         with pytest.raises(FMICallException) as e:
             s.fmu.deSerializeFMUstate(bad)
         assert e.value.status == FMI2_ERROR, f"{name} state bytes: status {e.value.status}"
-    # The instance still holds its own state; a good blob still restores.
-    s.fmu.setFMUstate(state)
-    assert s.outputs() == before
+        assert s.errors(), f"{name} state bytes refused without a logged message"
+        # after fmi2Error FMI 2.0 allows restoring a state: the saved one brings the instance back
+        s.fmu.setFMUstate(state)
+        assert s.outputs() == before
     s.fmu.freeFMUstate(state)
+    s.step(H)  # and it steps on
 
 
 def reference_outputs(new_slave, steps: int, roll: float) -> dict:
