@@ -3,7 +3,7 @@ it, and nothing here asserts a time). Prints a markdown table for tests/records/
 
     .venv/bin/python tests/python/bench_importers.py [--steps N] [--repeats R]
 
-Each figure is the median over R runs of (wall time of N steps) / N, on a level deck with constant inputs,
+Each figure is the median over R runs of (time of N steps) / N, wall and process CPU, on a level deck with constant inputs,
 once with output.limits true (the default: both limit angles searched every step, seeded by the previous
 step) and once false. What one "step" includes differs by importer, as a user meets it:
 - fmpy simulate_fmu: the whole Python loop (input application, doStep, recording the outputs).
@@ -28,13 +28,16 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import helideck_fmu as h  # noqa: E402
 
 
-def median_per_step(fn, steps: int, repeats: int) -> float:
-    runs = []
+def median_per_step(fn, steps: int, repeats: int) -> tuple[float, float]:
+    """(median wall time, median process CPU time) per step, s. CPU time is the steadier figure on a
+    shared machine; it counts every thread of the process (libcosim and ecos may use workers)."""
+    wall, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         fn(steps)
-        runs.append((time.perf_counter() - t0) / steps)
-    return statistics.median(runs)
+        wall.append((time.perf_counter() - t0) / steps)
+        cpu.append((time.process_time() - c0) / steps)
+    return statistics.median(wall), statistics.median(cpu)
 
 
 def fmpy_simulate(limits: bool):
@@ -103,7 +106,7 @@ def main():
     print(f"machine: {platform.machine()}, {platform.python_implementation()} {platform.python_version()}, "
           f"{Path('/proc/cpuinfo').read_text().split('model name')[1].split(':')[1].splitlines()[0].strip()}")
     print(f"FMU: {h.FMU_PATH}; {a.steps} steps of 0.01 s per run, median of {a.repeats} runs\n")
-    print("| importer | per step, limits on | per step, limits off |")
+    print("| importer | per step, limits on: wall / CPU | per step, limits off: wall / CPU |")
     print("|---|---|---|")
     for name, make in (("fmpy simulate_fmu", fmpy_simulate), ("fmpy FMU2Slave.doStep", fmpy_dostep),
                        ("libcosim (libcosimpy) step(N)", libcosim), ("ecos (ecospy) step(N)", ecos)):
@@ -112,9 +115,9 @@ def main():
             fn = make(limits)
             fn(min(100, a.steps))  # warm up (first-step search is unseeded)
             cells.append(median_per_step(fn, a.steps, a.repeats))
-        print(f"| {name} | {cells[0] * 1e6:.2f} us | {cells[1] * 1e6:.2f} us |")
+        print(f"| {name} | " + " | ".join(f"{w * 1e6:.2f} / {c * 1e6:.2f} us" for w, c in cells) + " |")
         sys.stdout.flush()
-    assert all(math.isfinite(x) for x in cells)
+        assert all(math.isfinite(x) for cell in cells for x in cell)
 
 
 if __name__ == "__main__":
