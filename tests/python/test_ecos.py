@@ -102,3 +102,26 @@ def test_ecos_port_beam_wind_lowers_the_slide_roll(ecos, oracle, calm_onsets):
                                      oracle(wind_speed_mps=wind, wind_dir_rad=h.PORT_BEAM),
                                      "ecos, 30 kt port beam")
     assert slide < calm_onsets[0] - math.radians(0.5)
+
+
+def test_ecos_parameter_set_wet_deck(fmu_path, oracle):
+    """A parameter set applied at init (deck.friction 0.3, wet deck): the slide roll falls to the command
+    line's wet-deck figure and a 15-deg roll, safe on a worn deck, slides."""
+    structure = EcosSimulationStructure()
+    structure.add_model(M, fmu_path)
+    assert structure.add_parameter_set("wet", {f"{M}::deck.friction": 0.3})
+    sim = EcosSimulation(structure=structure, step_size=STEP)
+    try:
+        assert sim.init(parameter_set="wet")
+        sim.set_real(f"{M}::ship.roll", math.radians(15.0))
+        sim.step(1)
+        assert sim.get_real(f"{M}::deck.friction") == 0.3
+        wet = oracle(friction=0.3).slide_roll
+        assert wet < oracle().slide_roll
+        assert abs(sim.get_real(f"{M}::limit.slideRoll") - wet) <= h.LIMIT_CELL_RAD
+        assert wet < math.radians(15.0) and sim.get_bool(f"{M}::slide.active")
+        assert sim.get_integer(f"{M}::status") == h.SLIDING
+    finally:
+        sim.terminate()
+        sim.free()
+        structure.free()

@@ -113,3 +113,32 @@ def test_libcosim_port_beam_wind_lowers_the_slide_roll(fmu_path, oracle, calm_on
                                      "libcosim, 30 kt port beam")
     assert c.real("wind.speed") == wind
     assert slide < calm_onsets[0] - math.radians(0.5)
+
+
+def test_libcosim_two_instances_with_their_own_friction(fmu_path, oracle):
+    """Two helideck slaves in one execution, deck.friction set as initial values (wet 0.3, dry 0.7), the same
+    15-deg deck: the wet one slides, the dry one holds, each limit at its own command-line figure."""
+    log_output_level(CosimLogLevel.WARNING)
+    execution = CosimExecution.from_step_size(step_size=STEP_NS)
+    slaves = {f: CosimLocalSlave(fmu_path=fmu_path, instance_name=f"helo_{f}") for f in (0.3, 0.7)}
+    index = {f: execution.add_local_slave(local_slave=s) for f, s in slaves.items()}
+    assert sorted(index.values()) == [0, 1], get_last_error_message()
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    override = CosimManipulator.create_override()
+    execution.add_manipulator(manipulator=override)
+    vr = {v.name.decode(): v.reference for v in execution.slave_variables(index[0.3])}
+    for f, i in index.items():
+        assert execution.real_initial_value(i, vr["deck.friction"], f), get_last_error_message()
+        assert override.slave_real_values(i, [vr["ship.roll"]], [math.radians(15.0)])
+    assert execution.step(step_count=3), get_last_error_message()
+    got = {}
+    for f, i in index.items():
+        friction, limit = observer.last_real_values(i, [vr["deck.friction"], vr["limit.slideRoll"]])
+        sliding = observer.last_boolean_values(i, [vr["slide.active"]])[0]
+        assert friction == f
+        expected = oracle(friction=f).slide_roll
+        assert abs(limit - expected) <= h.LIMIT_CELL_RAD, (f, math.degrees(limit), math.degrees(expected))
+        got[f] = (limit, bool(sliding))
+    assert got[0.3][0] < math.radians(15.0) < got[0.7][0]
+    assert got[0.3][1] and not got[0.7][1], got
