@@ -8,6 +8,7 @@ once with output.limits true (the default: both limit angles searched every step
 step) and once false. What one "step" includes differs by importer, as a user meets it:
 - fmpy simulate_fmu: the whole Python loop (input application, doStep, recording the outputs).
 - fmpy doStep: FMU2Slave.doStep alone, one ctypes call per step, no get/set.
+- fmpy setReal + doStep, rolling deck: as above after setting ship.roll (10 deg amplitude, 10 s period).
 - libcosim: CosimExecution.step(N), one C call for N steps; libcosim's last-value observer reads every
   variable after each step.
 - ecos: EcosSimulation.step(N), one C call for N steps.
@@ -69,6 +70,33 @@ def fmpy_dostep(limits: bool):
     return run
 
 
+def fmpy_dostep_moving(limits: bool):
+    """doStep after a setReal of ship.roll each step: a 10-deg, 10-s roll, so the limit search's seed
+    moves (the limit angles depend on the roll rate only through the inputs, which stay 0 here)."""
+    from ctypes import c_double, c_uint
+
+    from fmpy import extract, read_model_description
+
+    from slave import Slave
+
+    md = read_model_description(str(h.FMU_PATH))
+    s = Slave(md, extract(str(h.FMU_PATH)), **{"output.limits": limits}).initialize()
+    vr = (c_uint * 1)(s.var("ship.roll").valueReference)
+    state = {"t": 0.0}
+
+    def run(n):
+        do, set_real, c = s.fmu.fmi2DoStep, s.fmu.fmi2SetReal, s.fmu.component
+        t = state["t"]
+        val = (c_double * 1)()
+        for _ in range(n):
+            val[0] = 0.1745 * math.sin(0.628 * t)
+            set_real(c, vr, 1, val)
+            do(c, t, 0.01, 1)
+            t += 0.01
+        state["t"] = t
+    return run
+
+
 def libcosim(limits: bool):
     from test_libcosim import Cosim
 
@@ -109,6 +137,7 @@ def main():
     print("| importer | per step, limits on: wall / CPU | per step, limits off: wall / CPU |")
     print("|---|---|---|")
     for name, make in (("fmpy simulate_fmu", fmpy_simulate), ("fmpy FMU2Slave.doStep", fmpy_dostep),
+                       ("fmpy setReal(ship.roll) + doStep, rolling deck", fmpy_dostep_moving),
                        ("libcosim (libcosimpy) step(N)", libcosim), ("ecos (ecospy) step(N)", ecos)):
         cells = []
         for limits in (True, False):
