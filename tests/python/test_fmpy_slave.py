@@ -218,3 +218,15 @@ def test_thrust_above_weight_is_airborne_with_unloaded_wheels(new_slave):
     out = s.outputs()
     total = sum(out[n] for n in h.NORMALS)
     assert out["status"] == h.SECURE and abs(total - 0.5 * h.WEIGHT_N) <= 1.0, (out["status"], total)
+
+
+def test_instances_stepped_in_parallel_threads_match_one_alone(new_slave):
+    """ctypes releases the GIL during each FMI call, so these instances really step at the same time."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    alone = run(new_slave().initialize(), 0, 40)
+    slaves = [new_slave().initialize() for _ in range(4)]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda s: run(s, 0, 40), slaves))
+    for i, r in enumerate(results):
+        assert r == alone, f"instance {i} run in a thread diverged from one run alone"
