@@ -230,3 +230,21 @@ def test_instances_stepped_in_parallel_threads_match_one_alone(new_slave):
         results = list(pool.map(lambda s: run(s, 0, 40), slaves))
     for i, r in enumerate(results):
         assert r == alone, f"instance {i} run in a thread diverged from one run alone"
+
+
+def test_output_limits_switch(new_slave, oracle):
+    """output.limits (tunable): false gives limit.valid false and limit.* 0 from the next step; true brings
+    the limit angles back, equal to the command line's for the condition."""
+    s = new_slave().initialize()
+    s.step(H)
+    assert s.get("limit.valid")
+    on = (s.get("limit.slideRoll"), s.get("limit.liftoffRoll"))
+    s.set("output.limits", False)
+    s.step(H)
+    assert not s.get("limit.valid") and s.get("limit.slideRoll") == 0.0 and s.get("limit.liftoffRoll") == 0.0
+    h.assert_level_static(s.get, "fmpy FMU2Slave, output.limits false")
+    s.set("output.limits", True)
+    s.step(H)
+    assert s.get("limit.valid") and (s.get("limit.slideRoll"), s.get("limit.liftoffRoll")) == on
+    calm = oracle()
+    assert abs(on[0] - calm.slide_roll) <= h.LIMIT_CELL_RAD and abs(on[1] - calm.liftoff_roll) <= h.LIMIT_CELL_RAD
