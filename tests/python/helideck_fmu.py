@@ -30,8 +30,10 @@ TAIL_SHARE = 0.2065
 KNOT = 1852.0 / 3600.0
 #: Port-beam wind: comes from 90 deg toward port (MODEL.md section 2).
 PORT_BEAM = math.pi / 2
-#: The limit search's grid cell (MODEL.md section 5: 0.01 deg, then bisection inside the cell).
-LIMIT_CELL_RAD = math.radians(0.01)
+#: The FMU's limit.* against `helideck thresholds --side both` for the same condition: MODEL.md section 5
+#: makes the limit angles independent of history (a seed may only speed up finding the 0.01-deg cell, then a
+#: fixed bisection), so the seeded FMU and the unseeded command must agree to rounding, not to a cell.
+LIMIT_TOL_RAD = 1e-9
 
 #: The FMU's gear outputs, (right, left, tail) (INTERFACE.md).
 WHEELS = ("right", "left", "tail")
@@ -164,7 +166,7 @@ def assert_ramp_physics(r: Ramp, oracle: Thresholds, who: str) -> tuple[float, f
                               ("limit.liftoffRoll", r.limit_liftoff, oracle.liftoff_roll)):
         spread = max(series) - min(series)
         assert spread <= 1e-9, f"{who}: {name} varies by {math.degrees(spread):.2e} deg along the ramp"
-        assert abs(series[0] - thr) <= LIMIT_CELL_RAD, (
+        assert abs(series[0] - thr) <= LIMIT_TOL_RAD, (
             f"{who}: {name} = {math.degrees(series[0]):.4f} deg, `helideck thresholds` "
             f"{math.degrees(thr):.4f} deg")
     # Criteria stay met once met on a monotonic ramp; the status follows (sliding, then tipping).

@@ -118,7 +118,7 @@ def test_ecos_parameter_set_wet_deck(fmu_path, oracle):
         assert sim.get_real(f"{M}::deck.friction") == 0.3
         wet = oracle(friction=0.3).slide_roll
         assert wet < oracle().slide_roll
-        assert abs(sim.get_real(f"{M}::limit.slideRoll") - wet) <= h.LIMIT_CELL_RAD
+        assert abs(sim.get_real(f"{M}::limit.slideRoll") - wet) <= h.LIMIT_TOL_RAD
         assert wet < math.radians(15.0) and sim.get_bool(f"{M}::slide.active")
         assert sim.get_integer(f"{M}::status") == h.SLIDING
     finally:

@@ -247,4 +247,4 @@ def test_output_limits_switch(new_slave, oracle):
     s.step(H)
     assert s.get("limit.valid") and (s.get("limit.slideRoll"), s.get("limit.liftoffRoll")) == on
     calm = oracle()
-    assert abs(on[0] - calm.slide_roll) <= h.LIMIT_CELL_RAD and abs(on[1] - calm.liftoff_roll) <= h.LIMIT_CELL_RAD
+    assert abs(on[0] - calm.slide_roll) <= h.LIMIT_TOL_RAD and abs(on[1] - calm.liftoff_roll) <= h.LIMIT_TOL_RAD

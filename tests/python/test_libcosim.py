@@ -138,7 +138,7 @@ def test_libcosim_two_instances_with_their_own_friction(fmu_path, oracle):
         sliding = observer.last_boolean_values(i, [vr["slide.active"]])[0]
         assert friction == f
         expected = oracle(friction=f).slide_roll
-        assert abs(limit - expected) <= h.LIMIT_CELL_RAD, (f, math.degrees(limit), math.degrees(expected))
+        assert abs(limit - expected) <= h.LIMIT_TOL_RAD, (f, math.degrees(limit), math.degrees(expected))
         got[f] = (limit, bool(sliding))
     assert got[0.3][0] < math.radians(15.0) < got[0.7][0]
     assert got[0.3][1] and not got[0.7][1], got
