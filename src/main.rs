@@ -19,10 +19,18 @@ enum Command {
     Thresholds(tools::thresholds::Args),
     /// Re-fit the calibrated parameters to the reference tables and write the calibration record.
     Calibrate(tools::calibrate::Args),
+    /// Allowable ship roll over relative wind direction and speed: polar chart (PNG) and CSV.
+    Envelope(tools::envelope::Args),
+    /// Figures of the thresholds versus friction, wind, heading and deck accelerations, and report.md.
+    Report(tools::report::Args),
     /// Print the estimated stopped- and folded-rotor tables of the built-in data file, as TOML.
     EstimateTables,
     /// Write the FMU, target/fmu/helideck.fmu (FMI 2.0 Co-Simulation).
     Package(tools::package::Args),
+    /// Synthetic deck motion at the landing spot for a sea state, ship and heading to the waves (CSV).
+    Motion(tools::motion::Args),
+    /// Run a ship-motion time history through the model: outputs CSV, PNG and a summary.
+    Simulate(tools::simulate::Args),
 }
 
 fn main() -> ExitCode {
@@ -30,10 +38,14 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Thresholds(a)) => tools::thresholds::run(&a),
         Some(Command::Calibrate(a)) => tools::calibrate::run(&a),
+        Some(Command::Envelope(a)) => tools::envelope::run(&a),
+        Some(Command::Report(a)) => tools::report::run(&a),
         Some(Command::EstimateTables) => {
             print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
             Ok(())
         }
+        Some(Command::Motion(a)) => tools::motion::run(&a),
+        Some(Command::Simulate(a)) => tools::simulate::run(&a),
         Some(Command::Package(a)) => tools::package::run(&a),
         // The main job: package the FMU and run the default scenario through its C ABI.
         None => tools::default_run::run(),
