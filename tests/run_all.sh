@@ -52,14 +52,14 @@ trap summary EXIT
 section "machine"
 uname -srm
 echo "cores: $(nproc)"
-ldd --version | head -1
+ldd --version | sed -n 1p  # sed reads to the end: no SIGPIPE under pipefail
 cargo --version
 rustc --version
 
 section "apt"
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    [[ $(dpkg-query -W -f='${Status}' "$p" 2>/dev/null) == "install ok installed" ]] || missing+=("$p")
 done
 if [[ ${CI:-} == true || ${#missing[@]} -gt 0 ]]; then
     SUDO=()
