@@ -10,6 +10,8 @@ use nalgebra::Vector3;
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
+mod common;
+
 const HOUR: f64 = 3600.0;
 const DT: f64 = 1.0 / 3.0;
 
@@ -169,45 +171,17 @@ fn scratch(name: &str) -> PathBuf {
     dir.join(name)
 }
 
-/// INTERFACE.md's FMU input names (first column of the Inputs table).
 fn interface_inputs() -> Vec<String> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/docs/INTERFACE.md");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut names = Vec::new();
-    let mut inside = false;
-    for line in text.lines() {
-        if line.starts_with("Inputs (") {
-            inside = true;
-            continue;
-        }
-        if inside {
-            if line.starts_with('|') {
-                let cell = line.split('|').nth(1).unwrap().trim();
-                if cell != "name" && !cell.starts_with("---") {
-                    names.extend(cell.split(',').map(|n| n.trim().to_string()));
-                }
-            } else if !names.is_empty() {
-                break;
-            }
-        }
-    }
-    names
+    common::interface_names("Inputs (")
 }
 
-fn read_csv(path: &PathBuf) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap()).collect()).collect();
-    (header, rows)
-}
 
 #[test]
 fn motion_csv_has_time_and_the_interface_ship_inputs_in_si_units() {
     let out = scratch("columns.csv");
     let o = helideck(&["motion", "--sea-state", "5", "--duration", "1200", "--seed", "4", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let (header, rows) = read_csv(&out);
+    let (header, rows) = common::read_numeric_csv(&out);
     let ship_inputs: Vec<String> = interface_inputs().into_iter().filter(|n| n.starts_with("ship.")).collect();
     assert_eq!(ship_inputs.len(), 9, "INTERFACE.md ship inputs: {ship_inputs:?}");
     let mut expected = vec!["time".to_string()];

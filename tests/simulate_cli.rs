@@ -9,6 +9,8 @@ use helideck::model::{Aircraft, Config};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod common;
+
 fn helideck(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_helideck")).args(args).output().expect("run helideck")
 }
@@ -32,38 +34,10 @@ fn json(o: &Output) -> serde_json::Value {
     serde_json::from_str(&ok(o)).expect("JSON summary")
 }
 
-/// INTERFACE.md's FMU output names (first column of the Outputs table).
 fn interface_outputs() -> Vec<String> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/docs/INTERFACE.md");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let mut names = Vec::new();
-    let mut inside = false;
-    for line in text.lines() {
-        if line.starts_with("Outputs (") {
-            inside = true;
-            continue;
-        }
-        if inside {
-            if line.starts_with('|') {
-                let cell = line.split('|').nth(1).unwrap().trim();
-                if cell != "name" && !cell.starts_with("---") {
-                    names.extend(cell.split(',').map(|n| n.trim().to_string()));
-                }
-            } else if !names.is_empty() {
-                break;
-            }
-        }
-    }
-    names
+    common::interface_names("Outputs (")
 }
 
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap()).collect()).collect();
-    (header, rows)
-}
 
 /// A roll record `time, ship.roll` in rad from a list of (time s, roll deg) corners, linear between,
 /// sampled at 1/3 s.
@@ -100,14 +74,14 @@ fn the_output_csv_has_every_interface_output_for_every_input_row() {
     ok(&helideck(&["motion", "--sea-state", "6", "--duration", "60", "--seed", "3", "--out", s(&motion)]));
     let out = scratch("sea_out.csv");
     ok(&helideck(&["simulate", "--motion", s(&motion), "--wind-speed-kt", "25", "--wind-dir-deg", "90", "--out", s(&out)]));
-    let (header, rows) = read_csv(&out);
+    let (header, rows) = common::read_numeric_csv(&out);
     let outputs = interface_outputs();
     assert!(outputs.len() >= 24, "INTERFACE.md outputs: {outputs:?}");
     assert_eq!(header[0], "time");
     for name in &outputs {
         assert!(header.contains(name), "column {name} missing from {header:?}");
     }
-    let (_, input) = read_csv(&motion);
+    let (_, input) = common::read_numeric_csv(&motion);
     assert_eq!(rows.len(), input.len());
     let col = |n: &str| header.iter().position(|h| h == n).unwrap();
     let weight_n = Aircraft::sh2f().weight_n;
@@ -178,7 +152,7 @@ fn limit_outputs_match_the_thresholds_command_and_go_invalid_without_limits() {
     let motion = roll_ramp("limits.csv", &[(0.0, 0.0), (5.0, 5.0)]);
     let out = scratch("limits_out.csv");
     ok(&helideck(&["simulate", "--motion", s(&motion), "--out", s(&out), "--limits"]));
-    let (header, rows) = read_csv(&out);
+    let (header, rows) = common::read_numeric_csv(&out);
     let col = |n: &str| header.iter().position(|h| h == n).unwrap();
     let (slide_deg, liftoff_deg) = thresholds_deg(&["--side", "both"]);
     for r in &rows {
@@ -186,7 +160,7 @@ fn limit_outputs_match_the_thresholds_command_and_go_invalid_without_limits() {
         assert!((r[col("limit.liftoffRoll")].to_degrees() - liftoff_deg).abs() < 1e-3);
     }
     ok(&helideck(&["simulate", "--motion", s(&motion), "--out", s(&out), "--no-limits"]));
-    let (_, rows) = read_csv(&out);
+    let (_, rows) = common::read_numeric_csv(&out);
     assert!(rows.iter().all(|r| r[col("limit.valid")] == 0.0 && r[col("limit.slideRoll")] == 0.0));
 }
 
