@@ -423,6 +423,20 @@ pub fn refit(base: &Aircraft, cells: &[ReferenceCell]) -> (Fit, Fit) {
     (fit1, fit2)
 }
 
+/// The per-cell table, the worst errors per table and the count of cells within tolerance (markdown).
+pub fn comparison_section(rows: &[CellComparison]) -> String {
+    let mut s = comparison_markdown(rows);
+    for t in [1, 2] {
+        let (a, b, c) = worst_errors(rows, t);
+        s.push_str(&format!(
+            "\nTable {t}: worst slide-roll error {a:.2} deg, lift-off-roll error {b:.2} deg, helicopter-roll error {c:.2} deg.\n"
+        ));
+    }
+    let pass = rows.iter().filter(|r| r.passes()).count();
+    s.push_str(&format!("\n{pass} of {} cells within every tolerance.\n", rows.len()));
+    s
+}
+
 /// Largest |model - reference| per table for ship roll (slide, lift-off) and helicopter roll, deg.
 pub fn worst_errors(rows: &[CellComparison], table: u32) -> (f64, f64, f64) {
     let mut w = (0.0f64, 0.0f64, 0.0f64);
@@ -472,15 +486,7 @@ pub fn calibration_record(ac: &Aircraft, cells: &[ReferenceCell]) -> String {
         s.push_str(&format!("- {} = {:.7}\n", p.name(), p.get(ac)));
     }
     s.push('\n');
-    s.push_str(&comparison_markdown(&rows));
-    for t in [1, 2] {
-        let (a, b, c) = worst_errors(&rows, t);
-        s.push_str(&format!(
-            "\nTable {t}: worst slide-roll error {a:.2} deg, lift-off-roll error {b:.2} deg, helicopter-roll error {c:.2} deg.\n"
-        ));
-    }
-    let pass = rows.iter().filter(|r| r.passes()).count();
-    s.push_str(&format!("\n{pass} of {} cells within every tolerance.\n", rows.len()));
+    s.push_str(&comparison_section(&rows));
     s.push_str("\n## Re-fit from neutral starting values\n");
     let (f1, f2) = refit(ac, cells);
     fit_markdown(&mut s, "Stage 1 (Table 1)", &f1);

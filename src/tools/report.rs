@@ -5,7 +5,7 @@
 //! Every curve is `helideck thresholds` (starboard-down side, the reference's) evaluated along one
 //! variable with the others held; the reference cells whose condition lies on a curve are drawn on it.
 
-use helideck::analysis::calibration::{ReferenceCell, compare, comparison_markdown, parse_reference, worst_errors};
+use helideck::analysis::calibration::{ReferenceCell, compare, comparison_section, parse_reference};
 use helideck::analysis::thresholds::{Thresholds, thresholds};
 use helideck::model::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
 use nalgebra::Vector3;
@@ -413,15 +413,8 @@ fn reference_section(ac: &Aircraft, path: &Path, cells: &[ReferenceCell]) -> Str
          the largest |model - reference| / tolerance in the row.\n\n",
         path.file_name().map_or(path.display().to_string(), |n| n.to_string_lossy().into_owned())
     ));
-    s.push_str(&comparison_markdown(&rows));
-    for t in [1, 2] {
-        let (a, b, c) = worst_errors(&rows, t);
-        s.push_str(&format!(
-            "\nTable {t}: worst slide-roll error {a:.2} deg, lift-off-roll error {b:.2} deg, helicopter-roll error {c:.2} deg."
-        ));
-    }
-    let pass = rows.iter().filter(|r| r.passes()).count();
-    s.push_str(&format!("\n\n{pass} of {} cells within every tolerance.\n\n", rows.len()));
+    s.push_str(&comparison_section(&rows));
+    s.push('\n');
     s
 }
 
