@@ -356,7 +356,8 @@ fn is_uuid(s: &str) -> bool {
 
 fn is_identifier(s: &str) -> bool {
     let mut chars = s.chars();
-    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_') && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 /// `variableNamingConvention="structured"` without arrays: dot-separated identifiers.
@@ -376,7 +377,10 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
     }
     let crate_version = std::env::var("CARGO_PKG_VERSION").unwrap_or_default();
     if md.version.as_deref() != Some(crate_version.as_str()) {
-        problems.add(format!("version=\"{}\" must equal the crate version {crate_version}", md.version.as_deref().unwrap_or("")));
+        problems.add(format!(
+            "version=\"{}\" must equal the crate version {crate_version}",
+            md.version.as_deref().unwrap_or("")
+        ));
     }
     if md.model_name.trim().is_empty() || md.description.as_deref().unwrap_or("").trim().is_empty() {
         problems.add("modelName and description must be non-empty");
@@ -401,14 +405,21 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
             check_bool_flag(owner, "canHandleVariableCommunicationStepSize", &cs.variable_step, Some(true), problems);
             check_bool_flag(owner, "canGetAndSetFMUstate", &cs.get_set_state, Some(true), problems);
             check_bool_flag(owner, "canSerializeFMUstate", &cs.serialize_state, Some(true), problems);
-            check_bool_flag(owner, "canNotUseMemoryManagementFunctions", &cs.no_memory_management, Some(true), problems);
+            check_bool_flag(
+                owner,
+                "canNotUseMemoryManagementFunctions",
+                &cs.no_memory_management,
+                Some(true),
+                problems,
+            );
             check_bool_flag(owner, "canInterpolateInputs", &cs.interpolate_inputs, Some(false), problems);
             check_bool_flag(owner, "canRunAsynchronuously", &cs.asynchronous, Some(false), problems);
             check_bool_flag(owner, "needsExecutionTool", &cs.needs_execution_tool, Some(false), problems);
             check_bool_flag(owner, "canBeInstantiatedOnlyOncePerProcess", &cs.once_per_process, Some(false), problems);
             check_bool_flag(owner, "providesDirectionalDerivative", &cs.directional_derivative, Some(false), problems);
             if cs.max_output_derivative_order.as_deref().is_some_and(|v| v != "0") {
-                problems.add("CoSimulation maxOutputDerivativeOrder must be 0: the binary provides no output derivatives");
+                problems
+                    .add("CoSimulation maxOutputDerivativeOrder must be 0: the binary provides no output derivatives");
             }
         }
     }
@@ -480,7 +491,8 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
         let vr: u32 = match sv.value_reference.trim().parse() {
             Ok(v) => v,
             Err(_) => {
-                problems.add(format!("{at}: valueReference=\"{}\" is not an unsigned 32-bit integer", sv.value_reference));
+                problems
+                    .add(format!("{at}: valueReference=\"{}\" is not an unsigned 32-bit integer", sv.value_reference));
                 0
             }
         };
@@ -488,14 +500,17 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
             problems.add(format!("{at}: valueReference {vr} is used twice (helideck keeps them unique across types)"));
         }
         if vr > 4096 {
-            problems.add(format!("{at}: valueReference {vr} > 4096: keep them dense (the FMI layer indexes a table by them)"));
+            problems.add(format!(
+                "{at}: valueReference {vr} > 4096: keep them dense (the FMI layer indexes a table by them)"
+            ));
         }
         let description = sv.description.clone().unwrap_or_default();
         if description.trim().is_empty() {
             problems.add(format!("{at}: needs a description stating its meaning and sign convention"));
         }
         if sv.enumeration.is_some() {
-            problems.add(format!("{at}: Enumeration is not used (libcosim ignores Enumeration variables): use Integer"));
+            problems
+                .add(format!("{at}: Enumeration is not used (libcosim ignores Enumeration variables): use Integer"));
         }
         let typed: Vec<(BaseType, &TypeAttributes)> = [
             (BaseType::Real, &sv.real),
@@ -585,7 +600,9 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
             "output" if !matches!(initial, "calculated" | "approx" | "exact") => {
                 problems.add(format!("{at}: an output has initial calculated, approx or exact"));
             }
-            "independent" => problems.add(format!("{at}: no independent variable (time) is declared: it keeps libcosim's log clean")),
+            "independent" => {
+                problems.add(format!("{at}: no independent variable (time) is declared: it keeps libcosim's log clean"))
+            }
             _ => {}
         }
         if initial == "calculated" && attrs.start.is_some() {
@@ -675,7 +692,11 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
     let mut consts = HashSet::new();
     for v in &vars {
         if !consts.insert(const_name(&v.name)) {
-            problems.add(format!("variable \"{}\": its constant name {} collides with another's", v.name, const_name(&v.name)));
+            problems.add(format!(
+                "variable \"{}\": its constant name {} collides with another's",
+                v.name,
+                const_name(&v.name)
+            ));
         }
     }
 
@@ -686,7 +707,10 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
             .filter_map(|k| match k.index.trim().parse::<usize>() {
                 Ok(i) if i >= 1 && i <= vars.len() => Some(i),
                 _ => {
-                    problems.add(format!("ModelStructure/{what}: index=\"{}\" is not a 1-based ModelVariables position", k.index));
+                    problems.add(format!(
+                        "ModelStructure/{what}: index=\"{}\" is not a 1-based ModelVariables position",
+                        k.index
+                    ));
                     None
                 }
             })
@@ -700,7 +724,8 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
         .iter()
         .enumerate()
         .filter(|(_, v)| {
-            (v.causality == "output" && matches!(v.initial, "approx" | "calculated")) || v.causality == "calculatedParameter"
+            (v.causality == "output" && matches!(v.initial, "approx" | "calculated"))
+                || v.causality == "calculatedParameter"
         })
         .map(|(i, _)| i + 1)
         .collect();
@@ -777,7 +802,14 @@ fn camel(s: &str) -> String {
 fn generate(md: &ModelDescription, vars: &[Var]) -> String {
     let cs = md.co_simulation.as_ref().expect("checked above");
     let count = |t: BaseType| vars.iter().filter(|v| v.ty == t).count();
-    let step = md.default_experiment.as_ref().and_then(|d| d.step_size.as_deref()).unwrap_or("1").trim().parse::<f64>().unwrap_or(1.0);
+    let step = md
+        .default_experiment
+        .as_ref()
+        .and_then(|d| d.step_size.as_deref())
+        .unwrap_or("1")
+        .trim()
+        .parse::<f64>()
+        .unwrap_or(1.0);
     let max_vr = vars.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
     let mut s = String::new();
     let w = &mut s;
@@ -788,7 +820,8 @@ fn generate(md: &ModelDescription, vars: &[Var]) -> String {
     writeln!(w, "/// CoSimulation modelIdentifier: the binary is binaries/linux64/<this>.so.").unwrap();
     writeln!(w, "pub const MODEL_IDENTIFIER: &str = {};", rust_str(&cs.model_identifier)).unwrap();
     writeln!(w, "pub const MODEL_NAME: &str = {};", rust_str(&md.model_name)).unwrap();
-    writeln!(w, "pub const MODEL_DESCRIPTION_TEXT: &str = {};", rust_str(md.description.as_deref().unwrap_or(""))).unwrap();
+    writeln!(w, "pub const MODEL_DESCRIPTION_TEXT: &str = {};", rust_str(md.description.as_deref().unwrap_or("")))
+        .unwrap();
     writeln!(w, "/// DefaultExperiment stepSize, s.").unwrap();
     writeln!(w, "pub const DEFAULT_STEP_SIZE: f64 = {};", rust_f64(step)).unwrap();
     let cats = &md.log_categories.categories;
@@ -804,7 +837,11 @@ fn generate(md: &ModelDescription, vars: &[Var]) -> String {
         writeln!(w, "    pub const {}: usize = {i};", const_name(&c.name)).unwrap();
     }
     writeln!(w, "}}").unwrap();
-    writeln!(w, "/// UnitDefinitions: (unit, [(display unit, factor, offset)]); display value = factor * SI value + offset.").unwrap();
+    writeln!(
+        w,
+        "/// UnitDefinitions: (unit, [(display unit, factor, offset)]); display value = factor * SI value + offset."
+    )
+    .unwrap();
     writeln!(w, "pub const UNITS: &[(&str, DisplayUnits)] = &[").unwrap();
     for u in &md.units.units {
         let d: Vec<String> = u
@@ -836,7 +873,8 @@ fn generate(md: &ModelDescription, vars: &[Var]) -> String {
             Some(StartValue::Boolean(x)) => format!("Some(Value::Boolean({x}))"),
             Some(StartValue::String(x)) => format!("Some(Value::String({}))", rust_str(x)),
         };
-        let initial = if v.initial.is_empty() { "Initial::None".to_string() } else { format!("Initial::{}", camel(v.initial)) };
+        let initial =
+            if v.initial.is_empty() { "Initial::None".to_string() } else { format!("Initial::{}", camel(v.initial)) };
         writeln!(
             w,
             "    Variable {{ vr: {}, name: {}, ty: VarType::{:?}, causality: Causality::{}, variability: Variability::{}, initial: {initial}, start: {start}, slot: {}, unit: {}, display_unit: {}, min: {}, max: {}, description: {} }},",

@@ -19,7 +19,10 @@ fn main() {
     let winds_kt = [0.0, 15.0, 30.0, 45.0, 60.0];
 
     println!("{}: ship roll (deg, starboard down) at which it slides / a wheel lifts off", ac.name);
-    println!("wind from the port beam (90 deg), rotor turning, heading 0, friction-utilisation factor {:.3}\n", ac.friction_efficiency);
+    println!(
+        "wind from the port beam (90 deg), rotor turning, heading 0, friction-utilisation factor {:.3}\n",
+        ac.friction_efficiency
+    );
     print!("{:>9} |", "friction");
     for w in winds_kt {
         print!(" {:>14} ", format!("{w:.0} kt"));
@@ -30,7 +33,11 @@ fn main() {
         let cfg = Config { friction: mu, ..Config::reference(ac.friction_efficiency) };
         print!("{mu:>9.2} |");
         for w in winds_kt {
-            let deck = DeckState { wind_speed_mps: w * MPS_PER_KT, wind_direction_rad: 90f64.to_radians(), ..Default::default() };
+            let deck = DeckState {
+                wind_speed_mps: w * MPS_PER_KT,
+                wind_direction_rad: 90f64.to_radians(),
+                ..Default::default()
+            };
             let t = thresholds(&ac, &cfg, &deck, Side::Starboard);
             let deg = |p: Option<helideck::analysis::thresholds::ThresholdPoint>| {
                 p.map_or("  -  ".to_string(), |p| format!("{:5.1}", p.ship_roll_rad.to_degrees()))
@@ -40,5 +47,7 @@ fn main() {
         }
         println!();
     }
-    println!("\nslide / lift-off; * = the slide roll lies beyond lift-off (a wheel lifts first); - = not within 60 deg");
+    println!(
+        "\nslide / lift-off; * = the slide roll lies beyond lift-off (a wheel lifts first); - = not within 60 deg"
+    );
 }

@@ -1,7 +1,9 @@
 //! Calibration against the reference analysis's Tables 1 and 2 (MODEL.md section 7), and the committed
 //! calibration record.
 
-use helideck::analysis::calibration::{Tolerance, calibration_record, compare, comparison_markdown, parse_reference, refit};
+use helideck::analysis::calibration::{
+    Tolerance, calibration_record, compare, comparison_markdown, parse_reference, refit,
+};
 use helideck::model::Aircraft;
 
 mod common;
@@ -21,10 +23,23 @@ fn every_reference_cell_is_within_model_md_tolerances() {
     println!("{}", comparison_markdown(&rows));
     for r in &rows {
         let tol = Tolerance::for_table(r.cell.table);
-        assert!(r.model.is_some(), "table {} {} {}: no threshold within 60 deg", r.cell.table, r.cell.case, r.cell.event_name());
+        assert!(
+            r.model.is_some(),
+            "table {} {} {}: no threshold within 60 deg",
+            r.cell.table,
+            r.cell.case,
+            r.cell.event_name()
+        );
         println!(
             "table {} {:>5} {:>7}: ship roll {:+.2} deg, helo roll {:+.2} deg, right {:+.0}, left {:+.0}, tail {:+.0} lbf",
-            r.cell.table, r.cell.case, r.cell.event_name(), r.diff[0], r.diff[1], r.diff[2], r.diff[3], r.diff[4]
+            r.cell.table,
+            r.cell.case,
+            r.cell.event_name(),
+            r.diff[0],
+            r.diff[1],
+            r.diff[2],
+            r.diff[3],
+            r.diff[4]
         );
         assert!(
             r.passes(),

@@ -148,13 +148,14 @@ fn starboard_wind_mirrors_port_wind() {
         let m = (360 - d) % 360;
         for v in [15, 30, 45, 60] {
             let (a, b) = (pts[&(d, v)], pts[&(m, v)]);
-            for (x, y) in [
-                ("slide_roll_stbd_deg", "slide_roll_port_deg"),
-                ("liftoff_roll_stbd_deg", "liftoff_roll_port_deg"),
-            ] {
+            for (x, y) in
+                [("slide_roll_stbd_deg", "slide_roll_port_deg"), ("liftoff_roll_stbd_deg", "liftoff_roll_port_deg")]
+            {
                 let (p, q) = (csv.num(a, x), csv.num(b, y));
                 match (p, q) {
-                    (Some(p), Some(q)) => assert!((p + q).abs() < 2e-3, "{x} at {d} deg {v} kt = {p}, {y} at {m} deg = {q}"),
+                    (Some(p), Some(q)) => {
+                        assert!((p + q).abs() < 2e-3, "{x} at {d} deg {v} kt = {p}, {y} at {m} deg = {q}")
+                    }
                     (None, None) => {}
                     _ => panic!("{x} at {d} deg {v} kt and {y} at {m} deg: one reached, one not"),
                 }
@@ -170,10 +171,11 @@ fn allowable_roll_is_the_smallest_limit_on_either_side() {
     let (csv, _) = small_envelope("allowable", &["--friction", "0.8"]);
     let mut liftoff_limited = 0;
     for r in &csv.rows {
-        let all: Vec<f64> = ["slide_roll_stbd_deg", "slide_roll_port_deg", "liftoff_roll_stbd_deg", "liftoff_roll_port_deg"]
-            .iter()
-            .filter_map(|c| csv.num(r, c).map(f64::abs))
-            .collect();
+        let all: Vec<f64> =
+            ["slide_roll_stbd_deg", "slide_roll_port_deg", "liftoff_roll_stbd_deg", "liftoff_roll_port_deg"]
+                .iter()
+                .filter_map(|c| csv.num(r, c).map(f64::abs))
+                .collect();
         let min = all.iter().cloned().fold(f64::INFINITY, f64::min);
         assert!((csv.num(r, "allowable_roll_deg").unwrap() - min).abs() < 1e-9);
         if r[csv.col("limited_by")] == "liftoff" {

@@ -60,7 +60,11 @@ fn weight(inst: &Instance) -> f64 {
 }
 
 fn normal_loads(inst: &Instance) -> [f64; 3] {
-    [inst.real(vr::GEAR_RIGHT_NORMAL_FORCE), inst.real(vr::GEAR_LEFT_NORMAL_FORCE), inst.real(vr::GEAR_TAIL_NORMAL_FORCE)]
+    [
+        inst.real(vr::GEAR_RIGHT_NORMAL_FORCE),
+        inst.real(vr::GEAR_LEFT_NORMAL_FORCE),
+        inst.real(vr::GEAR_TAIL_NORMAL_FORCE),
+    ]
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -84,7 +88,13 @@ fn level_deck_wheel_loads_balance_the_weight_with_the_tail_carrying_0_2065() {
     assert!((right - left).abs() <= 1e-9 * w, "left {left} = right {right}");
     assert!(((right + left + tail) - w).abs() <= 1e-6 * w, "sum {} = weight {w}", right + left + tail);
     assert!((tail / w - 0.2065).abs() < 5e-4, "tail share {}", tail / w);
-    for v in [vr::GEAR_RIGHT_SIDE_FORCE, vr::GEAR_LEFT_SIDE_FORCE, vr::GEAR_TAIL_SIDE_FORCE, vr::GEAR_RIGHT_DRAG_FORCE, vr::HELO_ROLL] {
+    for v in [
+        vr::GEAR_RIGHT_SIDE_FORCE,
+        vr::GEAR_LEFT_SIDE_FORCE,
+        vr::GEAR_TAIL_SIDE_FORCE,
+        vr::GEAR_RIGHT_DRAG_FORCE,
+        vr::HELO_ROLL,
+    ] {
         assert!(inst.real(v).abs() < 1e-6, "vr {v} on a level calm deck: {}", inst.real(v));
     }
     assert_eq!((inst.integer(vr::STATUS), inst.integer(vr::LIFTOFF_WHEEL)), (0, 0));
@@ -118,10 +128,21 @@ fn on_a_roll_ramp_it_slides_before_the_left_wheel_lifts_where_the_limit_outputs_
     let (l0, l1) = lift_at.expect("a wheel lifts within 40 deg");
     assert!(s1 < l1, "slides (at {s1}) before a wheel lifts (at {l1})");
     assert_eq!(wheel, 2, "starboard side down lifts the left main wheel");
-    assert!(s0 < predicted.0 && predicted.0 <= s1, "slide onset between {s0} and {s1}; limit.slideRoll said {}", predicted.0);
-    assert!(l0 < predicted.1 && predicted.1 <= l1, "lift-off between {l0} and {l1}; limit.liftoffRoll said {}", predicted.1);
+    assert!(
+        s0 < predicted.0 && predicted.0 <= s1,
+        "slide onset between {s0} and {s1}; limit.slideRoll said {}",
+        predicted.0
+    );
+    assert!(
+        l0 < predicted.1 && predicted.1 <= l1,
+        "lift-off between {l0} and {l1}; limit.liftoffRoll said {}",
+        predicted.1
+    );
     // the built-in case's known thresholds (no wind): about 19.3 and 30.6 deg
-    assert!((predicted.0.to_degrees() - 19.29).abs() < 0.05 && (predicted.1.to_degrees() - 30.55).abs() < 0.05, "{predicted:?}");
+    assert!(
+        (predicted.0.to_degrees() - 19.29).abs() < 0.05 && (predicted.1.to_degrees() - 30.55).abs() < 0.05,
+        "{predicted:?}"
+    );
 }
 
 /// The FMU is a faithful wrapper: for the same inputs, every output is the model's, bit for bit.
@@ -320,7 +341,10 @@ fn cancel_step_derivatives_and_status_queries_answer_as_the_capability_flags_say
     assert_eq!((st, t, b), (fmi2OK, 2.0, fmi2False));
     type Probe = Box<dyn Fn(&Instance) -> fmi2Status>;
     let refusals: [(&str, Probe); 6] = [
-        ("fmi2GetIntegerStatus", Box::new(|x: &Instance| unsafe { (x.api.fmi2GetIntegerStatus)(x.c, fmi2DoStepStatus, &mut 0) })),
+        (
+            "fmi2GetIntegerStatus",
+            Box::new(|x: &Instance| unsafe { (x.api.fmi2GetIntegerStatus)(x.c, fmi2DoStepStatus, &mut 0) }),
+        ),
         ("fmi2GetRealStatus", Box::new(|x: &Instance| unsafe { (x.api.fmi2GetRealStatus)(x.c, 77, &mut 0.0) })),
         ("fmi2CancelStep", Box::new(|x: &Instance| unsafe { (x.api.fmi2CancelStep)(x.c) })),
         (
@@ -333,7 +357,9 @@ fn cancel_step_derivatives_and_status_queries_answer_as_the_capability_flags_say
         ),
         (
             "fmi2SetRealInputDerivatives",
-            Box::new(|x: &Instance| unsafe { (x.api.fmi2SetRealInputDerivatives)(x.c, [vr::SHIP_ROLL].as_ptr(), 1, [1].as_ptr(), [0.1].as_ptr()) }),
+            Box::new(|x: &Instance| unsafe {
+                (x.api.fmi2SetRealInputDerivatives)(x.c, [vr::SHIP_ROLL].as_ptr(), 1, [1].as_ptr(), [0.1].as_ptr())
+            }),
         ),
         (
             "fmi2GetRealOutputDerivatives",
@@ -358,7 +384,11 @@ fn debug_logging_categories_are_honoured_and_an_unknown_one_is_a_warning() {
     assert_eq!(unsafe { (inst.api.fmi2SetDebugLogging)(inst.c, fmi2True, 1, ptrs.as_ptr()) }, fmi2OK);
     inst.clear_messages();
     assert_eq!(inst.do_step(0.0, 1.0), fmi2OK);
-    assert!(inst.messages().iter().any(|m| m.category == "logCalls" && m.message.contains("fmi2DoStep(t = 0, h = 1")), "{:?}", inst.messages());
+    assert!(
+        inst.messages().iter().any(|m| m.category == "logCalls" && m.message.contains("fmi2DoStep(t = 0, h = 1")),
+        "{:?}",
+        inst.messages()
+    );
     assert_eq!(unsafe { (inst.api.fmi2SetDebugLogging)(inst.c, fmi2False, 0, null()) }, fmi2OK);
     assert_eq!(unsafe { (inst.api.fmi2SetDebugLogging)(inst.c, fmi2False, 1, ptrs.as_ptr()) }, fmi2OK);
     inst.clear_messages();
@@ -377,7 +407,13 @@ fn debug_logging_categories_are_honoured_and_an_unknown_one_is_a_warning() {
 // -------------------------------------------------------------------------------------------------
 // Instantiation
 
-fn instantiate_raw(name: *const c_char, kind: fmi2Type, guid: *const c_char, uri: *const c_char, cb: *const fmi2CallbackFunctions) -> fmi2Component {
+fn instantiate_raw(
+    name: *const c_char,
+    kind: fmi2Type,
+    guid: *const c_char,
+    uri: *const c_char,
+    cb: *const fmi2CallbackFunctions,
+) -> fmi2Component {
     unsafe { (library().api.fmi2Instantiate)(name, kind, guid, uri, cb, fmi2False, fmi2True) }
 }
 
@@ -406,7 +442,13 @@ fn instantiation_refuses_a_wrong_guid_model_exchange_and_missing_callbacks_with_
     assert!(refusal_reason(fmi2CoSimulation, guid, None, "no uri").contains("fmuResourceLocation"));
     let (n, g, u) = (CString::new("x").unwrap(), CString::new(guid).unwrap(), CString::new(uri.clone()).unwrap());
     assert!(instantiate_raw(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), u.as_ptr(), null()).is_null(), "NULL callbacks");
-    let no_logger = fmi2CallbackFunctions { logger: None, allocateMemory: None, freeMemory: None, stepFinished: None, componentEnvironment: null_mut() };
+    let no_logger = fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
     assert!(instantiate_raw(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), u.as_ptr(), &no_logger).is_null(), "no logger");
     // braces around the GUID, as some importers write it, are accepted
     assert!(Instance::new(library(), "braces", &format!("{{{guid}}}"), &uri, false).is_ok());
@@ -428,7 +470,8 @@ fn resource_location_forms_all_find_the_aircraft_file() {
         format!("FILE://{bare}/"),
         path.clone(),
     ] {
-        let inst = Instance::new(library(), "uri", helideck::fmi::GUID, &uri, false).unwrap_or_else(|e| panic!("{uri}: {e}"));
+        let inst =
+            Instance::new(library(), "uri", helideck::fmi::GUID, &uri, false).unwrap_or_else(|e| panic!("{uri}: {e}"));
         assert_eq!(inst.initialize(), fmi2OK, "{uri}");
     }
     assert!(file_uri(&dir).contains("%20"));
@@ -461,7 +504,13 @@ fn drive(inst: &Instance, from: usize, to: usize) {
         let t = k as f64 * 0.25;
         let roll = 0.3 * (0.7 * t).sin();
         let wind = 10.0 + 5.0 * (0.3 * t).cos();
-        assert_eq!(inst.set_real(&[vr::SHIP_ROLL, vr::SHIP_PITCH, vr::WIND_SPEED, vr::WIND_DIRECTION], &[roll, 0.05 * t.cos(), wind, 1.3]), fmi2OK);
+        assert_eq!(
+            inst.set_real(
+                &[vr::SHIP_ROLL, vr::SHIP_PITCH, vr::WIND_SPEED, vr::WIND_DIRECTION],
+                &[roll, 0.05 * t.cos(), wind, 1.3]
+            ),
+            fmi2OK
+        );
         assert_eq!(inst.do_step(t, 0.25), fmi2OK, "{}", inst.last_message());
     }
 }
@@ -557,8 +606,10 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
     // a state made with other aircraft data
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("other aircraft");
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("sh2f.toml"), format!("# a copy with a different comment\n{}", helideck::model::SH2F_TOML)).unwrap();
-    let other = Instance::new(library(), "other data", helideck::fmi::GUID, &file_uri(&dir), true).expect("a valid file");
+    std::fs::write(dir.join("sh2f.toml"), format!("# a copy with a different comment\n{}", helideck::model::SH2F_TOML))
+        .unwrap();
+    let other =
+        Instance::new(library(), "other data", helideck::fmi::GUID, &file_uri(&dir), true).expect("a valid file");
     let (s, st) = other.deserialize(&good);
     assert_refused(&other, s, &["other aircraft data"]);
     assert!(st.is_null());
@@ -566,7 +617,11 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
     let b = instance("sizes");
     let (_, mut st) = b.get_state();
     let mut small = vec![0u8; 8];
-    assert_refused(&b, unsafe { (b.api.fmi2SerializeFMUstate)(b.c, st, small.as_mut_ptr() as *mut fmi2Byte, small.len()) }, &["size = 8"]);
+    assert_refused(
+        &b,
+        unsafe { (b.api.fmi2SerializeFMUstate)(b.c, st, small.as_mut_ptr() as *mut fmi2Byte, small.len()) },
+        &["size = 8"],
+    );
     assert_eq!(b.reset(), fmi2OK);
     assert_refused(&b, b.set_state(null_mut()), &["fmi2SetFMUstate", "NULL"]);
     assert_eq!(b.reset(), fmi2OK);
@@ -579,7 +634,11 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
     assert_refused(&b, b.free_state(&mut foreign), &["fmi2FreeFMUstate", "not point to a live helideck FMU state"]);
     assert_eq!(b.reset(), fmi2OK);
     let mut n = 0usize;
-    assert_refused(&b, unsafe { (b.api.fmi2SerializedFMUstateSize)(b.c, null_mut(), &mut n) }, &["fmi2SerializedFMUstateSize", "NULL"]);
+    assert_refused(
+        &b,
+        unsafe { (b.api.fmi2SerializedFMUstateSize)(b.c, null_mut(), &mut n) },
+        &["fmi2SerializedFMUstateSize", "NULL"],
+    );
     assert_eq!(b.reset(), fmi2OK);
     assert_eq!(b.free_state(&mut st), fmi2OK);
     assert_eq!(b.free_state(&mut st), fmi2OK, "freeing a NULL state is a no-op");
@@ -640,13 +699,25 @@ fn null_arrays_unknown_references_and_mismatched_types_are_refused_without_writi
     let mut out = [0.0; 3];
     let v = [vr::SHIP_ROLL, vr::STATUS];
     // NULL arrays with a count
-    assert_refused(&inst, unsafe { (api.fmi2GetReal)(inst.c, null(), 2, out.as_mut_ptr()) }, &["fmi2GetReal", "vr[] is NULL but nvr = 2"]);
+    assert_refused(
+        &inst,
+        unsafe { (api.fmi2GetReal)(inst.c, null(), 2, out.as_mut_ptr()) },
+        &["fmi2GetReal", "vr[] is NULL but nvr = 2"],
+    );
     let i = ready("get null values");
     assert_refused(&i, unsafe { (api.fmi2GetReal)(i.c, v.as_ptr(), 2, null_mut()) }, &["value[] is NULL but nvr = 2"]);
     let i = ready("set null values");
-    assert_refused(&i, unsafe { (api.fmi2SetReal)(i.c, v.as_ptr(), 1, null()) }, &["fmi2SetReal", "value[] is NULL but nvr = 1"]);
+    assert_refused(
+        &i,
+        unsafe { (api.fmi2SetReal)(i.c, v.as_ptr(), 1, null()) },
+        &["fmi2SetReal", "value[] is NULL but nvr = 1"],
+    );
     let i = ready("boolean null vr");
-    assert_refused(&i, unsafe { (api.fmi2GetBoolean)(i.c, null(), 1, [0].as_mut_ptr()) }, &["fmi2GetBoolean", "vr[] is NULL"]);
+    assert_refused(
+        &i,
+        unsafe { (api.fmi2GetBoolean)(i.c, null(), 1, [0].as_mut_ptr()) },
+        &["fmi2GetBoolean", "vr[] is NULL"],
+    );
     let i = ready("set debug logging null");
     assert_refused(&i, unsafe { (api.fmi2SetDebugLogging)(i.c, 1, 3, null()) }, &["fmi2SetDebugLogging", "NULL"]);
     // NULL arrays with a zero count are fine
@@ -660,7 +731,11 @@ fn null_arrays_unknown_references_and_mismatched_types_are_refused_without_writi
     assert_eq!(unsafe { (api.fmi2GetReal)(fresh.c, two.as_ptr(), 2, out.as_mut_ptr()) }, fmi2OK);
     assert_eq!(out[2], 12345.0);
     let bad = [vr::SHIP_ROLL, 9999];
-    assert_refused(&fresh, unsafe { (api.fmi2GetReal)(fresh.c, bad.as_ptr(), 2, out.as_mut_ptr()) }, &["fmi2GetReal", "value reference 9999"]);
+    assert_refused(
+        &fresh,
+        unsafe { (api.fmi2GetReal)(fresh.c, bad.as_ptr(), 2, out.as_mut_ptr()) },
+        &["fmi2GetReal", "value reference 9999"],
+    );
     assert_eq!(out[2], 12345.0);
     // the wrong type for a reference
     let t = ready("types");
@@ -670,7 +745,11 @@ fn null_arrays_unknown_references_and_mismatched_types_are_refused_without_writi
     assert_refused(&t, t.set_integer(&[vr::DECK_FRICTION], &[1]), &["fmi2SetInteger", "deck.friction", "Real"]);
     let t = ready("strings");
     let mut sv: fmi2String = null();
-    assert_refused(&t, unsafe { (api.fmi2GetString)(t.c, [vr::SHIP_ROLL].as_ptr(), 1, &mut sv) }, &["fmi2GetString", "not a String"]);
+    assert_refused(
+        &t,
+        unsafe { (api.fmi2GetString)(t.c, [vr::SHIP_ROLL].as_ptr(), 1, &mut sv) },
+        &["fmi2GetString", "not a String"],
+    );
 }
 
 #[test]
@@ -678,16 +757,28 @@ fn sets_on_outputs_and_on_fixed_parameters_after_initialization_are_refused_and_
     let inst = ready("outputs");
     assert_eq!(inst.do_step(0.0, 1.0), fmi2OK);
     let load = inst.real(vr::GEAR_RIGHT_NORMAL_FORCE);
-    assert_refused(&inst, inst.set_real(&[vr::GEAR_RIGHT_NORMAL_FORCE], &[1.0]), &["fmi2SetReal", "gear.right.normalForce", "output"]);
+    assert_refused(
+        &inst,
+        inst.set_real(&[vr::GEAR_RIGHT_NORMAL_FORCE], &[1.0]),
+        &["fmi2SetReal", "gear.right.normalForce", "output"],
+    );
     assert_eq!(inst.real(vr::GEAR_RIGHT_NORMAL_FORCE), load);
     for (name, v) in [("aircraft.mass", vr::AIRCRAFT_MASS), ("spot.x", vr::SPOT_X)] {
         let i = ready(name);
         let before = i.real(v);
-        assert_refused(&i, i.set_real(&[v], &[before + 1.0]), &[name, "fixed parameter", "before fmi2ExitInitializationMode"]);
+        assert_refused(
+            &i,
+            i.set_real(&[v], &[before + 1.0]),
+            &[name, "fixed parameter", "before fmi2ExitInitializationMode"],
+        );
         assert_eq!(i.real(v), before, "{name} not stored");
     }
     let i = ready("differentiate");
-    assert_refused(&i, i.set_boolean(&[vr::SHIP_DIFFERENTIATE_ANGLES], &[true]), &["ship.differentiateAngles", "fixed"]);
+    assert_refused(
+        &i,
+        i.set_boolean(&[vr::SHIP_DIFFERENTIATE_ANGLES], &[true]),
+        &["ship.differentiateAngles", "fixed"],
+    );
     assert!(!i.boolean(vr::SHIP_DIFFERENTIATE_ANGLES));
     // in Initialization Mode fixed parameters are still settable
     let i = instance("fixed in init");
@@ -789,7 +880,12 @@ fn physically_extreme_valid_conditions_give_finite_outputs_and_the_right_status(
     let cases: [Case; 6] = [
         ("roll 89 deg", &[(vr::SHIP_ROLL, 89f64.to_radians())], 1.0, (2, 3)),
         ("roll -89 deg", &[(vr::SHIP_ROLL, -89f64.to_radians())], 1.0, (2, 3)),
-        ("200 m/s beam wind", &[(vr::WIND_SPEED, 200.0), (vr::WIND_DIRECTION, std::f64::consts::FRAC_PI_2)], 1.0, (2, 3)),
+        (
+            "200 m/s beam wind",
+            &[(vr::WIND_SPEED, 200.0), (vr::WIND_DIRECTION, std::f64::consts::FRAC_PI_2)],
+            1.0,
+            (2, 3),
+        ),
         ("thrust twice the weight", &[(vr::ROTOR_THRUST, 2.0 * w)], 1.0, (3, 3)),
         ("deck falling at 2 g", &[(vr::SHIP_ACCEL_Z, -2.0 * STANDARD_GRAVITY)], 1.0, (3, 3)),
         ("a step of 1e9 s", &[(vr::SHIP_ROLL, 0.1)], 1e9, (0, 0)),
@@ -820,7 +916,10 @@ fn physically_extreme_valid_conditions_give_finite_outputs_and_the_right_status(
     assert_eq!(inst.set_real(&[vr::SHIP_ROLL], &[-1.0]), fmi2OK);
     assert_refused(&inst, inst.do_step(2.0 * tiny, tiny), &["ship.differentiateAngles", "ship.rollAccel"]);
     let after = snapshot(&inst);
-    assert_eq!((&after.0[variables::slot::GEAR_RIGHT_NORMAL_FORCE], &after.1), (&before.0[variables::slot::GEAR_RIGHT_NORMAL_FORCE], &before.1));
+    assert_eq!(
+        (&after.0[variables::slot::GEAR_RIGHT_NORMAL_FORCE], &after.1),
+        (&before.0[variables::slot::GEAR_RIGHT_NORMAL_FORCE], &before.1)
+    );
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -831,7 +930,13 @@ fn run_case(inst: &Instance, roll: f64, steps: usize) -> Vec<(Vec<u64>, Vec<i32>
     (0..steps)
         .map(|k| {
             let t = k as f64 * 0.2;
-            assert_eq!(inst.set_real(&[vr::SHIP_ROLL, vr::WIND_SPEED, vr::WIND_DIRECTION], &[roll * (t + 1.0).sin(), 12.0, 1.0]), fmi2OK);
+            assert_eq!(
+                inst.set_real(
+                    &[vr::SHIP_ROLL, vr::WIND_SPEED, vr::WIND_DIRECTION],
+                    &[roll * (t + 1.0).sin(), 12.0, 1.0]
+                ),
+                fmi2OK
+            );
             assert_eq!(inst.do_step(t, 0.2), fmi2OK);
             snapshot(inst)
         })
@@ -843,14 +948,21 @@ fn run_case(inst: &Instance, roll: f64, steps: usize) -> Vec<(Vec<u64>, Vec<i32>
 fn hundreds_of_live_instances_give_the_results_of_one_alone() {
     let rolls: Vec<f64> = (0..300).map(|i| 0.002 * i as f64).collect();
     let alone: Vec<_> = rolls.iter().map(|&r| run_case(&without_limits(instance("alone")), r, 2)).collect();
-    let many: Vec<Instance> = rolls.iter().enumerate().map(|(i, _)| without_limits(instance(&format!("many-{i}")))).collect();
+    let many: Vec<Instance> =
+        rolls.iter().enumerate().map(|(i, _)| without_limits(instance(&format!("many-{i}")))).collect();
     for inst in &many {
         assert_eq!(inst.initialize(), fmi2OK);
     }
     for k in 0..2 {
         let t = k as f64 * 0.2;
         for (inst, &roll) in many.iter().zip(&rolls) {
-            assert_eq!(inst.set_real(&[vr::SHIP_ROLL, vr::WIND_SPEED, vr::WIND_DIRECTION], &[roll * (t + 1.0).sin(), 12.0, 1.0]), fmi2OK);
+            assert_eq!(
+                inst.set_real(
+                    &[vr::SHIP_ROLL, vr::WIND_SPEED, vr::WIND_DIRECTION],
+                    &[roll * (t + 1.0).sin(), 12.0, 1.0]
+                ),
+                fmi2OK
+            );
             assert_eq!(inst.do_step(t, 0.2), fmi2OK);
         }
         for (i, inst) in many.iter().enumerate() {
@@ -870,5 +982,8 @@ fn instances_stepped_concurrently_in_threads_equal_the_single_threaded_results()
     });
     assert_eq!(concurrent, sequential);
     let status = variables::slot::STATUS;
-    assert!(sequential.iter().any(|run| run.iter().any(|(_, ints, _)| ints[status] > 0)), "some case leaves secure, so the comparison covers it");
+    assert!(
+        sequential.iter().any(|run| run.iter().any(|(_, ints, _)| ints[status] > 0)),
+        "some case leaves secure, so the comparison covers it"
+    );
 }

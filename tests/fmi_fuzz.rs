@@ -116,7 +116,10 @@ fn damage() -> impl Strategy<Value = Damage> {
 }
 
 fn call() -> impl Strategy<Value = Call> {
-    let categories = proptest::sample::subsequence(vec!["logEvents", "logCalls", "logStatusError", "logStatusWarning", "logBogus"], 0..3);
+    let categories = proptest::sample::subsequence(
+        vec!["logEvents", "logCalls", "logStatusError", "logStatusWarning", "logBogus"],
+        0..3,
+    );
     prop_oneof![
         10 => proptest::collection::vec((typed_reference(VarType::Real), value()), 0..4).prop_map(Call::SetReal),
         2 => proptest::collection::vec((typed_reference(VarType::Integer), -2..6i32), 0..3).prop_map(Call::SetInteger),
@@ -204,7 +207,12 @@ impl Harness<'_> {
         let slide_margin = values[variables::slot::SLIDE_MARGIN];
         let liftoff_margin = values[variables::slot::LIFTOFF_MARGIN];
         prop_assert_eq!(flags[0], slide_margin <= 0.0, "slide.active is exactly slide.margin <= 0 ({})", slide_margin);
-        prop_assert_eq!(flags[1], liftoff_margin <= 0.0, "liftoff.active is exactly liftoff.margin <= 0 ({})", liftoff_margin);
+        prop_assert_eq!(
+            flags[1],
+            liftoff_margin <= 0.0,
+            "liftoff.active is exactly liftoff.margin <= 0 ({})",
+            liftoff_margin
+        );
         Ok(())
     }
 
@@ -268,7 +276,16 @@ impl Harness<'_> {
                 }
             }
             Call::Setup(start, stop) => {
-                let s = unsafe { (api.fmi2SetupExperiment)(self.inst.c, 0, 0.0, *start, i32::from(stop.is_some()), stop.unwrap_or(0.0)) };
+                let s = unsafe {
+                    (api.fmi2SetupExperiment)(
+                        self.inst.c,
+                        0,
+                        0.0,
+                        *start,
+                        i32::from(stop.is_some()),
+                        stop.unwrap_or(0.0),
+                    )
+                };
                 if self.check(s, self.shadow == Shadow::Instantiated, c)? == fmi2OK {
                     self.time = *start;
                 }
@@ -402,9 +419,23 @@ impl Harness<'_> {
                 let mut out = [0.0];
                 let s = unsafe {
                     match f {
-                        0 => (api.fmi2GetDirectionalDerivative)(self.inst.c, v.as_ptr(), 1, v.as_ptr(), 1, dv.as_ptr(), out.as_mut_ptr()),
+                        0 => (api.fmi2GetDirectionalDerivative)(
+                            self.inst.c,
+                            v.as_ptr(),
+                            1,
+                            v.as_ptr(),
+                            1,
+                            dv.as_ptr(),
+                            out.as_mut_ptr(),
+                        ),
                         1 => (api.fmi2SetRealInputDerivatives)(self.inst.c, v.as_ptr(), 1, [1].as_ptr(), dv.as_ptr()),
-                        _ => (api.fmi2GetRealOutputDerivatives)(self.inst.c, v.as_ptr(), 1, [1].as_ptr(), out.as_mut_ptr()),
+                        _ => (api.fmi2GetRealOutputDerivatives)(
+                            self.inst.c,
+                            v.as_ptr(),
+                            1,
+                            [1].as_ptr(),
+                            out.as_mut_ptr(),
+                        ),
                     }
                 };
                 self.check(s, false, c)?;
@@ -424,12 +455,22 @@ impl Harness<'_> {
         let good = self.states.iter().rposition(|(_, s, _)| matches!(s, Shadow::Stepping | Shadow::Init));
         if let Some(i) = good {
             self.apply(&Call::RestoreState(i))?;
-            prop_assert_ne!(self.shadow, Shadow::Error, "restoring a saved state recovers: {}", self.inst.last_message());
+            prop_assert_ne!(
+                self.shadow,
+                Shadow::Error,
+                "restoring a saved state recovers: {}",
+                self.inst.last_message()
+            );
         } else {
             for c in [Call::Reset, Call::Setup(0.0, None), Call::EnterInit, Call::ExitInit] {
                 self.apply(&c)?;
             }
-            prop_assert_eq!(self.shadow, Shadow::Stepping, "reset and initialize recovers: {}", self.inst.last_message());
+            prop_assert_eq!(
+                self.shadow,
+                Shadow::Stepping,
+                "reset and initialize recovers: {}",
+                self.inst.last_message()
+            );
         }
         Ok(())
     }
@@ -453,7 +494,15 @@ fn random_fmi_call_sequences_never_panic_never_return_non_finite_values_and_answ
     let started = std::time::Instant::now();
     let result = runner.run(&strategy, |sequence| {
         let inst = support::instance("fuzz");
-        let mut h = Harness { inst, shadow: Shadow::Instantiated, time: 0.0, states: Vec::new(), calls: 1, steps_ok: 0, errors: 0 };
+        let mut h = Harness {
+            inst,
+            shadow: Shadow::Instantiated,
+            time: 0.0,
+            states: Vec::new(),
+            calls: 1,
+            steps_ok: 0,
+            errors: 0,
+        };
         // a quicker instance most of the time: the limit search dominates a step's cost
         if sequence.len() % 4 != 0 {
             h.apply(&Call::SetBoolean(vec![(vr::OUTPUT_LIMITS, 0)]))?;

@@ -14,7 +14,10 @@ fn readme_variable_table_is_current_with_the_model_description() {
     if !body.contains(&table) {
         let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu_variables.md");
         std::fs::write(&out, &table).expect("write the expected table");
-        panic!("README section {VARIABLES_HEADING:?} does not hold the current variable table; the expected table is in {}", out.display());
+        panic!(
+            "README section {VARIABLES_HEADING:?} does not hold the current variable table; the expected table is in {}",
+            out.display()
+        );
     }
     for name in ["gear.right.normalForce", "ship.roll", "aircraft.mass", "status"] {
         assert!(body.contains(&format!("`{name}`")), "{name} missing");
@@ -57,6 +60,7 @@ fn readme_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() 
 #[test]
 fn simulate_csv_columns_are_the_fmus_outputs_in_model_description_order() {
     use helideck::fmi::variables::Causality;
-    let outputs: Vec<&str> = helideck::fmi::VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name).collect();
+    let outputs: Vec<&str> =
+        helideck::fmi::VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name).collect();
     assert_eq!(outputs, helideck::analysis::simulate::OUTPUT_NAMES.to_vec());
 }

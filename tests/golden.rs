@@ -49,5 +49,8 @@ fn golden_quasi_steady_conditions_match_to_a_tenth_of_a_newton() {
         let d = (out.margins.slide - v("slide.margin")).abs();
         assert!(d < 1e-6, "row {line}: slide.margin = {}, golden {}", out.margins.slide, v("slide.margin"));
     }
-    println!("{} rows; worst force {worst_force:.2e} N, angle {worst_angle:.2e} rad, length {worst_len:.2e} m", rows.len());
+    println!(
+        "{} rows; worst force {worst_force:.2e} N, angle {worst_angle:.2e} rad, length {worst_len:.2e} m",
+        rows.len()
+    );
 }

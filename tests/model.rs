@@ -45,7 +45,12 @@ fn closed_form_check_of_model_md_section_6_to_1e_6() {
         let r_minus_l = (h + uz) * w * phi.sin() / (t - n * h / (2.0 * t * kz));
         let roll = r_minus_l / (2.0 * t * kz);
         let f = out.gear_force_n;
-        println!("{deg} deg: tail {} / {tail}, R-L {} / {r_minus_l}, roll {} / {roll}", f[2].z, f[0].z - f[1].z, out.rotation_rad.x);
+        println!(
+            "{deg} deg: tail {} / {tail}, R-L {} / {r_minus_l}, roll {} / {roll}",
+            f[2].z,
+            f[0].z - f[1].z,
+            out.rotation_rad.x
+        );
         assert!(rel(f[2].z, tail) < 1e-6, "{deg} deg: tail load {} vs {tail}", f[2].z);
         assert!(rel(out.displacement_m.z, uz) < 1e-6, "{deg} deg: c.g. rise {} vs {uz}", out.displacement_m.z);
         assert!(rel(f[0].z - f[1].z, r_minus_l) < 1e-6, "{deg} deg: R - L {} vs {r_minus_l}", f[0].z - f[1].z);
@@ -56,7 +61,12 @@ fn closed_form_check_of_model_md_section_6_to_1e_6() {
         let c = Config { friction: mu, ..cfg };
         let got = first_root(&ac, &c, &DeckState::default(), Criterion::Slide, Side::Starboard).expect("slides");
         let want = (c.friction_efficiency * mu).atan();
-        assert!(rel(got, want) < 1e-6, "mu {mu}: slide at {} deg, closed form {} deg", got.to_degrees(), want.to_degrees());
+        assert!(
+            rel(got, want) < 1e-6,
+            "mu {mu}: slide at {} deg, closed form {} deg",
+            got.to_degrees(),
+            want.to_degrees()
+        );
     }
     // lift-off where R - L = (1 - a/wb) N: bisect the closed form
     let excess = |phi: f64| {
@@ -80,9 +90,12 @@ fn conditions() -> Vec<(Config, DeckState)> {
     let mut k = 0u32;
     for rotor in [RotorState::Turning, RotorState::Stopped, RotorState::Folded] {
         for locked in [true, false] {
-            for (roll, pitch, wind_kt, dir, heading) in
-                [(8.0, 0.0, 0.0, 90.0, 0.0), (-12.0, 2.0, 30.0, 60.0, 10.0), (15.0, -3.0, 45.0, 200.0, -30.0), (4.0, 1.0, 20.0, 330.0, 180.0)]
-            {
+            for (roll, pitch, wind_kt, dir, heading) in [
+                (8.0, 0.0, 0.0, 90.0, 0.0),
+                (-12.0, 2.0, 30.0, 60.0, 10.0),
+                (15.0, -3.0, 45.0, 200.0, -30.0),
+                (4.0, 1.0, 20.0, 330.0, 180.0),
+            ] {
                 k += 1;
                 let cfg = Config {
                     rotor,
@@ -120,9 +133,10 @@ fn every_equilibrium_balances_force_and_moment() {
         let gears = ac.gears(cfg.tail_wheel_locked);
         let sum_f: Vector3<f64> = eq.gear_force_n.iter().sum::<Vector3<f64>>() + eq.load_n;
         // moments about the level-deck c.g. position: gear forces at their points, the load at the shifted c.g.
-        let sum_m: Vector3<f64> = gears.iter().zip(&eq.gear_force_n).map(|(g, f)| g.point_m.cross(f)).sum::<Vector3<f64>>()
-            + eq.displacement_m.cross(&eq.load_n)
-            + eq.moment_nm;
+        let sum_m: Vector3<f64> =
+            gears.iter().zip(&eq.gear_force_n).map(|(g, f)| g.point_m.cross(f)).sum::<Vector3<f64>>()
+                + eq.displacement_m.cross(&eq.load_n)
+                + eq.moment_nm;
         let scale = ac.weight_n;
         assert!(sum_f.norm() < 1e-6 * scale, "{cfg:?} {deck:?}: force residual {sum_f}");
         assert!(sum_m.norm() < 1e-6 * scale, "{cfg:?} {deck:?}: moment residual {sum_m}");
@@ -184,7 +198,12 @@ fn heading_180_equals_the_level_frame_mirror_fore_and_aft() {
         let a = assess(&ac, &aft, &deck);
         let b = assess(&ac, &fwd, &fwd_deck);
         for w in 0..3 {
-            assert!((a.gear_force_n[w] - b.gear_force_n[w]).norm() < 1e-6, "wheel {w}: {} vs {}", a.gear_force_n[w], b.gear_force_n[w]);
+            assert!(
+                (a.gear_force_n[w] - b.gear_force_n[w]).norm() < 1e-6,
+                "wheel {w}: {} vs {}",
+                a.gear_force_n[w],
+                b.gear_force_n[w]
+            );
         }
         assert!((a.rotation_rad - b.rotation_rad).norm() < 1e-12);
         assert_eq!(a.status, b.status);
@@ -201,16 +220,34 @@ fn limit_angles_agree_with_a_fine_sweep_of_the_flags() {
     let (ac, base) = sh2f();
     let cases = [
         (Config { friction: 0.5, ..base }, DeckState::default()),
-        (Config { friction: 0.3, ..base }, DeckState { wind_speed_mps: 30.0 * KT, wind_direction_rad: f64::to_radians(90.0), ..Default::default() }),
+        (
+            Config { friction: 0.3, ..base },
+            DeckState { wind_speed_mps: 30.0 * KT, wind_direction_rad: f64::to_radians(90.0), ..Default::default() },
+        ),
         (
             Config { friction: 0.7, rotor: RotorState::Stopped, blade_azimuth_rad: 0.4, ..base },
-            DeckState { wind_speed_mps: 40.0 * KT, wind_direction_rad: f64::to_radians(-60.0), accel_deck_mps2: Vector3::new(0.0, -1.0, 0.5), ..Default::default() },
+            DeckState {
+                wind_speed_mps: 40.0 * KT,
+                wind_direction_rad: f64::to_radians(-60.0),
+                accel_deck_mps2: Vector3::new(0.0, -1.0, 0.5),
+                ..Default::default()
+            },
         ),
-        (Config { friction: 0.5, rotor: RotorState::Folded, ..base }, DeckState { wind_speed_mps: 50.0 * KT, wind_direction_rad: f64::to_radians(120.0), pitch_rad: 0.05, ..Default::default() }),
+        (
+            Config { friction: 0.5, rotor: RotorState::Folded, ..base },
+            DeckState {
+                wind_speed_mps: 50.0 * KT,
+                wind_direction_rad: f64::to_radians(120.0),
+                pitch_rad: 0.05,
+                ..Default::default()
+            },
+        ),
     ];
     for (cfg, deck) in cases {
         let limits = limit_angles(&ac, &cfg, &deck, None);
-        for (criterion, got) in [(Criterion::Slide, limits.slide_roll_rad), (Criterion::Liftoff, limits.liftoff_roll_rad)] {
+        for (criterion, got) in
+            [(Criterion::Slide, limits.slide_roll_rad), (Criterion::Liftoff, limits.liftoff_roll_rad)]
+        {
             // sweep both sides outward in 0.005 deg steps; the first roll whose flag is set
             let mut best: Option<f64> = None;
             for sign in [1.0, -1.0] {
@@ -231,7 +268,12 @@ fn limit_angles_agree_with_a_fine_sweep_of_the_flags() {
             }
             let sweep = best.expect("the sweep finds the criterion within 60 deg");
             println!("{criterion:?}: search {:.4} deg, sweep {:.4} deg", got.to_degrees(), sweep.to_degrees());
-            assert!((got - sweep).abs() < f64::to_radians(0.05), "{criterion:?}: search {} deg vs sweep {} deg", got.to_degrees(), sweep.to_degrees());
+            assert!(
+                (got - sweep).abs() < f64::to_radians(0.05),
+                "{criterion:?}: search {} deg vs sweep {} deg",
+                got.to_degrees(),
+                sweep.to_degrees()
+            );
         }
     }
 }
@@ -239,7 +281,12 @@ fn limit_angles_agree_with_a_fine_sweep_of_the_flags() {
 #[test]
 fn limit_search_is_history_independent() {
     let (ac, cfg) = sh2f();
-    let deck = DeckState { wind_speed_mps: 25.0 * KT, wind_direction_rad: 1.2, accel_deck_mps2: Vector3::new(0.0, 0.5, 0.0), ..Default::default() };
+    let deck = DeckState {
+        wind_speed_mps: 25.0 * KT,
+        wind_direction_rad: 1.2,
+        accel_deck_mps2: Vector3::new(0.0, 0.5, 0.0),
+        ..Default::default()
+    };
     let fresh = limit_angles(&ac, &cfg, &deck, None);
     // seeds from other conditions (as a previous step would leave) must not change the answer
     for other_kt in [0.0, 10.0, 24.0, 26.0, 60.0] {
@@ -265,7 +312,8 @@ fn no_threshold_within_60_deg_reports_60_on_the_worse_side() {
 fn crosswind_toward_the_low_side_unloads_the_wheels_and_lowers_the_slide_angle() {
     let (ac, base) = sh2f();
     let calm = DeckState::default();
-    let port_wind = DeckState { wind_speed_mps: 40.0 * KT, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
+    let port_wind =
+        DeckState { wind_speed_mps: 40.0 * KT, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
     let calm_slide = first_root(&ac, &base, &calm, Criterion::Slide, Side::Starboard).unwrap();
     let roll = f64::to_radians(10.0);
     let calm_out = assess(&ac, &base, &DeckState { roll_rad: roll, ..calm });
@@ -275,14 +323,24 @@ fn crosswind_toward_the_low_side_unloads_the_wheels_and_lowers_the_slide_angle()
         let slide = first_root(&ac, &cfg, &port_wind, Criterion::Slide, Side::Starboard).unwrap();
         let out = assess(&ac, &cfg, &DeckState { roll_rad: roll, ..port_wind });
         let sum: f64 = out.gear_force_n.iter().map(|f| f.z).sum();
-        println!("{rotor:?}: slide {:.2} deg (calm {:.2}), normal sum {sum:.0} N (calm {calm_sum:.0})", slide.to_degrees(), calm_slide.to_degrees());
-        assert!(slide < calm_slide - f64::to_radians(0.5), "{rotor:?}: a port wind must lower the starboard-down slide roll");
+        println!(
+            "{rotor:?}: slide {:.2} deg (calm {:.2}), normal sum {sum:.0} N (calm {calm_sum:.0})",
+            slide.to_degrees(),
+            calm_slide.to_degrees()
+        );
+        assert!(
+            slide < calm_slide - f64::to_radians(0.5),
+            "{rotor:?}: a port wind must lower the starboard-down slide roll"
+        );
         // the wind pushes toward the low (starboard) side: more load moves onto the right wheel
         let right_share = out.gear_force_n[0].z / sum;
         let calm_share = calm_out.gear_force_n[0].z / calm_sum;
         assert!(right_share > calm_share, "{rotor:?}: right share {right_share} vs calm {calm_share}");
         if lifts {
-            assert!(sum < calm_sum - 100.0, "{rotor:?}: upflow through the disc must unload the wheels ({sum} vs {calm_sum})");
+            assert!(
+                sum < calm_sum - 100.0,
+                "{rotor:?}: upflow through the disc must unload the wheels ({sum} vs {calm_sum})"
+            );
         } else {
             assert!((sum - calm_sum).abs() < 0.01 * calm_sum, "folded rotor adds no lift ({sum} vs {calm_sum})");
         }
@@ -296,7 +354,12 @@ fn crosswind_toward_the_low_side_unloads_the_wheels_and_lowers_the_slide_angle()
 #[test]
 fn stopped_blade_azimuth_changes_the_loads() {
     let (ac, base) = sh2f();
-    let deck = DeckState { roll_rad: 0.2, wind_speed_mps: 40.0 * KT, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
+    let deck = DeckState {
+        roll_rad: 0.2,
+        wind_speed_mps: 40.0 * KT,
+        wind_direction_rad: f64::to_radians(90.0),
+        ..Default::default()
+    };
     let sums: Vec<f64> = [0.0, 22.5, 45.0]
         .iter()
         .map(|az: &f64| {
@@ -346,7 +409,12 @@ fn past_lift_off_the_lifted_wheel_reports_zero_and_the_others_carry_the_load() {
     assert!((n + out.equilibrium.load_n.z).abs() < 1e-6, "reported normal loads carry N");
     let onset = out.onset_roll_rad.expect("onset found");
     let limit = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
-    assert!((onset - limit).abs() < f64::to_radians(0.01), "onset {} vs limit {}", onset.to_degrees(), limit.to_degrees());
+    assert!(
+        (onset - limit).abs() < f64::to_radians(0.01),
+        "onset {} vs limit {}",
+        onset.to_degrees(),
+        limit.to_degrees()
+    );
     // helo.* report the onset state, not the (unphysical) 3-wheel state at 35 deg
     assert!(out.rotation_rad.x < out.equilibrium.rotation_rad.x);
 }
@@ -387,7 +455,10 @@ fn malformed_or_impossible_data_files_are_refused_naming_the_field() {
     refused(|t| t.replacen("kz = { value = 117180.6", "kz = { value = -117180.6", 1), "gear.main.kz");
     refused(|t| t.replacen("weight = { value = 56937.24", "weight = { value = 0.0", 1), "mass.weight");
     refused(|t| t.replacen("half_track = { value = 1.651", "half_track = { value = 0.0", 1), "geometry.half_track");
-    refused(|t| t.replacen("main_gear_ahead_of_cg = { value = 1.059489", "main_gear_ahead_of_cg = { value = 6.0", 1), "geometry.main_gear_ahead_of_cg");
+    refused(
+        |t| t.replacen("main_gear_ahead_of_cg = { value = 1.059489", "main_gear_ahead_of_cg = { value = 6.0", 1),
+        "geometry.main_gear_ahead_of_cg",
+    );
     refused(|t| t.replacen("unit = \"N/m\"", "unit = \"lbf/in\"", 1), "gear.main.kz");
     refused(|t| t.replacen("efficiency = { value = 0.6998216", "efficiency = { value = 1.5", 1), "friction.efficiency");
     // a stopped-rotor table that ends at 360 deg with a row unlike the 0-deg row is not periodic

@@ -46,7 +46,10 @@ fn significant_roll_of_a_long_record_is_within_10_percent_of_the_spectral_predic
         let p = predict(&ship, &sea);
         let ratio = sig_roll(&r) / p.roll_rad;
         assert!(p.roll_rad > 1f64.to_radians(), "sea state {s} at {heading} deg should roll the ship");
-        assert!((ratio - 1.0).abs() < 0.10, "sea state {s}, {heading} deg, {spreading:?}: record / 2 sqrt(m0) = {ratio:.3}");
+        assert!(
+            (ratio - 1.0).abs() < 0.10,
+            "sea state {s}, {heading} deg, {spreading:?}: record / 2 sqrt(m0) = {ratio:.3}"
+        );
     }
 }
 
@@ -65,7 +68,13 @@ fn different_seeds_give_different_records_with_the_same_statistics() {
     let records: Vec<Vec<DeckMotion>> = (1..=4).map(|seed| record(&sea, seed, 2.0)).collect();
     let sig: Vec<f64> = records.iter().map(|r| sig_roll(r)).collect();
     for (seed, s) in sig.iter().enumerate() {
-        assert!((s / p - 1.0).abs() < 0.10, "seed {}: significant roll {:.2} deg vs {:.2} deg", seed + 1, s.to_degrees(), p.to_degrees());
+        assert!(
+            (s / p - 1.0).abs() < 0.10,
+            "seed {}: significant roll {:.2} deg vs {:.2} deg",
+            seed + 1,
+            s.to_degrees(),
+            p.to_degrees()
+        );
     }
     let (lo, hi) = sig.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &s| (lo.min(s), hi.max(s)));
     assert!(hi / lo < 1.15, "seeds scatter: {sig:?}");
@@ -79,8 +88,18 @@ fn beam_seas_roll_more_than_head_seas_and_head_seas_pitch_more_than_beam_seas() 
     for spreading in [Spreading::LongCrested, Spreading::Cos2] {
         let beam = record(&sea(5, 90.0, spreading), 11, 1.0);
         let head = record(&sea(5, 180.0, spreading), 11, 1.0);
-        assert!(sig_roll(&beam) > 2.0 * sig_roll(&head), "{spreading:?}: roll beam {} head {}", sig_roll(&beam), sig_roll(&head));
-        assert!(sig_pitch(&head) > 1.2 * sig_pitch(&beam), "{spreading:?}: pitch head {} beam {}", sig_pitch(&head), sig_pitch(&beam));
+        assert!(
+            sig_roll(&beam) > 2.0 * sig_roll(&head),
+            "{spreading:?}: roll beam {} head {}",
+            sig_roll(&beam),
+            sig_roll(&head)
+        );
+        assert!(
+            sig_pitch(&head) > 1.2 * sig_pitch(&beam),
+            "{spreading:?}: pitch head {} beam {}",
+            sig_pitch(&head),
+            sig_pitch(&beam)
+        );
     }
     // and the roll grows with the sea state
     let rolls: Vec<f64> = (3..=7).map(|s| sig_roll(&record(&sea(s, 90.0, Spreading::LongCrested), 5, 1.0))).collect();
@@ -89,7 +108,12 @@ fn beam_seas_roll_more_than_head_seas_and_head_seas_pitch_more_than_beam_seas() 
 
 #[test]
 fn rates_and_accelerations_are_the_time_derivatives_of_the_motion() {
-    let g = MotionGenerator::new(&ShipModel::frigate(), &sea(6, 135.0, Spreading::Cos2), &Synthesis { components: 400, seed: 9 }).unwrap();
+    let g = MotionGenerator::new(
+        &ShipModel::frigate(),
+        &sea(6, 135.0, Spreading::Cos2),
+        &Synthesis { components: 400, seed: 9 },
+    )
+    .unwrap();
     let h = 1e-4;
     for t in [0.0, 17.3, 333.3, 2999.9] {
         let (a, m, b) = (g.sample(t - h), g.sample(t), g.sample(t + h));
@@ -103,14 +127,18 @@ fn rates_and_accelerations_are_the_time_derivatives_of_the_motion() {
             (m.heave_accel_mps2, d(|x| x.heave_rate_mps), "heave acceleration"),
         ];
         for (analytic, numeric, what) in pairs {
-            assert!((analytic - numeric).abs() < 1e-6 * (1.0 + analytic.abs()), "t {t}: {what} {analytic} vs difference {numeric}");
+            assert!(
+                (analytic - numeric).abs() < 1e-6 * (1.0 + analytic.abs()),
+                "t {t}: {what} {analytic} vs difference {numeric}"
+            );
         }
     }
 }
 
 #[test]
 fn the_phase_recurrence_of_a_series_agrees_with_direct_evaluation() {
-    let g = MotionGenerator::new(&ShipModel::frigate(), &sea(5, 120.0, Spreading::LongCrested), &Synthesis::default()).unwrap();
+    let g = MotionGenerator::new(&ShipModel::frigate(), &sea(5, 120.0, Spreading::LongCrested), &Synthesis::default())
+        .unwrap();
     let s = g.series(HOUR, DT);
     assert_eq!(s.len(), 10801);
     for i in [0, 1, 255, 256, 257, 5000, 10800] {
@@ -151,8 +179,10 @@ fn the_ship_file_round_trips_and_drives_the_responses() {
     let s = sea(5, 90.0, Spreading::LongCrested);
     assert!(predict(&damped, &s).roll_rad < 0.7 * predict(&ship, &s).roll_rad);
     // a wrong unit or value is refused naming the field
-    let e = ShipModel::from_toml_str(&FRIGATE_TOML.replace("unit = \"s\", origin = \"estimate: 13.7", "unit = \"min\", origin = \"estimate: 13.7"))
-        .unwrap_err();
+    let e = ShipModel::from_toml_str(
+        &FRIGATE_TOML.replace("unit = \"s\", origin = \"estimate: 13.7", "unit = \"min\", origin = \"estimate: 13.7"),
+    )
+    .unwrap_err();
     assert_eq!(e.field, "roll.natural_period", "{e}");
     let e = ShipModel::from_toml_str(&FRIGATE_TOML.replace("value = 13.7", "value = -13.7")).unwrap_err();
     assert_eq!(e.field, "hull.beam", "{e}");
@@ -175,11 +205,11 @@ fn interface_inputs() -> Vec<String> {
     common::interface_names("Inputs (")
 }
 
-
 #[test]
 fn motion_csv_has_time_and_the_interface_ship_inputs_in_si_units() {
     let out = scratch("columns.csv");
-    let o = helideck(&["motion", "--sea-state", "5", "--duration", "1200", "--seed", "4", "--out", out.to_str().unwrap()]);
+    let o =
+        helideck(&["motion", "--sea-state", "5", "--duration", "1200", "--seed", "4", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (header, rows) = common::read_numeric_csv(&out);
     let ship_inputs: Vec<String> = interface_inputs().into_iter().filter(|n| n.starts_with("ship.")).collect();
@@ -207,14 +237,30 @@ fn motion_csv_has_time_and_the_interface_ship_inputs_in_si_units() {
         err2 += (fd - w[1][ip]).powi(2);
         rate2 += w[1][ip].powi(2);
     }
-    assert!((err2 / rate2).sqrt() < 0.05, "roll rate vs differences of roll: rms error {:.3} of rms rate", (err2 / rate2).sqrt());
+    assert!(
+        (err2 / rate2).sqrt() < 0.05,
+        "roll rate vs differences of roll: rms error {:.3} of rms rate",
+        (err2 / rate2).sqrt()
+    );
 }
 
 #[test]
 fn the_same_seed_gives_the_same_file_and_another_seed_another() {
     let paths = [scratch("seed_a.csv"), scratch("seed_b.csv"), scratch("seed_c.csv")];
     for (p, seed) in paths.iter().zip(["12", "12", "13"]) {
-        let o = helideck(&["motion", "--sea-state", "6", "--duration", "300", "--heading-to-waves", "150", "--seed", seed, "--out", p.to_str().unwrap()]);
+        let o = helideck(&[
+            "motion",
+            "--sea-state",
+            "6",
+            "--duration",
+            "300",
+            "--heading-to-waves",
+            "150",
+            "--seed",
+            seed,
+            "--out",
+            p.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let bytes: Vec<Vec<u8>> = paths.iter().map(|p| std::fs::read(p).unwrap()).collect();
@@ -231,7 +277,10 @@ fn the_summary_reports_achieved_and_predicted_significant_amplitudes() {
     let o = helideck(&["motion", "--hs", "4", "--tp", "11", "--duration", "7200", "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
-    let line = text.lines().find(|l| l.trim_start().starts_with("roll, deg")).unwrap_or_else(|| panic!("no roll line in\n{text}"));
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("roll, deg"))
+        .unwrap_or_else(|| panic!("no roll line in\n{text}"));
     let v: Vec<f64> = line.split_whitespace().filter_map(|w| w.parse().ok()).collect();
     assert_eq!(v.len(), 2, "{line}");
     assert!((v[0] / v[1] - 1.0).abs() < 0.1, "{line}");
@@ -257,7 +306,11 @@ fn speed_and_ship_file_options_change_the_motion() {
 #[test]
 fn bad_options_are_refused_naming_the_option() {
     let bad_ship = scratch("bad_ship.toml");
-    std::fs::write(&bad_ship, FRIGATE_TOML.replace("damping_ratio = { value = 0.08", "damping_ratio = { value = -0.08")).unwrap();
+    std::fs::write(
+        &bad_ship,
+        FRIGATE_TOML.replace("damping_ratio = { value = 0.08", "damping_ratio = { value = -0.08"),
+    )
+    .unwrap();
     let cases: [(&[&str], &str); 9] = [
         (&["--sea-state", "9", "--duration", "60"], "--sea-state"),
         (&["--sea-state", "5", "--duration", "-60"], "--duration"),

@@ -29,8 +29,12 @@ fn report_has_the_reference_table_and_six_figures() {
     assert!(md.contains("| table | case | event | ship roll ref / model (deg)"));
     let (header, rows) = common::shared_csv("reference_tables_1_2.csv");
     let text = std::fs::read_to_string(&reference).unwrap();
-    let cells: Vec<Vec<&str>> =
-        text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()).skip(1).map(|l| l.split(',').collect()).collect();
+    let cells: Vec<Vec<&str>> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
     assert_eq!(cells.len(), rows.len());
     let col = |n: &str| header.iter().position(|h| h == n).unwrap();
     for c in &cells {
@@ -41,7 +45,8 @@ fn report_has_the_reference_table_and_six_figures() {
     assert!(md.contains("cells within every tolerance"));
 
     // six figures, embedded and written, each a real line chart
-    let figures: Vec<&str> = md.lines().filter_map(|l| l.strip_prefix("![")).filter_map(|l| l.split("](").nth(1)).collect();
+    let figures: Vec<&str> =
+        md.lines().filter_map(|l| l.strip_prefix("![")).filter_map(|l| l.split("](").nth(1)).collect();
     assert!(figures.len() >= 6, "{} figures embedded", figures.len());
     for f in figures {
         let name = f.trim_end_matches(')');

@@ -38,7 +38,6 @@ fn interface_outputs() -> Vec<String> {
     common::interface_names("Outputs (")
 }
 
-
 /// A roll record `time, ship.roll` in rad from a list of (time s, roll deg) corners, linear between,
 /// sampled at 1/3 s.
 fn roll_ramp(name: &str, corners: &[(f64, f64)]) -> PathBuf {
@@ -73,7 +72,17 @@ fn the_output_csv_has_every_interface_output_for_every_input_row() {
     let motion = scratch("sea.csv");
     ok(&helideck(&["motion", "--sea-state", "6", "--duration", "60", "--seed", "3", "--out", s(&motion)]));
     let out = scratch("sea_out.csv");
-    ok(&helideck(&["simulate", "--motion", s(&motion), "--wind-speed-kt", "25", "--wind-dir-deg", "90", "--out", s(&out)]));
+    ok(&helideck(&[
+        "simulate",
+        "--motion",
+        s(&motion),
+        "--wind-speed-kt",
+        "25",
+        "--wind-dir-deg",
+        "90",
+        "--out",
+        s(&out),
+    ]));
     let (header, rows) = common::read_numeric_csv(&out);
     let outputs = interface_outputs();
     assert!(outputs.len() >= 24, "INTERFACE.md outputs: {outputs:?}");
@@ -89,7 +98,10 @@ fn the_output_csv_has_every_interface_output_for_every_input_row() {
         assert_eq!(r[0], i[0], "time copied");
         assert!(r.iter().all(|v| v.is_finite()));
         // SI: wheel loads in N, of the order of the weight, never negative
-        let normal: f64 = ["gear.right.normalForce", "gear.left.normalForce", "gear.tail.normalForce"].iter().map(|n| r[col(n)]).sum();
+        let normal: f64 = ["gear.right.normalForce", "gear.left.normalForce", "gear.tail.normalForce"]
+            .iter()
+            .map(|n| r[col(n)])
+            .sum();
         assert!(normal > 0.5 * weight_n && normal < 1.5 * weight_n, "normal loads sum {normal} N");
         assert!(r[col("limit.valid")] == 1.0 && r[col("limit.slideRoll")].abs() <= 60f64.to_radians() + 1e-9);
         assert!([0.0, 1.0, 2.0, 3.0].contains(&r[col("status")]));
@@ -108,7 +120,10 @@ fn a_steep_roll_slides_before_a_wheel_lifts_at_the_threshold_angles() {
     let (slide_deg, liftoff_deg) = thresholds_deg(&[]);
     // one sample is 1/3 s = 1/3 deg of ramp
     assert!(slide >= slide_deg && slide < slide_deg + 0.34, "first slide at {slide} s, threshold {slide_deg} deg");
-    assert!(liftoff >= liftoff_deg && liftoff < liftoff_deg + 0.34, "first lift-off at {liftoff} s, threshold {liftoff_deg} deg");
+    assert!(
+        liftoff >= liftoff_deg && liftoff < liftoff_deg + 0.34,
+        "first lift-off at {liftoff} s, threshold {liftoff_deg} deg"
+    );
     let (ms, ml) = (v["min_slide_margin"].as_f64().unwrap(), v["min_liftoff_margin"].as_f64().unwrap());
     assert!(ms.is_finite() && ms < 0.0 && ml.is_finite() && ml < 0.0, "margins {ms} {ml}");
     assert_eq!(v["slide_events"], 1);
@@ -122,7 +137,17 @@ fn a_steep_roll_slides_before_a_wheel_lifts_at_the_threshold_angles() {
 fn port_beam_wind_brings_the_first_slide_earlier() {
     let motion = roll_ramp("ramp_wind.csv", &[(0.0, 0.0), (30.0, 30.0)]);
     let calm = json(&helideck(&["simulate", "--motion", s(&motion), "--json", "--no-limits"]));
-    let windy = json(&helideck(&["simulate", "--motion", s(&motion), "--json", "--no-limits", "--wind-speed-kt", "40", "--wind-dir-deg", "90"]));
+    let windy = json(&helideck(&[
+        "simulate",
+        "--motion",
+        s(&motion),
+        "--json",
+        "--no-limits",
+        "--wind-speed-kt",
+        "40",
+        "--wind-dir-deg",
+        "90",
+    ]));
     let (c, w) = (calm["first_slide_s"].as_f64().unwrap(), windy["first_slide_s"].as_f64().unwrap());
     assert!(w < c - 1.0, "first slide calm {c} s, 40 kt port beam wind {w} s");
     // and a wetter deck earlier still
@@ -156,7 +181,11 @@ fn limit_outputs_match_the_thresholds_command_and_go_invalid_without_limits() {
     let col = |n: &str| header.iter().position(|h| h == n).unwrap();
     let (slide_deg, liftoff_deg) = thresholds_deg(&["--side", "both"]);
     for r in &rows {
-        assert!((r[col("limit.slideRoll")].to_degrees() - slide_deg).abs() < 1e-3, "{}", r[col("limit.slideRoll")].to_degrees());
+        assert!(
+            (r[col("limit.slideRoll")].to_degrees() - slide_deg).abs() < 1e-3,
+            "{}",
+            r[col("limit.slideRoll")].to_degrees()
+        );
         assert!((r[col("limit.liftoffRoll")].to_degrees() - liftoff_deg).abs() < 1e-3);
     }
     ok(&helideck(&["simulate", "--motion", s(&motion), "--out", s(&out), "--no-limits"]));
@@ -169,7 +198,9 @@ fn missing_optional_columns_read_as_zero() {
     let short = roll_ramp("short.csv", &[(0.0, 0.0), (10.0, 12.0)]);
     let text = std::fs::read_to_string(&short).unwrap();
     let full = scratch("full.csv");
-    let mut t = String::from("time,ship.accelY,ship.roll,ship.pitch,ship.rollRate,ship.pitchRate,ship.rollAccel,ship.pitchAccel,ship.accelX,ship.accelZ,wind.speed,wind.direction,rotor.thrust\n");
+    let mut t = String::from(
+        "time,ship.accelY,ship.roll,ship.pitch,ship.rollRate,ship.pitchRate,ship.rollAccel,ship.pitchAccel,ship.accelX,ship.accelZ,wind.speed,wind.direction,rotor.thrust\n",
+    );
     for l in text.lines().skip(1) {
         let (time, roll) = l.split_once(',').unwrap();
         t += &format!("{time},0,{roll},0,0,0,0,0,0,0,0,0,0\n");
@@ -183,7 +214,9 @@ fn missing_optional_columns_read_as_zero() {
 
 #[test]
 fn a_file_without_a_required_column_is_refused_naming_it() {
-    for (name, header, missing) in [("no_roll.csv", "time,ship.pitch", "ship.roll"), ("no_time.csv", "t,ship.roll", "time")] {
+    for (name, header, missing) in
+        [("no_roll.csv", "time,ship.pitch", "ship.roll"), ("no_time.csv", "t,ship.roll", "time")]
+    {
         let p = scratch(name);
         std::fs::write(&p, format!("{header}\n0,0\n0.333333,0.01\n")).unwrap();
         let o = helideck(&["simulate", "--motion", s(&p)]);
@@ -242,7 +275,15 @@ fn without_a_motion_file_the_embedded_sea_state_case_runs_and_plots() {
     let o = helideck(&["simulate", "--no-limits", "--plot", s(&png)]);
     let text = ok(&o);
     assert!(text.contains("embedded case: sea state 5"), "{text}");
-    for label in ["first slide", "first lift-off", "time at risk", "min slide margin", "min lift-off margin", "slide events", "lift-off events"] {
+    for label in [
+        "first slide",
+        "first lift-off",
+        "time at risk",
+        "min slide margin",
+        "min lift-off margin",
+        "slide events",
+        "lift-off events",
+    ] {
         assert!(text.contains(label), "summary lacks {label}: {text}");
     }
     let bytes = std::fs::read(&png).unwrap();

@@ -1,9 +1,9 @@
 //! Analyst questions answered with the model: threshold rolls for one condition, calibration against
 //! the reference tables. Pure functions; printing and files belong to the tools.
 
+pub mod calibration;
 pub mod envelope;
 pub mod estimates;
 pub mod motion;
 pub mod simulate;
 pub mod thresholds;
-pub mod calibration;

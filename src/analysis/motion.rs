@@ -55,15 +55,8 @@ const G: f64 = STANDARD_GRAVITY;
 /// NATO operational areas", DTNSRDC/SPD-0919-01; reproduced in Journee and Massie (2001), Offshore
 /// Hydromechanics, TU Delft, table "Open ocean annual sea state occurrences from Bales (1983)").
 /// `Hs` is the mean of the sea state's height band, `Tp` the most probable modal period.
-pub const SEA_STATE_TABLE: [(u32, f64, f64); 7] = [
-    (2, 0.3, 7.5),
-    (3, 0.88, 7.5),
-    (4, 1.88, 8.8),
-    (5, 3.25, 9.7),
-    (6, 5.0, 12.4),
-    (7, 7.5, 15.0),
-    (8, 11.5, 16.4),
-];
+pub const SEA_STATE_TABLE: [(u32, f64, f64); 7] =
+    [(2, 0.3, 7.5), (3, 0.88, 7.5), (4, 1.88, 8.8), (5, 3.25, 9.7), (6, 5.0, 12.4), (7, 7.5, 15.0), (8, 11.5, 16.4)];
 
 /// `(Hs m, Tp s)` of a sea state of [`SEA_STATE_TABLE`], `None` outside 2..=8.
 pub fn sea_state(number: u32) -> Option<(f64, f64)> {
@@ -165,7 +158,8 @@ impl ShipModel {
 
     /// Reads a ship file (TOML of this struct) and checks every value and unit.
     pub fn from_toml_str(text: &str) -> Result<ShipModel, ShipDataError> {
-        let ship: ShipModel = toml::from_str(text).map_err(|e| ShipDataError { field: "file".into(), message: e.to_string() })?;
+        let ship: ShipModel =
+            toml::from_str(text).map_err(|e| ShipDataError { field: "file".into(), message: e.to_string() })?;
         ship.validate()?;
         Ok(ship)
     }
@@ -206,7 +200,10 @@ impl ShipModel {
                 });
             }
             if !(quantity.value.is_finite() && ok(quantity.value)) {
-                return Err(ShipDataError { field: field.into(), message: format!("value {} must be {expected}", quantity.value) });
+                return Err(ShipDataError {
+                    field: field.into(),
+                    message: format!("value {} must be {expected}", quantity.value),
+                });
             }
         }
         Ok(())
@@ -468,7 +465,10 @@ impl MotionGenerator {
     /// Draws the components for `ship` in `sea` (MOTION.md, module doc). The same inputs and seed give
     /// the same generator on every platform up to the last bit of the platform's `sin`/`cos`.
     pub fn new(ship: &ShipModel, sea: &Seaway, synthesis: &Synthesis) -> Result<MotionGenerator, MotionError> {
-        ship.validate().map_err(|e| MotionError { quantity: format!("ship data {}", e.field), message: format!(": {}", e.message) })?;
+        ship.validate().map_err(|e| MotionError {
+            quantity: format!("ship data {}", e.field),
+            message: format!(": {}", e.message),
+        })?;
         sea.validate()?;
         if synthesis.components < MIN_COMPONENTS {
             return Err(MotionError::new("components", synthesis.components as f64, ">= 200"));
@@ -492,8 +492,11 @@ impl MotionGenerator {
                 let amplitude = (2.0 * bretschneider(sea.hs_m, sea.tp_s, w) * dw).sqrt();
                 let (we, roll, pitch, heave) = ship.response(w, beta);
                 let a = Complex::from_polar(amplitude, phase);
-                let (omega, roll, pitch, heave) =
-                    if we >= 0.0 { (we, roll * a, pitch * a, heave * a) } else { (-we, (roll * a).conj(), (pitch * a).conj(), (heave * a).conj()) };
+                let (omega, roll, pitch, heave) = if we >= 0.0 {
+                    (we, roll * a, pitch * a, heave * a)
+                } else {
+                    (-we, (roll * a).conj(), (pitch * a).conj(), (heave * a).conj())
+                };
                 Component { omega, roll, pitch, heave }
             })
             .collect();
@@ -601,7 +604,14 @@ impl Sums {
 
 /// `a = Rx(phi)^T Ry(theta)^T (0, 0, z'') + alpha x r + omega x (omega x r)` in deck axes, gravity
 /// excluded (module doc).
-pub fn spot_acceleration(roll_rad: f64, pitch_rad: f64, rate: [f64; 2], accel: [f64; 2], heave_accel_mps2: f64, r: &Vector3<f64>) -> Vector3<f64> {
+pub fn spot_acceleration(
+    roll_rad: f64,
+    pitch_rad: f64,
+    rate: [f64; 2],
+    accel: [f64; 2],
+    heave_accel_mps2: f64,
+    r: &Vector3<f64>,
+) -> Vector3<f64> {
     let e_to_d = DeckFrame::new(roll_rad, pitch_rad, 0.0).e_to_h;
     let omega = Vector3::new(rate[0], rate[1], 0.0);
     let alpha = Vector3::new(accel[0], accel[1], 0.0);
@@ -634,7 +644,13 @@ pub fn predict(ship: &ShipModel, sea: &Seaway) -> Prediction {
             (0..=m)
                 .map(|i| {
                     let d = -0.5 * PI + i as f64 * hd;
-                    let simpson = if i == 0 || i == m { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+                    let simpson = if i == 0 || i == m {
+                        1.0
+                    } else if i % 2 == 1 {
+                        4.0
+                    } else {
+                        2.0
+                    };
                     (sea.heading_rad + d, simpson * hd / 3.0 * 2.0 / PI * d.cos().powi(2))
                 })
                 .collect()
@@ -643,7 +659,13 @@ pub fn predict(ship: &ShipModel, sea: &Seaway) -> Prediction {
     let mut m0 = [0.0; 3];
     for i in 0..=n {
         let w = lo + i as f64 * h;
-        let simpson = if i == 0 || i == n { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
+        let simpson = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
         let s = bretschneider(sea.hs_m, sea.tp_s, w) * simpson * h / 3.0;
         for &(beta, weight) in &directions {
             let (_, roll, pitch, heave) = ship.response(w, beta);

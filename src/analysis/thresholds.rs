@@ -40,8 +40,8 @@ pub fn thresholds(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> 
     let mut s = slide.map(|r| point(ac, cfg, deck, r));
     let l = liftoff.map(|r| point(ac, cfg, deck, r));
     if let (Some(sp), Some(lp)) = (s.as_mut(), l.as_ref()) {
-        sp.beyond_liftoff = sp.ship_roll_rad.signum() == lp.ship_roll_rad.signum()
-            && sp.ship_roll_rad.abs() > lp.ship_roll_rad.abs();
+        sp.beyond_liftoff =
+            sp.ship_roll_rad.signum() == lp.ship_roll_rad.signum() && sp.ship_roll_rad.abs() > lp.ship_roll_rad.abs();
     }
     Thresholds { slide: s, liftoff: l }
 }

@@ -37,7 +37,11 @@ pub fn deck(v: &Values) -> DeckState {
         pitch_rate_radps: v.real[slot::SHIP_PITCH_RATE],
         roll_accel_radps2: v.real[slot::SHIP_ROLL_ACCEL],
         pitch_accel_radps2: v.real[slot::SHIP_PITCH_ACCEL],
-        accel_deck_mps2: Vector3::new(v.real[slot::SHIP_ACCEL_X], v.real[slot::SHIP_ACCEL_Y], v.real[slot::SHIP_ACCEL_Z]),
+        accel_deck_mps2: Vector3::new(
+            v.real[slot::SHIP_ACCEL_X],
+            v.real[slot::SHIP_ACCEL_Y],
+            v.real[slot::SHIP_ACCEL_Z],
+        ),
         wind_speed_mps: v.real[slot::WIND_SPEED],
         wind_direction_rad: v.real[slot::WIND_DIRECTION],
         rotor_thrust_n: v.real[slot::ROTOR_THRUST],
@@ -51,7 +55,11 @@ pub fn mass_kg(v: &Values) -> f64 {
 /// The aircraft at the `aircraft.mass` parameter, or the refusal naming it.
 pub fn aircraft_at_mass(base: &Aircraft, v: &Values) -> Result<Aircraft, InputError> {
     let m = mass_kg(v);
-    base.with_mass_kg(m).map_err(|_| InputError { variable: "aircraft.mass", value: m, expected: "finite and > 0 (kg)" })
+    base.with_mass_kg(m).map_err(|_| InputError {
+        variable: "aircraft.mass",
+        value: m,
+        expected: "finite and > 0 (kg)",
+    })
 }
 
 pub fn differentiate_angles(v: &Values) -> bool {

@@ -128,7 +128,12 @@ impl Function {
             Reset => LIVE,
             GetReal | GetInteger | GetBoolean | GetString | GetDirectionalDerivative => READABLE,
             SetReal | SetInteger | SetBoolean | SetString => INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE,
-            GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => LIVE,
+            GetFMUstate
+            | SetFMUstate
+            | FreeFMUstate
+            | SerializedFMUstateSize
+            | SerializeFMUstate
+            | DeSerializeFMUstate => LIVE,
             SetRealInputDerivatives => INSTANTIATED | INITIALIZATION_MODE | STEP_COMPLETE,
             GetRealOutputDerivatives => STEP_COMPLETE | STEP_FAILED | STEP_CANCELED | TERMINATED | ERROR,
             DoStep => STEP_COMPLETE,

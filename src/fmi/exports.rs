@@ -29,7 +29,12 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// The guard every instance function runs through.
-fn call(c: fmi2Component, f: Function, args: impl FnOnce() -> String, body: impl FnOnce(&mut Instance) -> Answer) -> fmi2Status {
+fn call(
+    c: fmi2Component,
+    f: Function,
+    args: impl FnOnce() -> String,
+    body: impl FnOnce(&mut Instance) -> Answer,
+) -> fmi2Status {
     if c.is_null() {
         report_without_logger(f.name(), "the instance (fmi2Component) is NULL; answered fmi2Error");
         return fmi2Error;
@@ -72,7 +77,10 @@ fn call(c: fmi2Component, f: Function, args: impl FnOnce() -> String, body: impl
             // The instance was not changed by the interrupted call (updates commit last).
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 inst.core.state = CallState::Error;
-                inst.log.error(&format!("{}: internal fault caught at the C boundary: {text}; the instance is now in the Error state", f.name()));
+                inst.log.error(&format!(
+                    "{}: internal fault caught at the C boundary: {text}; the instance is now in the Error state",
+                    f.name()
+                ));
             }));
             fmi2Error
         }
@@ -151,7 +159,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: non-NULL, points to the importer's fmi2CallbackFunctions; copied at once.
         let cb = unsafe { *functions };
         let Some(logger) = cb.logger else {
-            report_without_logger(F, "the callback functions have no logger (FMI 2.0 requires one); no instance created");
+            report_without_logger(
+                F,
+                "the callback functions have no logger (FMI 2.0 requires one); no instance created",
+            );
             return std::ptr::null_mut();
         };
         let env = cb.componentEnvironment;
@@ -164,16 +175,23 @@ pub unsafe extern "C" fn fmi2Instantiate(
             _ => return refuse("instanceName is NULL or empty".into()),
         };
         if fmuType != fmi2CoSimulation {
-            let what = if fmuType == fmi2ModelExchange { "Model Exchange".to_string() } else { format!("fmuType {fmuType}") };
+            let what =
+                if fmuType == fmi2ModelExchange { "Model Exchange".to_string() } else { format!("fmuType {fmuType}") };
             return refuse(format!("{what} is not provided: helideck is a Co-Simulation FMU only"));
         }
         match text(fmuGUID) {
             Some(g) if guid_matches(&g) => {}
-            Some(g) => return refuse(format!("GUID \"{g}\" does not match this FMU's \"{GUID}\" (modelDescription.xml and binary from different builds?)")),
+            Some(g) => {
+                return refuse(format!(
+                    "GUID \"{g}\" does not match this FMU's \"{GUID}\" (modelDescription.xml and binary from different builds?)"
+                ));
+            }
             None => return refuse(format!("fmuGUID is NULL (this FMU's is \"{GUID}\")")),
         }
         let Some(location) = text(fmuResourceLocation) else {
-            return refuse("fmuResourceLocation is NULL: the FMU reads its aircraft data from resources/sh2f.toml".into());
+            return refuse(
+                "fmuResourceLocation is NULL: the FMU reads its aircraft data from resources/sh2f.toml".into(),
+            );
         };
         let (aircraft, digest, path) = match load_aircraft(&location) {
             Ok(x) => x,
@@ -196,7 +214,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         Box::into_raw(Box::new(inst)) as fmi2Component
     }));
     made.unwrap_or_else(|p| {
-        report_without_logger("fmi2Instantiate", &format!("internal fault caught at the C boundary: {}", panic_text(p.as_ref())));
+        report_without_logger(
+            "fmi2Instantiate",
+            &format!("internal fault caught at the C boundary: {}", panic_text(p.as_ref())),
+        );
         std::ptr::null_mut()
     })
 }
@@ -227,26 +248,31 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call(c, Function::SetDebugLogging, || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"), |inst| {
-        let (cats, _) = unsafe { arrays(categories, nCategories, categories)? };
-        let mut names = Vec::with_capacity(cats.len());
-        for (i, p) in cats.iter().enumerate() {
-            names.push(text(*p).ok_or_else(|| format!("categories[{i}] is NULL"))?);
-        }
-        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        match inst.log.set(loggingOn != fmi2False, &refs) {
-            Ok(()) => OK,
-            Err(unknown) => {
-                let declared: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
-                inst.log.warning(&format!(
-                    "fmi2SetDebugLogging: unknown log categories {:?} ignored (declared: {})",
-                    unknown.0,
-                    declared.join(", ")
-                ));
-                Ok(fmi2Warning)
+    call(
+        c,
+        Function::SetDebugLogging,
+        || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
+        |inst| {
+            let (cats, _) = unsafe { arrays(categories, nCategories, categories)? };
+            let mut names = Vec::with_capacity(cats.len());
+            for (i, p) in cats.iter().enumerate() {
+                names.push(text(*p).ok_or_else(|| format!("categories[{i}] is NULL"))?);
             }
-        }
-    })
+            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+            match inst.log.set(loggingOn != fmi2False, &refs) {
+                Ok(()) => OK,
+                Err(unknown) => {
+                    let declared: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    inst.log.warning(&format!(
+                        "fmi2SetDebugLogging: unknown log categories {:?} ignored (declared: {})",
+                        unknown.0,
+                        declared.join(", ")
+                    ));
+                    Ok(fmi2Warning)
+                }
+            }
+        },
+    )
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -264,7 +290,11 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     call(
         c,
         Function::SetupExperiment,
-        || format!("toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}"),
+        || {
+            format!(
+                "toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}"
+            )
+        },
         |inst| {
             let tol = (toleranceDefined != fmi2False).then_some(tolerance);
             let stop = (stopTimeDefined != fmi2False).then_some(stopTime);
@@ -296,78 +326,154 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // -------------------------------------------------------------------------------------------------
 // Variable access
 
-unsafe fn get<T: Scalar>(c: fmi2Component, f: Function, vr: *const fmi2ValueReference, nvr: usize, value: *mut T::C) -> fmi2Status {
-    call(c, f, || format!("nvr = {nvr}"), |inst| {
-        let (vrs, out) = unsafe { arrays_mut(vr, nvr, value)? };
-        inst.get::<T>(vrs, out)
-    })
+unsafe fn get<T: Scalar>(
+    c: fmi2Component,
+    f: Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T::C,
+) -> fmi2Status {
+    call(
+        c,
+        f,
+        || format!("nvr = {nvr}"),
+        |inst| {
+            let (vrs, out) = unsafe { arrays_mut(vr, nvr, value)? };
+            inst.get::<T>(vrs, out)
+        },
+    )
 }
 
-unsafe fn set<T: Scalar>(c: fmi2Component, f: Function, vr: *const fmi2ValueReference, nvr: usize, value: *const T::C) -> fmi2Status {
-    call(c, f, || format!("nvr = {nvr}"), |inst| {
-        let (vrs, values) = unsafe { arrays(vr, nvr, value)? };
-        inst.set::<T>(vrs, values)
-    })
+unsafe fn set<T: Scalar>(
+    c: fmi2Component,
+    f: Function,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T::C,
+) -> fmi2Status {
+    call(
+        c,
+        f,
+        || format!("nvr = {nvr}"),
+        |inst| {
+            let (vrs, values) = unsafe { arrays(vr, nvr, value)? };
+            inst.set::<T>(vrs, values)
+        },
+    )
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     unsafe { get::<f64>(c, Function::GetReal, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe { get::<i32>(c, Function::GetInteger, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe { get::<bool>(c, Function::GetBoolean, vr, nvr, value) }
 }
 
 /// helideck has no String variables: any value reference is unknown.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
-    call(c, Function::GetString, || format!("nvr = {nvr}"), |_| {
-        let (vrs, _) = unsafe { arrays_mut(vr, nvr, value)? };
-        match vrs.first() {
-            None => OK,
-            Some(v) => Err(no_string(*v)),
-        }
-    })
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(
+        c,
+        Function::GetString,
+        || format!("nvr = {nvr}"),
+        |_| {
+            let (vrs, _) = unsafe { arrays_mut(vr, nvr, value)? };
+            match vrs.first() {
+                None => OK,
+                Some(v) => Err(no_string(*v)),
+            }
+        },
+    )
 }
 
 fn no_string(vr: u32) -> String {
     match super::variables::lookup(vr) {
-        Some(var) => format!("value reference {vr} ({}) is a {} variable, not a String (this FMU has none)", var.name, var.ty.name()),
+        Some(var) => format!(
+            "value reference {vr} ({}) is a {} variable, not a String (this FMU has none)",
+            var.name,
+            var.ty.name()
+        ),
         None => format!("value reference {vr} is not a variable of this FMU (it has no String variables)"),
     }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     unsafe { set::<f64>(c, Function::SetReal, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     unsafe { set::<i32>(c, Function::SetInteger, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     unsafe { set::<bool>(c, Function::SetBoolean, vr, nvr, value) }
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
-    call(c, Function::SetString, || format!("nvr = {nvr}"), |_| {
-        let (vrs, _) = unsafe { arrays(vr, nvr, value)? };
-        match vrs.first() {
-            None => OK,
-            Some(v) => Err(no_string(*v)),
-        }
-    })
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    call(
+        c,
+        Function::SetString,
+        || format!("nvr = {nvr}"),
+        |_| {
+            let (vrs, _) = unsafe { arrays(vr, nvr, value)? };
+            match vrs.first() {
+                None => OK,
+                Some(v) => Err(no_string(*v)),
+            }
+        },
+    )
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -381,7 +487,11 @@ unsafe fn snapshot<'a>(s: fmi2FMUstate) -> Result<&'a mut Snapshot, String> {
     }
     // SAFETY: see above.
     let snap = unsafe { &mut *(s as *mut Snapshot) };
-    if snap.is_live() { Ok(snap) } else { Err("FMUstate does not point to a live helideck FMU state (freed, or another FMU's)".into()) }
+    if snap.is_live() {
+        Ok(snap)
+    } else {
+        Err("FMUstate does not point to a live helideck FMU state (freed, or another FMU's)".into())
+    }
 }
 
 #[unsafe(no_mangle)]
@@ -437,7 +547,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     call(c, Function::SerializedFMUstateSize, String::new, |_| {
         unsafe { snapshot(FMUstate)? };
         if size.is_null() {
@@ -450,20 +564,32 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
-    call(c, Function::SerializeFMUstate, || format!("size = {size}"), |_| {
-        let snap = unsafe { snapshot(FMUstate)? };
-        if size != SERIALIZED_SIZE {
-            return Err(format!("size = {size}, but this FMU's states serialize to {SERIALIZED_SIZE} bytes (fmi2SerializedFMUstateSize)"));
-        }
-        if serializedState.is_null() {
-            return Err(format!("serializedState is NULL but size = {size}"));
-        }
-        let bytes = snap.serialize();
-        // SAFETY: the importer provides `size` writable bytes; exactly that many are written.
-        unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, SERIALIZED_SIZE) };
-        OK
-    })
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    call(
+        c,
+        Function::SerializeFMUstate,
+        || format!("size = {size}"),
+        |_| {
+            let snap = unsafe { snapshot(FMUstate)? };
+            if size != SERIALIZED_SIZE {
+                return Err(format!(
+                    "size = {size}, but this FMU's states serialize to {SERIALIZED_SIZE} bytes (fmi2SerializedFMUstateSize)"
+                ));
+            }
+            if serializedState.is_null() {
+                return Err(format!("serializedState is NULL but size = {size}"));
+            }
+            let bytes = snap.serialize();
+            // SAFETY: the importer provides `size` writable bytes; exactly that many are written.
+            unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, SERIALIZED_SIZE) };
+            OK
+        },
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -473,28 +599,36 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, Function::DeSerializeFMUstate, || format!("size = {size}"), |inst| {
-        if FMUstate.is_null() {
-            return Err("the FMUstate pointer is NULL".into());
-        }
-        if serializedState.is_null() && size > 0 {
-            return Err(format!("serializedState is NULL but size = {size}"));
-        }
-        let (_, bytes) = unsafe { arrays(serializedState, size, serializedState as *const u8)? };
-        let snap = Snapshot::deserialize(bytes).map_err(|e| format!("serialized state refused: {e}"))?;
-        if snap.aircraft_digest != inst.aircraft_digest {
-            return Err("serialized state refused: it was made with other aircraft data (resources/sh2f.toml differs)".into());
-        }
-        inst.admissible(&snap.core).map_err(|e| format!("serialized state refused: {e}"))?;
-        // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
-        let slot = unsafe { &mut *FMUstate };
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            *unsafe { snapshot(*slot)? } = snap;
-        }
-        OK
-    })
+    call(
+        c,
+        Function::DeSerializeFMUstate,
+        || format!("size = {size}"),
+        |inst| {
+            if FMUstate.is_null() {
+                return Err("the FMUstate pointer is NULL".into());
+            }
+            if serializedState.is_null() && size > 0 {
+                return Err(format!("serializedState is NULL but size = {size}"));
+            }
+            let (_, bytes) = unsafe { arrays(serializedState, size, serializedState as *const u8)? };
+            let snap = Snapshot::deserialize(bytes).map_err(|e| format!("serialized state refused: {e}"))?;
+            if snap.aircraft_digest != inst.aircraft_digest {
+                return Err(
+                    "serialized state refused: it was made with other aircraft data (resources/sh2f.toml differs)"
+                        .into(),
+                );
+            }
+            inst.admissible(&snap.core).map_err(|e| format!("serialized state refused: {e}"))?;
+            // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
+            let slot = unsafe { &mut *FMUstate };
+            if slot.is_null() {
+                *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            } else {
+                *unsafe { snapshot(*slot)? } = snap;
+            }
+            OK
+        },
+    )
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -510,9 +644,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, Function::GetDirectionalDerivative, || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"), |_| {
-        Err("not provided: the model description declares providesDirectionalDerivative=\"false\"".into())
-    })
+    call(
+        c,
+        Function::GetDirectionalDerivative,
+        || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
+        |_| Err("not provided: the model description declares providesDirectionalDerivative=\"false\"".into()),
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -523,9 +660,14 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    call(c, Function::SetRealInputDerivatives, || format!("nvr = {nvr}"), |_| {
-        Err("not provided: the model description declares canInterpolateInputs=\"false\" (inputs hold over each step)".into())
-    })
+    call(
+        c,
+        Function::SetRealInputDerivatives,
+        || format!("nvr = {nvr}"),
+        |_| {
+            Err("not provided: the model description declares canInterpolateInputs=\"false\" (inputs hold over each step)".into())
+        },
+    )
 }
 
 #[unsafe(no_mangle)]
@@ -536,9 +678,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(c, Function::GetRealOutputDerivatives, || format!("nvr = {nvr}"), |_| {
-        Err("not provided: the model description declares maxOutputDerivativeOrder=\"0\"".into())
-    })
+    call(
+        c,
+        Function::GetRealOutputDerivatives,
+        || format!("nvr = {nvr}"),
+        |_| Err("not provided: the model description declares maxOutputDerivativeOrder=\"0\"".into()),
+    )
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -554,7 +699,11 @@ pub unsafe extern "C" fn fmi2DoStep(
     call(
         c,
         Function::DoStep,
-        || format!("t = {currentCommunicationPoint}, h = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"),
+        || {
+            format!(
+                "t = {currentCommunicationPoint}, h = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"
+            )
+        },
         |inst| inst.do_step(currentCommunicationPoint, communicationStepSize),
     )
 }
@@ -562,7 +711,9 @@ pub unsafe extern "C" fn fmi2DoStep(
 /// Steps never run asynchronously, so there is never a step to cancel: always an illegal call.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, Function::CancelStep, String::new, |_| Err("no asynchronous step is running (fmi2DoStep never returns fmi2Pending)".into()))
+    call(c, Function::CancelStep, String::new, |_| {
+        Err("no asynchronous step is running (fmi2DoStep never returns fmi2Pending)".into())
+    })
 }
 
 fn kind_name(s: fmi2StatusKind) -> String {
@@ -583,67 +734,99 @@ fn wrong_kind(s: fmi2StatusKind, wanted: &str) -> String {
 /// status, fmi2OK (a failed step leaves the instance in the Error state, where this is not allowed).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    call(c, Function::GetStatus, || kind_name(s), |_| {
-        if s != fmi2DoStepStatus {
-            return Err(wrong_kind(s, "fmi2GetStatus answers fmi2DoStepStatus"));
-        }
-        if value.is_null() {
-            return Err("value is NULL".into());
-        }
-        unsafe { *value = fmi2OK };
-        OK
-    })
+    call(
+        c,
+        Function::GetStatus,
+        || kind_name(s),
+        |_| {
+            if s != fmi2DoStepStatus {
+                return Err(wrong_kind(s, "fmi2GetStatus answers fmi2DoStepStatus"));
+            }
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            unsafe { *value = fmi2OK };
+            OK
+        },
+    )
 }
 
 /// fmi2LastSuccessfulTime: the end of the last step (the start time before any step).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    call(c, Function::GetRealStatus, || kind_name(s), |inst| {
-        if s != fmi2LastSuccessfulTime {
-            return Err(wrong_kind(s, "fmi2GetRealStatus answers fmi2LastSuccessfulTime"));
-        }
-        if value.is_null() {
-            return Err("value is NULL".into());
-        }
-        unsafe { *value = inst.core.time };
-        OK
-    })
+    call(
+        c,
+        Function::GetRealStatus,
+        || kind_name(s),
+        |inst| {
+            if s != fmi2LastSuccessfulTime {
+                return Err(wrong_kind(s, "fmi2GetRealStatus answers fmi2LastSuccessfulTime"));
+            }
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            unsafe { *value = inst.core.time };
+            OK
+        },
+    )
 }
 
 /// FMI 2.0 defines no Integer status.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
     call(c, Function::GetIntegerStatus, || kind_name(s), |_| Err(wrong_kind(s, "FMI 2.0 defines no Integer status")))
 }
 
 /// fmi2Terminated: false; the FMU never asks to end a simulation.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
-    call(c, Function::GetBooleanStatus, || kind_name(s), |_| {
-        if s != fmi2Terminated {
-            return Err(wrong_kind(s, "fmi2GetBooleanStatus answers fmi2Terminated"));
-        }
-        if value.is_null() {
-            return Err("value is NULL".into());
-        }
-        unsafe { *value = fmi2False };
-        OK
-    })
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(
+        c,
+        Function::GetBooleanStatus,
+        || kind_name(s),
+        |_| {
+            if s != fmi2Terminated {
+                return Err(wrong_kind(s, "fmi2GetBooleanStatus answers fmi2Terminated"));
+            }
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            unsafe { *value = fmi2False };
+            OK
+        },
+    )
 }
 
 /// fmi2PendingStatus: a fixed text, since no step is ever pending.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
-    call(c, Function::GetStringStatus, || kind_name(s), |_| {
-        if s != fmi2PendingStatus {
-            return Err(wrong_kind(s, "fmi2GetStringStatus answers fmi2PendingStatus"));
-        }
-        if value.is_null() {
-            return Err("value is NULL".into());
-        }
-        unsafe { *value = c"no step is pending: fmi2DoStep always completes before it returns".as_ptr() };
-        OK
-    })
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(
+        c,
+        Function::GetStringStatus,
+        || kind_name(s),
+        |_| {
+            if s != fmi2PendingStatus {
+                return Err(wrong_kind(s, "fmi2GetStringStatus answers fmi2PendingStatus"));
+            }
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            unsafe { *value = c"no step is pending: fmi2DoStep always completes before it returns".as_ptr() };
+            OK
+        },
+    )
 }
 
 #[cfg(test)]

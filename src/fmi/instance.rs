@@ -20,7 +20,7 @@ use super::calls::CallState;
 use super::log::Logger;
 use super::types::*;
 use super::uri;
-use super::variables::{self, GUID, SetPhase, VarType, Values, Variable};
+use super::variables::{self, GUID, SetPhase, Values, VarType, Variable};
 
 /// Marks a live instance; checked on every call so that a foreign or stale pointer is refused
 /// rather than used where possible.
@@ -134,8 +134,12 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
 pub fn load_aircraft(resource_location: &str) -> Result<(Aircraft, u64, PathBuf), String> {
     let dir = uri::resource_dir(resource_location)?;
     let path = dir.join(RESOURCE_FILE_NAME);
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| format!("cannot read the aircraft data file {}: {e} (resource location \"{resource_location}\")", path.display()))?;
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        format!(
+            "cannot read the aircraft data file {}: {e} (resource location \"{resource_location}\")",
+            path.display()
+        )
+    })?;
     let ac = Aircraft::from_toml_str(&text).map_err(|e| format!("aircraft data file {}: {e}", path.display()))?;
     Ok((ac, fnv1a(text.as_bytes()), path))
 }
@@ -266,7 +270,9 @@ impl Instance {
         self.core.time = start;
         if self.log.enabled(variables::category::LOG_EVENTS) {
             let stop = stop.map_or("none (not needed)".to_string(), |s| format!("{s} s"));
-            self.log.event(&format!("experiment: start time {start} s, stop time {stop}; tolerance unused (no integration)"));
+            self.log.event(&format!(
+                "experiment: start time {start} s, stop time {stop}; tolerance unused (no integration)"
+            ));
         }
         OK
     }
@@ -274,7 +280,9 @@ impl Instance {
     pub fn enter_initialization_mode(&mut self) -> Answer {
         self.core.state = CallState::InitializationMode;
         self.core.dirty = true;
-        self.log.event("entered Initialization Mode: outputs are computed on demand from the present inputs and parameters");
+        self.log.event(
+            "entered Initialization Mode: outputs are computed on demand from the present inputs and parameters",
+        );
         OK
     }
 
@@ -345,14 +353,13 @@ impl Instance {
         }
         deck.validate().map_err(|e| e.to_string())?;
         let a = assess(&self.aircraft, &cfg, &deck);
-        let limits = binding::limits_on(values).then(|| limit_angles(&self.aircraft, &cfg, &deck, Some(&self.core.seed)));
+        let limits =
+            binding::limits_on(values).then(|| limit_angles(&self.aircraft, &cfg, &deck, Some(&self.core.seed)));
         let mut out = *values;
         binding::write_outputs(&mut out, &a, limits.as_ref());
         // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
         // this holds it to that before anything is committed.
-        if let Some(bad) = variables::VARIABLES
-            .iter()
-            .find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
+        if let Some(bad) = variables::VARIABLES.iter().find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
         {
             return Err(format!(
                 "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
@@ -501,8 +508,18 @@ impl Instance {
                 return Err(format!("the state holds {} = {}", v.name, core.values.real[v.slot]));
             }
         }
-        let times = [core.start_time, core.time, core.history.roll_rad, core.history.pitch_rad, core.history.roll_rate_radps, core.history.pitch_rate_radps, core.history.h_prev_s];
-        if times.iter().any(|x| !x.is_finite()) || core.last_step.is_some_and(|(t, h)| !(t.is_finite() && h.is_finite() && h > 0.0)) {
+        let times = [
+            core.start_time,
+            core.time,
+            core.history.roll_rad,
+            core.history.pitch_rad,
+            core.history.roll_rate_radps,
+            core.history.pitch_rate_radps,
+            core.history.h_prev_s,
+        ];
+        if times.iter().any(|x| !x.is_finite())
+            || core.last_step.is_some_and(|(t, h)| !(t.is_finite() && h.is_finite() && h > 0.0))
+        {
             return Err("the state holds a non-finite time or angle history".into());
         }
         Ok(())
@@ -529,7 +546,10 @@ mod tests {
         assert_eq!([d2[2], d2[3]], [0.0, 0.0], "accelerations 0 on the second step");
         let (d3, _) = h2.step(0.25, -0.05, 0.25);
         assert!((d3[0] - 0.2).abs() < 1e-15, "rate over h_prev = 0.25: {d3:?}");
-        assert!((d3[2] - 0.0).abs() < 1e-12 && (d3[3] - 0.4).abs() < 1e-12, "accel = (rate - previous rate) / h_prev: {d3:?}");
+        assert!(
+            (d3[2] - 0.0).abs() < 1e-12 && (d3[3] - 0.4).abs() < 1e-12,
+            "accel = (rate - previous rate) / h_prev: {d3:?}"
+        );
     }
 
     #[test]

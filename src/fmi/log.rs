@@ -25,8 +25,18 @@ pub struct Logger {
 pub struct UnknownCategories(pub Vec<String>);
 
 impl Logger {
-    pub fn new(callback: Option<fmi2CallbackLogger>, environment: fmi2ComponentEnvironment, instance_name: &str, logging_on: bool) -> Logger {
-        let mut l = Logger { callback, environment, instance_name: c_text(instance_name), enabled: [false; LOG_CATEGORIES.len()] };
+    pub fn new(
+        callback: Option<fmi2CallbackLogger>,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
+        let mut l = Logger {
+            callback,
+            environment,
+            instance_name: c_text(instance_name),
+            enabled: [false; LOG_CATEGORIES.len()],
+        };
         l.reset(logging_on);
         l
     }
@@ -81,7 +91,14 @@ impl Logger {
         // SAFETY: the importer gave this function for exactly this use; every pointer is a valid
         // NUL-terminated string that lives across the call, and "%s" consumes exactly one of them.
         unsafe {
-            callback(self.environment, self.instance_name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr());
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status,
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
         }
     }
 
@@ -112,7 +129,12 @@ pub fn c_text(s: &str) -> CString {
 }
 
 /// Sends a message through a logger that belongs to no instance yet (fmi2Instantiate refusing).
-pub fn log_without_instance(callback: Option<fmi2CallbackLogger>, environment: fmi2ComponentEnvironment, instance_name: *const c_char, message: &str) {
+pub fn log_without_instance(
+    callback: Option<fmi2CallbackLogger>,
+    environment: fmi2ComponentEnvironment,
+    instance_name: *const c_char,
+    message: &str,
+) {
     let Some(callback) = callback else { return };
     let category = c_text(LOG_CATEGORIES[category::LOG_STATUS_ERROR].0);
     let message = c_text(message);

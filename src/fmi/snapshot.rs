@@ -21,12 +21,13 @@ use crate::model::LimitSeed;
 
 use super::calls::CallState;
 use super::instance::{AngleHistory, Core, fnv1a};
-use super::variables::{GUID, N_BOOLEAN, N_INTEGER, N_REAL, VARIABLES, VarType, Values};
+use super::variables::{GUID, N_BOOLEAN, N_INTEGER, N_REAL, VARIABLES, Values, VarType};
 
 pub const MAGIC: [u8; 8] = *b"HDKSTATE";
 pub const FORMAT_VERSION: u32 = 1;
 const HEADER: usize = 8 + 4 + 36 + 4;
-const PAYLOAD: usize = 1 + 1 + 8 + 8 + (1 + 8 + 8) + (4 + 5 * 8) + 4 * (1 + 4) + 8 + 3 * 2 + N_REAL * 8 + N_INTEGER * 4 + N_BOOLEAN;
+const PAYLOAD: usize =
+    1 + 1 + 8 + 8 + (1 + 8 + 8) + (4 + 5 * 8) + 4 * (1 + 4) + 8 + 3 * 2 + N_REAL * 8 + N_INTEGER * 4 + N_BOOLEAN;
 /// Length of every serialized state of this FMU version.
 pub const SERIALIZED_SIZE: usize = HEADER + PAYLOAD + 8;
 
@@ -123,7 +124,8 @@ impl Snapshot {
             return Err("the state's checksum does not match its bytes (corrupted)".into());
         }
         let state_code = r.u8()?;
-        let state = CallState::from_code(state_code).ok_or_else(|| format!("call state code {state_code} is unknown"))?;
+        let state =
+            CallState::from_code(state_code).ok_or_else(|| format!("call state code {state_code} is unknown"))?;
         let dirty = r.flag("dirty")?;
         let start_time = r.f64()?;
         let time = r.f64()?;
@@ -147,7 +149,10 @@ impl Snapshot {
         let aircraft_digest = r.u64()?;
         let counts = [r.u16()? as usize, r.u16()? as usize, r.u16()? as usize];
         if counts != [N_REAL, N_INTEGER, N_BOOLEAN] {
-            return Err(format!("the state holds {counts:?} Real/Integer/Boolean values; this FMU has {:?}", [N_REAL, N_INTEGER, N_BOOLEAN]));
+            return Err(format!(
+                "the state holds {counts:?} Real/Integer/Boolean values; this FMU has {:?}",
+                [N_REAL, N_INTEGER, N_BOOLEAN]
+            ));
         }
         let mut values = Values::start();
         for x in &mut values.real {
@@ -165,7 +170,8 @@ impl Snapshot {
                 return Err(format!("the state holds {} = {x}, outside its declared range", v.name));
             }
         }
-        let core = Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)), history, seed };
+        let core =
+            Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)), history, seed };
         Ok(Snapshot::new(core, aircraft_digest))
     }
 }

@@ -15,7 +15,9 @@ pub fn resource_dir(location: &str) -> Result<PathBuf, String> {
     let rest = match location.split_once(':') {
         Some((scheme, rest)) if scheme.eq_ignore_ascii_case("file") => rest,
         Some((scheme, _)) if scheme.len() > 1 && !scheme.contains('/') => {
-            return Err(format!("resource location \"{location}\": scheme \"{scheme}:\" is not supported (only file: URIs)"));
+            return Err(format!(
+                "resource location \"{location}\": scheme \"{scheme}:\" is not supported (only file: URIs)"
+            ));
         }
         _ if location.starts_with('/') => location,
         _ => return Err(format!("resource location \"{location}\" is neither a file: URI nor an absolute path")),
@@ -28,7 +30,9 @@ pub fn resource_dir(location: &str) -> Result<PathBuf, String> {
             None => (after, ""),
         };
         if !(authority.is_empty() || authority.eq_ignore_ascii_case("localhost")) {
-            return Err(format!("resource location \"{location}\" names host \"{authority}\": only local files can be read"));
+            return Err(format!(
+                "resource location \"{location}\" names host \"{authority}\": only local files can be read"
+            ));
         }
         path
     } else {

@@ -142,7 +142,9 @@ impl Variable {
             return false;
         }
         match phase {
-            SetPhase::Instantiated => matches!(self.initial, Initial::Exact | Initial::Approx) || self.causality == Causality::Input,
+            SetPhase::Instantiated => {
+                matches!(self.initial, Initial::Exact | Initial::Approx) || self.causality == Causality::Input
+            }
             SetPhase::Initialization => self.initial == Initial::Exact || self.causality == Causality::Input,
             SetPhase::Stepping => {
                 self.causality == Causality::Input

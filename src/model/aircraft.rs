@@ -313,7 +313,9 @@ impl Aircraft {
         if !(main_ahead_m > 0.0 && main_ahead_m < wheelbase_m) {
             return Err(err(
                 "geometry.main_gear_ahead_of_cg",
-                format!("value {main_ahead_m} must lie strictly between 0 and the wheelbase {wheelbase_m} (c.g. inside the gear triangle)"),
+                format!(
+                    "value {main_ahead_m} must lie strictly between 0 and the wheelbase {wheelbase_m} (c.g. inside the gear triangle)"
+                ),
             ));
         }
         let cg_height_m = positive(&g.cg_height, "geometry.cg_height", "m")?;
@@ -330,7 +332,10 @@ impl Aircraft {
             positive(&gt.kz, "gear.tail.kz", "N/m")?,
         );
         if main.x <= 0.0 || main.y <= 0.0 {
-            return Err(err("gear.main", "kx and ky must be > 0: the main gear is what holds the helicopter in the deck plane"));
+            return Err(err(
+                "gear.main",
+                "kx and ky must be > 0: the main gear is what holds the helicopter in the deck plane",
+            ));
         }
         let eta = scalar(&file.friction.efficiency, "friction.efficiency", "1")?;
         if !(eta > 0.0 && eta <= 1.0) {
@@ -373,8 +378,16 @@ impl Aircraft {
                 ),
                 force_per_alpha_m2: vector(&t.force_per_alpha, "rotor.turning.force_per_alpha", "m^2/rad")?,
                 moment_per_alpha_m3: vector(&t.moment_per_alpha, "rotor.turning.moment_per_alpha", "m^3/rad")?,
-                force_per_pitch_rate: vector(&t.force_per_pitch_rate, "rotor.turning.force_per_pitch_rate", "N/(rad/s)")?,
-                moment_per_pitch_rate: vector(&t.moment_per_pitch_rate, "rotor.turning.moment_per_pitch_rate", "N m/(rad/s)")?,
+                force_per_pitch_rate: vector(
+                    &t.force_per_pitch_rate,
+                    "rotor.turning.force_per_pitch_rate",
+                    "N/(rad/s)",
+                )?,
+                moment_per_pitch_rate: vector(
+                    &t.moment_per_pitch_rate,
+                    "rotor.turning.moment_per_pitch_rate",
+                    "N m/(rad/s)",
+                )?,
             },
             stopped: table(&file.rotor.stopped.table, "rotor.stopped.table", TableFrame::Rotor)?,
             folded: table(&file.rotor.folded.table, "rotor.folded.table", TableFrame::Body)?,
@@ -408,14 +421,19 @@ impl Aircraft {
         let (a, b, t, h) = (self.main_ahead_m, self.tail_behind_m(), self.half_track_m, self.cg_height_m);
         let w = self.weight_n;
         let wb = self.wheelbase_m;
-        let tail_k = if tail_locked {
-            self.tail_stiffness_npm
-        } else {
-            Vector3::new(0.0, 0.0, self.tail_stiffness_npm.z)
-        };
+        let tail_k =
+            if tail_locked { self.tail_stiffness_npm } else { Vector3::new(0.0, 0.0, self.tail_stiffness_npm.z) };
         [
-            Gear { point_m: Vector3::new(a, -t, -h), stiffness_npm: self.main_stiffness_npm, preload_n: w * b / (2.0 * wb) },
-            Gear { point_m: Vector3::new(a, t, -h), stiffness_npm: self.main_stiffness_npm, preload_n: w * b / (2.0 * wb) },
+            Gear {
+                point_m: Vector3::new(a, -t, -h),
+                stiffness_npm: self.main_stiffness_npm,
+                preload_n: w * b / (2.0 * wb),
+            },
+            Gear {
+                point_m: Vector3::new(a, t, -h),
+                stiffness_npm: self.main_stiffness_npm,
+                preload_n: w * b / (2.0 * wb),
+            },
             Gear { point_m: Vector3::new(-b, 0.0, -h), stiffness_npm: tail_k, preload_n: w * a / wb },
         ]
     }

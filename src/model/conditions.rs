@@ -97,7 +97,12 @@ impl DeckState {
         for (name, x) in v {
             check(name, x, x.is_finite(), "finite")?;
         }
-        check("wind.speed", self.wind_speed_mps, self.wind_speed_mps.is_finite() && self.wind_speed_mps >= 0.0, "finite and >= 0")
+        check(
+            "wind.speed",
+            self.wind_speed_mps,
+            self.wind_speed_mps.is_finite() && self.wind_speed_mps >= 0.0,
+            "finite and >= 0",
+        )
     }
 }
 

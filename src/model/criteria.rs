@@ -192,11 +192,8 @@ fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: Wheel) ->
     } else {
         rigid_normal_loads(ac, eq)
     };
-    let centre = gears
-        .iter()
-        .zip(normals)
-        .fold(nalgebra::Vector2::zeros(), |acc, (g, n)| acc + g.point_m.xy() * n)
-        / n_total;
+    let centre =
+        gears.iter().zip(normals).fold(nalgebra::Vector2::zeros(), |acc, (g, n)| acc + g.point_m.xy() * n) / n_total;
     let (j, k) = match lifted {
         Wheel::Right => (1, 2),
         Wheel::Left => (0, 2),
@@ -287,7 +284,12 @@ mod tests {
         let eq = Prepared::new(&ac, &cfg, &deck).solve();
         let rigid = rigid_normal_loads(&ac, &eq);
         for w in 0..3 {
-            assert!((rigid[w] - eq.gear_force_n[w].z).abs() < 1e-3 * ac.weight_n, "wheel {w}: {} vs {}", rigid[w], eq.gear_force_n[w].z);
+            assert!(
+                (rigid[w] - eq.gear_force_n[w].z).abs() < 1e-3 * ac.weight_n,
+                "wheel {w}: {} vs {}",
+                rigid[w],
+                eq.gear_force_n[w].z
+            );
         }
     }
 }

@@ -97,7 +97,9 @@ impl<'a> Prepared<'a> {
         let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
         let rotor = match cfg.rotor {
             super::RotorState::Turning => RotorSet::Turning { rotor: &ac.turning, thrust_n: deck.rotor_thrust_n },
-            super::RotorState::Stopped => RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad },
+            super::RotorState::Stopped => {
+                RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad }
+            }
             super::RotorState::Folded => RotorSet::Folded { table: &ac.folded },
         };
         let k = gear_stiffness(&gears);

@@ -23,9 +23,15 @@ impl DeckFrame {
         let (ss, cs) = heading_rad.sin_cos();
         // Rx(phi)^T Ry(theta)^T, written out.
         let e_to_d = Matrix3::new(
-            ct, 0.0, -st, //
-            sp * st, cp, sp * ct, //
-            cp * st, -sp, cp * ct,
+            ct,
+            0.0,
+            -st, //
+            sp * st,
+            cp,
+            sp * ct, //
+            cp * st,
+            -sp,
+            cp * ct,
         );
         let d_to_h = Matrix3::new(
             cs, ss, 0.0, //

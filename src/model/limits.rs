@@ -279,9 +279,5 @@ pub fn limit_angles(ac: &Aircraft, cfg: &Config, deck: &DeckState, seed: Option<
     };
     let slide_roll_rad = slide.unwrap_or_else(|| no_root(Criterion::Slide));
     let liftoff_roll_rad = liftoff.unwrap_or_else(|| no_root(Criterion::Liftoff));
-    LimitAngles {
-        slide_roll_rad,
-        liftoff_roll_rad,
-        seed: LimitSeed { slide: slide_cells, liftoff: liftoff_cells },
-    }
+    LimitAngles { slide_roll_rad, liftoff_roll_rad, seed: LimitSeed { slide: slide_cells, liftoff: liftoff_cells } }
 }

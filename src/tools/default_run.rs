@@ -33,7 +33,11 @@ fn lbf(n: f64) -> f64 {
 }
 
 fn check(status: i32, what: &str, inst: &Instance) -> Result<(), ToolError> {
-    if status == fmi2OK { Ok(()) } else { Err(ToolError::new(format!("{what} answered status {status}: {}", inst.last_message()))) }
+    if status == fmi2OK {
+        Ok(())
+    } else {
+        Err(ToolError::new(format!("{what} answered status {status}: {}", inst.last_message())))
+    }
 }
 
 /// One onset seen during the run: when, at which ship roll, and the loads then.
@@ -51,12 +55,16 @@ pub fn run() -> Result<(), ToolError> {
     let fmu = dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
     package::package(&library, &fmu)?;
     println!("Packaged the FMU: {}", fmu.display());
-    println!("  (modelDescription.xml, binaries/linux64/{MODEL_IDENTIFIER}.so, resources/sh2f.toml, documentation/index.html)");
+    println!(
+        "  (modelDescription.xml, binaries/linux64/{MODEL_IDENTIFIER}.so, resources/sh2f.toml, documentation/index.html)"
+    );
 
     let unzipped = dir.join(MODEL_IDENTIFIER);
     package::extract(&fmu, &unzipped)?;
-    let lib = Library::load(&unzipped.join("binaries/linux64").join(format!("{MODEL_IDENTIFIER}.so"))).map_err(ToolError::new)?;
-    let inst = Instance::new(&lib, "default-scenario", GUID, &file_uri(&unzipped.join("resources")), false).map_err(ToolError::new)?;
+    let lib = Library::load(&unzipped.join("binaries/linux64").join(format!("{MODEL_IDENTIFIER}.so")))
+        .map_err(ToolError::new)?;
+    let inst = Instance::new(&lib, "default-scenario", GUID, &file_uri(&unzipped.join("resources")), false)
+        .map_err(ToolError::new)?;
 
     let h = DEFAULT_STEP_SIZE;
     let steps = (RAMP_TIME_S / h).round() as usize;
@@ -73,7 +81,8 @@ pub fn run() -> Result<(), ToolError> {
     check(inst.exit_init(), "fmi2ExitInitializationMode", &inst)?;
     let predicted = (inst.real(vr::LIMIT_SLIDE_ROLL), inst.real(vr::LIMIT_LIFTOFF_ROLL));
 
-    let columns: Vec<_> = VARIABLES.iter().filter(|v| matches!(v.causality, Causality::Input | Causality::Output)).collect();
+    let columns: Vec<_> =
+        VARIABLES.iter().filter(|v| matches!(v.causality, Causality::Input | Causality::Output)).collect();
     let mut csv = String::from("time");
     for v in &columns {
         write!(csv, ",{}", v.name).expect("write to String");
@@ -123,7 +132,9 @@ pub fn run() -> Result<(), ToolError> {
     println!(
         "Default scenario through the FMU's C ABI: deck roll ramping from 0 to {RAMP_END_DEG} deg (starboard side down) over {RAMP_TIME_S} s,"
     );
-    println!("{WIND_KT} kt wind from the port beam, worn deck (friction {FRICTION}), rotor turning, step {h:.4} s ({steps} steps).");
+    println!(
+        "{WIND_KT} kt wind from the port beam, worn deck (friction {FRICTION}), rotor turning, step {h:.4} s ({steps} steps)."
+    );
     println!(
         "  At t = 0 the FMU predicts sliding at ship roll {:+.2} deg and wheel lift-off at {:+.2} deg (limit.slideRoll, limit.liftoffRoll).",
         deg(predicted.0),

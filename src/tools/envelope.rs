@@ -8,10 +8,10 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 
+use super::ToolError;
 use super::polar::{self, Labels, Show};
 use super::thresholds::ConditionArgs;
 use super::units::{KN_PER_MPS, kt_to_mps};
-use super::ToolError;
 
 /// Which side of a level deck the allowable roll is read on.
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -160,7 +160,9 @@ fn side_name(s: Side) -> &'static str {
 fn print_table(env: &Envelope, choice: SideChoice) -> Result<(), ToolError> {
     let g = &env.grid;
     let mut s = String::new();
-    s.push_str("allowable ship roll, deg (smaller of slide and lift-off; * = lift-off limits, - = neither within 60 deg)\n");
+    s.push_str(
+        "allowable ship roll, deg (smaller of slide and lift-off; * = lift-off limits, - = neither within 60 deg)\n",
+    );
     s.push_str(&format!("{:>9} |", "wind from"));
     for j in 0..g.speeds {
         s.push_str(&format!("{:>6.0}", g.speed_mps(j) * KN_PER_MPS));
@@ -197,7 +199,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let bar = ProgressBar::new(grid.len() as u64);
     if std::io::stderr().is_terminal() {
         bar.set_style(
-            ProgressStyle::with_template("envelope {bar:40} {pos}/{len} points, {elapsed}").unwrap_or_else(|_| ProgressStyle::default_bar()),
+            ProgressStyle::with_template("envelope {bar:40} {pos}/{len} points, {elapsed}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
         );
     } else {
         bar.set_draw_target(ProgressDrawTarget::hidden());

@@ -32,25 +32,34 @@ pub struct Api {
         fmi2Boolean,
     ) -> fmi2Component,
     pub fmi2FreeInstance: unsafe extern "C" fn(fmi2Component),
-    pub fmi2SetupExperiment: unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
+    pub fmi2SetupExperiment:
+        unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
     pub fmi2EnterInitializationMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
     pub fmi2ExitInitializationMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
     pub fmi2Terminate: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
     pub fmi2Reset: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
     pub fmi2GetReal: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status,
-    pub fmi2GetInteger: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status,
-    pub fmi2GetBoolean: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status,
-    pub fmi2GetString: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2String) -> fmi2Status,
-    pub fmi2SetReal: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status,
-    pub fmi2SetInteger: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status,
-    pub fmi2SetBoolean: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status,
-    pub fmi2SetString: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status,
+    pub fmi2GetInteger:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status,
+    pub fmi2GetBoolean:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status,
+    pub fmi2GetString:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2String) -> fmi2Status,
+    pub fmi2SetReal:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status,
+    pub fmi2SetInteger:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status,
+    pub fmi2SetBoolean:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status,
+    pub fmi2SetString:
+        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status,
     pub fmi2GetFMUstate: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
     pub fmi2SetFMUstate: unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
     pub fmi2FreeFMUstate: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
     pub fmi2SerializedFMUstateSize: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
     pub fmi2SerializeFMUstate: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
-    pub fmi2DeSerializeFMUstate: unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
+    pub fmi2DeSerializeFMUstate:
+        unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
     pub fmi2GetDirectionalDerivative: unsafe extern "C" fn(
         fmi2Component,
         *const fmi2ValueReference,
@@ -60,10 +69,20 @@ pub struct Api {
         *const fmi2Real,
         *mut fmi2Real,
     ) -> fmi2Status,
-    pub fmi2SetRealInputDerivatives:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer, *const fmi2Real) -> fmi2Status,
-    pub fmi2GetRealOutputDerivatives:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer, *mut fmi2Real) -> fmi2Status,
+    pub fmi2SetRealInputDerivatives: unsafe extern "C" fn(
+        fmi2Component,
+        *const fmi2ValueReference,
+        usize,
+        *const fmi2Integer,
+        *const fmi2Real,
+    ) -> fmi2Status,
+    pub fmi2GetRealOutputDerivatives: unsafe extern "C" fn(
+        fmi2Component,
+        *const fmi2ValueReference,
+        usize,
+        *const fmi2Integer,
+        *mut fmi2Real,
+    ) -> fmi2Status,
     pub fmi2DoStep: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
     pub fmi2CancelStep: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
     pub fmi2GetStatus: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
@@ -120,7 +139,11 @@ pub struct Library {
 fn dl_error() -> String {
     // SAFETY: dlerror returns NULL or a C string valid until the next dl* call on this thread.
     let e = unsafe { libc::dlerror() };
-    if e.is_null() { "unknown dlopen error".into() } else { unsafe { CStr::from_ptr(e) }.to_string_lossy().into_owned() }
+    if e.is_null() {
+        "unknown dlopen error".into()
+    } else {
+        unsafe { CStr::from_ptr(e) }.to_string_lossy().into_owned()
+    }
 }
 
 /// A function pointer of type `T` for an exported symbol.
@@ -148,7 +171,8 @@ macro_rules! api {
 impl Library {
     /// dlopen + dlsym of all 34 functions; names the first that is missing.
     pub fn load(path: &Path) -> Result<Library, String> {
-        let c_path = CString::new(path.as_os_str().as_encoded_bytes()).map_err(|_| format!("{}: NUL in path", path.display()))?;
+        let c_path = CString::new(path.as_os_str().as_encoded_bytes())
+            .map_err(|_| format!("{}: NUL in path", path.display()))?;
         // SAFETY: loading a shared library runs its initialisers; that is what an importer does.
         let handle = unsafe { libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
         if handle.is_null() {
@@ -259,7 +283,13 @@ unsafe impl Send for Instance<'_> {}
 
 impl<'a> Instance<'a> {
     /// fmi2Instantiate for Co-Simulation; the error is the FMU's logged reason.
-    pub fn new(lib: &'a Library, name: &str, guid: &str, resource_uri: &str, logging_on: bool) -> Result<Instance<'a>, String> {
+    pub fn new(
+        lib: &'a Library,
+        name: &str,
+        guid: &str,
+        resource_uri: &str,
+        logging_on: bool,
+    ) -> Result<Instance<'a>, String> {
         let log = Box::new(LogBook::default());
         let name = CString::new(name).map_err(|_| "NUL in instance name".to_string())?;
         let guid = CString::new(guid).map_err(|_| "NUL in GUID".to_string())?;
@@ -267,10 +297,22 @@ impl<'a> Instance<'a> {
         let cb = callbacks(&log);
         // SAFETY: every pointer is valid for the call; the log book outlives the instance.
         let c = unsafe {
-            (lib.api.fmi2Instantiate)(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri.as_ptr(), &cb, fmi2False, c_int::from(logging_on))
+            (lib.api.fmi2Instantiate)(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                uri.as_ptr(),
+                &cb,
+                fmi2False,
+                c_int::from(logging_on),
+            )
         };
         if c.is_null() {
-            let why = log.records.lock().map(|r| r.iter().map(|m| m.message.clone()).collect::<Vec<_>>().join("; ")).unwrap_or_default();
+            let why = log
+                .records
+                .lock()
+                .map(|r| r.iter().map(|m| m.message.clone()).collect::<Vec<_>>().join("; "))
+                .unwrap_or_default();
             return Err(if why.is_empty() { "fmi2Instantiate returned NULL".into() } else { why });
         }
         Ok(Instance { api: &lib.api, c, log, name })
@@ -381,7 +423,9 @@ impl<'a> Instance<'a> {
     }
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut st: fmi2FMUstate = std::ptr::null_mut();
-        let s = unsafe { (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut st) };
+        let s = unsafe {
+            (self.api.fmi2DeSerializeFMUstate)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut st)
+        };
         (s, st)
     }
 }

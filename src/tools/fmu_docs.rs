@@ -7,7 +7,9 @@
 //! that the README's table is current.
 #![allow(dead_code)]
 
-use helideck::fmi::variables::{Causality, DEFAULT_STEP_SIZE, GUID, MODEL_DESCRIPTION_TEXT, UNITS, VARIABLES, Value, Variable};
+use helideck::fmi::variables::{
+    Causality, DEFAULT_STEP_SIZE, GUID, MODEL_DESCRIPTION_TEXT, UNITS, VARIABLES, Value, Variable,
+};
 
 /// The README, as compiled in.
 pub const README: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"));
@@ -178,7 +180,9 @@ pub fn markdown_html(md: &str) -> String {
 }
 
 fn variables_html() -> String {
-    let mut s = String::from("<table>\n<tr><th>name</th><th>vr</th><th>kind</th><th>unit</th><th>start</th><th>meaning and sign</th></tr>\n");
+    let mut s = String::from(
+        "<table>\n<tr><th>name</th><th>vr</th><th>kind</th><th>unit</th><th>start</th><th>meaning and sign</th></tr>\n",
+    );
     for v in &VARIABLES {
         s.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
@@ -197,7 +201,9 @@ fn variables_html() -> String {
 /// `documentation/index.html`; `glibc` is the binary's newest glibc symbol version, when known.
 pub fn index_html(glibc: Option<&str>) -> String {
     let platform = match glibc {
-        Some(v) => format!("Linux x86_64 (<code>binaries/linux64</code>) with glibc {v} or newer (the newest glibc symbol version the binary uses)"),
+        Some(v) => format!(
+            "Linux x86_64 (<code>binaries/linux64</code>) with glibc {v} or newer (the newest glibc symbol version the binary uses)"
+        ),
         None => "Linux x86_64 (<code>binaries/linux64</code>)".to_string(),
     };
     let misuse = section(README, MISUSE_HEADING).map(markdown_html).unwrap_or_default();

@@ -67,27 +67,49 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .x_label_area_size(30)
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t1, r0..r1)?;
-    chart.configure_mesh().y_desc("ship roll, deg (+ stbd down)").x_desc("time, s").y_label_formatter(&|v| tick(*v)).light_line_style(WHITE.mix(0.0)).draw()?;
+    chart
+        .configure_mesh()
+        .y_desc("ship roll, deg (+ stbd down)")
+        .x_desc("time, s")
+        .y_label_formatter(&|v| tick(*v))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
     shade(&mut chart, &slides, &lifts, r0, r1)?;
     chart
-        .draw_series(LineSeries::new(outputs.iter().map(|o| (o.time_s, o.ship_roll_rad.to_degrees())), BLUE.stroke_width(1)))?
+        .draw_series(LineSeries::new(
+            outputs.iter().map(|o| (o.time_s, o.ship_roll_rad.to_degrees())),
+            BLUE.stroke_width(1),
+        ))?
         .label("ship.roll")
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE));
     chart
         .draw_series(
-            outputs.iter().filter(|o| o.slide_active && !o.liftoff_active).map(|o| Circle::new((o.time_s, o.ship_roll_rad.to_degrees()), 4, SLIDE.filled())),
+            outputs
+                .iter()
+                .filter(|o| o.slide_active && !o.liftoff_active)
+                .map(|o| Circle::new((o.time_s, o.ship_roll_rad.to_degrees()), 4, SLIDE.filled())),
         )?
         .label("sliding (slide.active)")
         .legend(|(x, y)| Circle::new((x + 10, y), 4, SLIDE.filled()));
     chart
-        .draw_series(outputs.iter().filter(|o| o.liftoff_active).map(|o| Circle::new((o.time_s, o.ship_roll_rad.to_degrees()), 4, LIFTOFF.filled())))?
+        .draw_series(
+            outputs
+                .iter()
+                .filter(|o| o.liftoff_active)
+                .map(|o| Circle::new((o.time_s, o.ship_roll_rad.to_degrees()), 4, LIFTOFF.filled())),
+        )?
         .label("wheel off (liftoff.active)")
         .legend(|(x, y)| Circle::new((x + 10, y), 4, LIFTOFF.filled()));
     // event starts: triangles along the top edge, so that a short event in a long record is seen
     let top = r1 - 0.04 * (r1 - r0);
     chart.draw_series(slides.iter().map(|(a, _)| TriangleMarker::new((*a, top), 7, SLIDE.filled())))?;
     chart.draw_series(lifts.iter().map(|(a, _)| TriangleMarker::new((*a, top), 7, LIFTOFF.filled())))?;
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.85)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
 
     // Panel 2: wheel normal loads.
     let loads = |o: &StepOutput, i: usize| n_to_lbf(o.gear_force_n[i].z);
@@ -98,15 +120,28 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .x_label_area_size(30)
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t1, l0..l1)?;
-    chart.configure_mesh().y_desc("wheel normal load, lbf").x_desc("time, s").y_label_formatter(&|v| tick(*v)).light_line_style(WHITE.mix(0.0)).draw()?;
+    chart
+        .configure_mesh()
+        .y_desc("wheel normal load, lbf")
+        .x_desc("time, s")
+        .y_label_formatter(&|v| tick(*v))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
     shade(&mut chart, &slides, &lifts, l0, l1)?;
-    for (i, name, colour) in [(0, "gear.right.normalForce", RED), (1, "gear.left.normalForce", BLUE), (2, "gear.tail.normalForce", TAIL)] {
+    for (i, name, colour) in
+        [(0, "gear.right.normalForce", RED), (1, "gear.left.normalForce", BLUE), (2, "gear.tail.normalForce", TAIL)]
+    {
         chart
             .draw_series(LineSeries::new(outputs.iter().map(|o| (o.time_s, loads(o, i))), colour.stroke_width(1)))?
             .label(name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.85)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
 
     // Panel 3: margins (shown down to -1; the model clamps them at -1000).
     let m0 = outputs.iter().flat_map(|o| [o.slide_margin, o.liftoff_margin]).fold(1.0, f64::min).max(-1.0) - 0.05;
@@ -115,7 +150,13 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .x_label_area_size(30)
         .y_label_area_size(70)
         .build_cartesian_2d(t0..t1, m0..1.05)?;
-    chart.configure_mesh().y_desc("margin (0 = at the limit)").x_desc("time, s").y_label_formatter(&|v| tick(*v)).light_line_style(WHITE.mix(0.0)).draw()?;
+    chart
+        .configure_mesh()
+        .y_desc("margin (0 = at the limit)")
+        .x_desc("time, s")
+        .y_label_formatter(&|v| tick(*v))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
     shade(&mut chart, &slides, &lifts, m0, 1.05)?;
     chart.draw_series(LineSeries::new([(t0, 0.0), (t1, 0.0)], BLACK.stroke_width(1)))?;
     for (name, colour, f) in [
@@ -127,14 +168,23 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
             .label(name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     }
-    chart.configure_series_labels().position(SeriesLabelPosition::LowerRight).background_style(WHITE.mix(0.85)).border_style(BLACK).draw()?;
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
     root.present()?;
     Ok(())
 }
 
 /// Shades the sliding and lift-off intervals across a panel (an instant gets a visible sliver).
 fn shade<DB: DrawingBackend>(
-    chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>,
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
     slides: &[(f64, f64)],
     lifts: &[(f64, f64)],
     y0: f64,

@@ -143,7 +143,11 @@ const LEGEND_W: u32 = 330;
 /// The legend beside a panel: a line sample or marker, then the label.
 fn legend(area: &Area<'_>, p: &Panel, path: &Path) -> Result<(), ToolError> {
     let err = draw_err(path);
-    let font = TextStyle { font: ("sans-serif", 15).into_font(), color: BLACK_INK.to_backend_color(), pos: Pos::new(HPos::Left, VPos::Center) };
+    let font = TextStyle {
+        font: ("sans-serif", 15).into_font(),
+        color: BLACK_INK.to_backend_color(),
+        pos: Pos::new(HPos::Left, VPos::Center),
+    };
     let mut y = 18;
     for l in &p.lines {
         let style = ShapeStyle { color: l.colour.to_rgba(), filled: false, stroke_width: 3 };
@@ -218,7 +222,9 @@ fn panel(area: &Area<'_>, fig: &Figure, p: &Panel, last: bool, path: &Path) -> R
         let pts = m.points.clone();
         match m.shape {
             Shape::Circle => chart.draw_series(pts.into_iter().map(|q| Circle::new(q, 6, style))).map_err(&err)?,
-            Shape::Triangle => chart.draw_series(pts.into_iter().map(|q| TriangleMarker::new(q, 7, style))).map_err(&err)?,
+            Shape::Triangle => {
+                chart.draw_series(pts.into_iter().map(|q| TriangleMarker::new(q, 7, style))).map_err(&err)?
+            }
             Shape::Square => chart
                 .draw_series(pts.into_iter().map(|q| EmptyElement::at(q) + Rectangle::new([(-5, -5), (5, 5)], style)))
                 .map_err(&err)?,
@@ -242,7 +248,8 @@ pub fn write(path: &Path, fig: &Figure, width: u32, panel_h: u32) -> Result<(), 
         };
         root.draw(&Text::new(fig.title.clone(), (20, 24), bold)).map_err(&err)?;
         for (k, s) in fig.subtitle.iter().enumerate() {
-            let st = TextStyle { font: ("sans-serif", 17).into_font(), color: ink, pos: Pos::new(HPos::Left, VPos::Center) };
+            let st =
+                TextStyle { font: ("sans-serif", 17).into_font(), color: ink, pos: Pos::new(HPos::Left, VPos::Center) };
             root.draw(&Text::new(s.clone(), (20, 54 + 24 * k as i32), st)).map_err(&err)?;
         }
         let body = root.clone().shrink((0, head), (width, h - head - 30));

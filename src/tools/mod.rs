@@ -55,7 +55,8 @@ pub fn load_aircraft(path: Option<&std::path::Path>) -> Result<helideck::model::
         None => Ok(helideck::model::Aircraft::sh2f()),
         Some(p) => {
             let text = std::fs::read_to_string(p).map_err(|e| ToolError::input(format!("{}: {e}", p.display())))?;
-            helideck::model::Aircraft::from_toml_str(&text).map_err(|e| ToolError::input(format!("{}: {e}", p.display())))
+            helideck::model::Aircraft::from_toml_str(&text)
+                .map_err(|e| ToolError::input(format!("{}: {e}", p.display())))
         }
     }
 }

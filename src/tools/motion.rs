@@ -78,7 +78,11 @@ pub struct Resolved {
 }
 
 fn positive(name: &str, v: f64) -> Result<f64, ToolError> {
-    if v.is_finite() && v > 0.0 { Ok(v) } else { Err(ToolError::input(format!("{name} {v}: must be a finite number > 0"))) }
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(ToolError::input(format!("{name} {v}: must be a finite number > 0")))
+    }
 }
 
 /// Reads a ship file, naming the file and field on failure.
@@ -86,7 +90,8 @@ pub fn load_ship(path: Option<&std::path::Path>) -> Result<ShipModel, ToolError>
     match path {
         None => Ok(ShipModel::frigate()),
         Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| ToolError::input(format!("--ship {}: {e}", p.display())))?;
+            let text =
+                std::fs::read_to_string(p).map_err(|e| ToolError::input(format!("--ship {}: {e}", p.display())))?;
             ShipModel::from_toml_str(&text).map_err(|e| ToolError::input(format!("--ship {}: {e}", p.display())))
         }
     }
@@ -98,7 +103,9 @@ impl Args {
         let (mut hs, mut tp, mut label) = match self.sea_state {
             Some(n) => {
                 let (hs, tp) = sea_state(n).ok_or_else(|| {
-                    ToolError::input(format!("--sea-state {n}: sea states 2 to 8 are tabulated (NATO open-ocean table, Bales 1983)"))
+                    ToolError::input(format!(
+                        "--sea-state {n}: sea states 2 to 8 are tabulated (NATO open-ocean table, Bales 1983)"
+                    ))
                 })?;
                 (Some(hs), Some(tp), format!("sea state {n}"))
             }
@@ -140,7 +147,9 @@ impl Args {
             Spreading::Cos2 => DEFAULT_COMPONENTS.1,
         });
         if !(MIN_COMPONENTS..=100_000).contains(&components) {
-            return Err(ToolError::input(format!("--components {components}: must be between {MIN_COMPONENTS} and 100000")));
+            return Err(ToolError::input(format!(
+                "--components {components}: must be between {MIN_COMPONENTS} and 100000"
+            )));
         }
         let sea = Seaway { hs_m: hs, tp_s: tp, heading_rad: self.heading_to_waves.to_radians(), spreading };
         Ok(Resolved { ship, sea, synthesis: Synthesis { components, seed: self.seed }, duration_s, sea_label: label })
@@ -173,9 +182,12 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let to_file = args.out.is_some();
     match &args.out {
         Some(path) => {
-            let file = std::fs::File::create(path).map_err(|e| ToolError::input(format!("--out {}: {e}", path.display())))?;
+            let file =
+                std::fs::File::create(path).map_err(|e| ToolError::input(format!("--out {}: {e}", path.display())))?;
             let mut w = BufWriter::new(file);
-            write_motion(&mut w, &record).and_then(|_| w.flush()).map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
+            write_motion(&mut w, &record)
+                .and_then(|_| w.flush())
+                .map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
         }
         None => {
             let stdout = std::io::stdout();

@@ -95,7 +95,8 @@ pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
     }
     let file = File::create(out).map_err(|e| ToolError::new(format!("{}: {e}", out.display())))?;
     let mut zip = zip::ZipWriter::new(file);
-    let text = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+    let text =
+        SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
     let exe = text.unix_permissions(0o755);
     let html = fmu_docs::index_html(glibc_requirement(&binary).as_deref());
     let entries: [(String, &[u8], SimpleFileOptions); 4] = [
@@ -126,7 +127,10 @@ pub fn glibc_requirement(binary: &[u8]) -> Option<String> {
             let minor: u32 = std::str::from_utf8(&binary[start..start + n]).ok()?.parse().ok()?;
             let patch = if binary.get(start + n) == Some(&b'.') {
                 let m = digits(start + n + 1);
-                std::str::from_utf8(&binary[start + n + 1..start + n + 1 + m]).ok().and_then(|t| t.parse().ok()).unwrap_or(0)
+                std::str::from_utf8(&binary[start + n + 1..start + n + 1 + m])
+                    .ok()
+                    .and_then(|t| t.parse().ok())
+                    .unwrap_or(0)
             } else {
                 0
             };

@@ -18,7 +18,11 @@ pub fn draw_err<E: std::error::Error + Send + Sync>(path: &Path) -> impl Fn(Draw
 }
 
 /// Draws a `w` x `h` picture on a white background with `draw` and writes it to `path` as PNG.
-pub fn write(path: &Path, (w, h): (u32, u32), draw: impl FnOnce(&Area<'_>) -> Result<(), ToolError>) -> Result<(), ToolError> {
+pub fn write(
+    path: &Path,
+    (w, h): (u32, u32),
+    draw: impl FnOnce(&Area<'_>) -> Result<(), ToolError>,
+) -> Result<(), ToolError> {
     let mut buf = vec![255u8; w as usize * h as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();

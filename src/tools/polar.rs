@@ -175,13 +175,16 @@ fn bearing_label(deg: i64) -> String {
     }
 }
 
-
 fn text<'a>(size: f64, colour: RGBColor, h: HPos, v: VPos) -> TextStyle<'a> {
     TextStyle { font: ("sans-serif", size).into_font(), color: colour.to_backend_color(), pos: Pos::new(h, v) }
 }
 
 fn bold<'a>(size: f64, colour: RGBColor, h: HPos, v: VPos) -> TextStyle<'a> {
-    TextStyle { font: ("sans-serif", size, FontStyle::Bold).into_font(), color: colour.to_backend_color(), pos: Pos::new(h, v) }
+    TextStyle {
+        font: ("sans-serif", size, FontStyle::Bold).into_font(),
+        color: colour.to_backend_color(),
+        pos: Pos::new(h, v),
+    }
 }
 
 const INK: RGBColor = RGBColor(30, 30, 30);
@@ -199,7 +202,14 @@ struct Disc {
 }
 
 /// One disc.
-fn disc(area: &Area<'_>, env: &Envelope, choice: SideChoice, scale: &Scale, d: &Disc, path: &Path) -> Result<(), ToolError> {
+fn disc(
+    area: &Area<'_>,
+    env: &Envelope,
+    choice: SideChoice,
+    scale: &Scale,
+    d: &Disc,
+    path: &Path,
+) -> Result<(), ToolError> {
     let Disc { field, c, radius, heading_rad } = *d;
     let err = draw_err(path);
     let max_mps = env.grid.max_speed_mps;
@@ -296,8 +306,12 @@ fn disc(area: &Area<'_>, env: &Envelope, choice: SideChoice, scale: &Scale, d: &
         ))
         .map_err(&err)?;
         let (lx, ly) = offset(psi, rr + 24.0);
-        area.draw(&Text::new(bearing_label(deg), (c.0 + lx as i32, c.1 + ly as i32), bold(17.0, INK, HPos::Center, VPos::Center)))
-            .map_err(&err)?;
+        area.draw(&Text::new(
+            bearing_label(deg),
+            (c.0 + lx as i32, c.1 + ly as i32),
+            bold(17.0, INK, HPos::Center, VPos::Center),
+        ))
+        .map_err(&err)?;
     }
     for deg in (0..360).step_by(10).filter(|d| d % 30 != 0) {
         let psi = (deg as f64).to_radians();
@@ -368,8 +382,11 @@ fn contour_labels(
                     let style = bold(13.0, INK, HPos::Center, VPos::Center);
                     let (w, h) = area.estimate_text_size(&label, &style).map_err(&err)?;
                     let (hw, hh) = (w as i32 / 2 + 2, h as i32 / 2 + 1);
-                    area.draw(&Rectangle::new([(at.0 - hw, at.1 - hh), (at.0 + hw, at.1 + hh)], WHITE.mix(0.85).filled()))
-                        .map_err(&err)?;
+                    area.draw(&Rectangle::new(
+                        [(at.0 - hw, at.1 - hh), (at.0 + hw, at.1 + hh)],
+                        WHITE.mix(0.85).filled(),
+                    ))
+                    .map_err(&err)?;
                     area.draw(&Text::new(label, at, style)).map_err(&err)?;
                     last_label = r;
                 }
@@ -399,7 +416,8 @@ fn ship_symbol(area: &Area<'_>, c: (i32, i32), half_len: f64, heading_rad: f64, 
     area.draw(&Polygon::new(hull.clone(), RGBColor(225, 225, 225).filled())).map_err(&err)?;
     let mut outline = hull;
     outline.push(outline[0]);
-    area.draw(&PathElement::new(outline, ShapeStyle { color: INK.to_rgba(), filled: false, stroke_width: 2 })).map_err(&err)?;
+    area.draw(&PathElement::new(outline, ShapeStyle { color: INK.to_rgba(), filled: false, stroke_width: 2 }))
+        .map_err(&err)?;
     // helicopter on the flight deck aft: its axis, nose arrow
     let spot = (c.0 as f64, c.1 as f64 + 0.55 * half_len);
     let len = 0.38 * half_len;
@@ -411,7 +429,11 @@ fn ship_symbol(area: &Area<'_>, c: (i32, i32), half_len: f64, heading_rad: f64, 
     let (ax, ay) = offset(heading_rad + 2.6, 0.2 * half_len);
     let (bx, by) = offset(heading_rad - 2.6, 0.2 * half_len);
     area.draw(&PathElement::new(
-        vec![((tip.0 as f64 + ax) as i32, (tip.1 as f64 + ay) as i32), tip, ((tip.0 as f64 + bx) as i32, (tip.1 as f64 + by) as i32)],
+        vec![
+            ((tip.0 as f64 + ax) as i32, (tip.1 as f64 + ay) as i32),
+            tip,
+            ((tip.0 as f64 + bx) as i32, (tip.1 as f64 + by) as i32),
+        ],
         heli,
     ))
     .map_err(&err)?;
@@ -419,7 +441,15 @@ fn ship_symbol(area: &Area<'_>, c: (i32, i32), half_len: f64, heading_rad: f64, 
 }
 
 /// Vertical colour bar with band ticks in deg.
-fn colour_bar(area: &Area<'_>, scale: &Scale, x: i32, y0: i32, y1: i32, capped: bool, path: &Path) -> Result<(), ToolError> {
+fn colour_bar(
+    area: &Area<'_>,
+    scale: &Scale,
+    x: i32,
+    y0: i32,
+    y1: i32,
+    capped: bool,
+    path: &Path,
+) -> Result<(), ToolError> {
     let err = draw_err(path);
     let n = scale.bands();
     let hgt = (y1 - y0) as f64;
@@ -429,13 +459,22 @@ fn colour_bar(area: &Area<'_>, scale: &Scale, x: i32, y0: i32, y1: i32, capped: 
         let bot = y1 - (b as f64 / n as f64 * hgt).round() as i32;
         area.draw(&Rectangle::new([(x, top), (x + width, bot)], scale.colour(b).filled())).map_err(&err)?;
     }
-    area.draw(&Rectangle::new([(x, y0), (x + width, y1)], ShapeStyle { color: INK.to_rgba(), filled: false, stroke_width: 1 }))
-        .map_err(&err)?;
+    area.draw(&Rectangle::new(
+        [(x, y0), (x + width, y1)],
+        ShapeStyle { color: INK.to_rgba(), filled: false, stroke_width: 1 },
+    ))
+    .map_err(&err)?;
     let every = (n as f64 / 12.0).ceil().max(1.0) as usize;
     for b in (0..=n).filter(|b| b % every == 0 || *b == n) {
         let y = y1 - (b as f64 / n as f64 * hgt).round() as i32;
         let v = b as f64 * scale.step;
-        let label = if b == n && capped { format!("≥ {v}") } else if scale.step < 1.0 { format!("{v:.1}") } else { format!("{v:.0}") };
+        let label = if b == n && capped {
+            format!("≥ {v}")
+        } else if scale.step < 1.0 {
+            format!("{v:.1}")
+        } else {
+            format!("{v:.0}")
+        };
         area.draw(&PathElement::new(vec![(x + width, y), (x + width + 6, y)], INK)).map_err(&err)?;
         area.draw(&Text::new(label, (x + width + 10, y), text(16.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
     }
@@ -476,58 +515,84 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
     let bar_x = centre_x(fields.len() - 1) + radius + 150;
     let (w, h) = (bar_x as u32 + 110, (cy + radius) as u32 + 190);
     super::png::write(path, (w, h), |root| {
-    root.draw(&Text::new(labels.title.clone(), (24, 28), bold(24.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
-    root.draw(&Text::new(labels.condition.clone(), (24, 60), text(17.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
-    let side_text = match choice {
-        SideChoice::Loaded => "read on the side the wind loads (starboard down for a wind from port; smaller side for head/tail wind)",
-        SideChoice::Fixed(helideck::model::Side::Starboard) => "starboard side down",
-        SideChoice::Fixed(helideck::model::Side::Port) => "port side down",
-        SideChoice::Fixed(helideck::model::Side::Both) => "either side down, whichever limit is smaller (the roll amplitude allowed)",
-    };
-    root.draw(&Text::new(format!("Ship roll {side_text}"), (24, 88), text(17.0, INK, HPos::Left, VPos::Center))).map_err(&err)?;
+        root.draw(&Text::new(labels.title.clone(), (24, 28), bold(24.0, INK, HPos::Left, VPos::Center)))
+            .map_err(&err)?;
+        root.draw(&Text::new(labels.condition.clone(), (24, 60), text(17.0, INK, HPos::Left, VPos::Center)))
+            .map_err(&err)?;
+        let side_text = match choice {
+            SideChoice::Loaded => {
+                "read on the side the wind loads (starboard down for a wind from port; smaller side for head/tail wind)"
+            }
+            SideChoice::Fixed(helideck::model::Side::Starboard) => "starboard side down",
+            SideChoice::Fixed(helideck::model::Side::Port) => "port side down",
+            SideChoice::Fixed(helideck::model::Side::Both) => {
+                "either side down, whichever limit is smaller (the roll amplitude allowed)"
+            }
+        };
+        root.draw(&Text::new(format!("Ship roll {side_text}"), (24, 88), text(17.0, INK, HPos::Left, VPos::Center)))
+            .map_err(&err)?;
 
-    for (n, f) in fields.iter().enumerate() {
-        let cx = centre_x(n);
-        if fields.len() > 1 {
-            root.draw(&Text::new(f.caption(), (cx, 128), bold(19.0, INK, HPos::Center, VPos::Center))).map_err(&err)?;
+        for (n, f) in fields.iter().enumerate() {
+            let cx = centre_x(n);
+            if fields.len() > 1 {
+                root.draw(&Text::new(f.caption(), (cx, 128), bold(19.0, INK, HPos::Center, VPos::Center)))
+                    .map_err(&err)?;
+            }
+            disc(
+                root,
+                env,
+                choice,
+                &scale,
+                &Disc { field: *f, c: (cx, cy), radius, heading_rad: labels.heading_rad },
+                path,
+            )?;
         }
-        disc(root, env, choice, &scale, &Disc { field: *f, c: (cx, cy), radius, heading_rad: labels.heading_rad }, path)?;
-    }
-    colour_bar(root, &scale, bar_x, cy - radius + 40, cy + radius - 40, capped, path)?;
+        colour_bar(root, &scale, bar_x, cy - radius + 40, cy + radius - 40, capped, path)?;
 
-    let mut notes = vec![
+        let mut notes = vec![
         "Round the circle: relative wind direction, where the wind comes FROM, deg off the bow (P = from port, S = from starboard).".to_string(),
         format!(
             "Outward: relative wind speed over the deck, kt.  Colour bands every {} deg of ship roll; darker lines are their contours.",
             scale.step
         ),
     ];
-    let liftoff_limits = fields.contains(&Field::Allowable)
-        && env.points.iter().any(|p| p.allowable(choice).1 == Limiter::Liftoff);
-    if liftoff_limits {
-        notes.push("Hatched: a wheel lifts off before the helicopter slides (lift-off sets the limit); heavy line: its boundary. Elsewhere sliding sets it.".into());
-    } else if fields.contains(&Field::Allowable) {
-        notes.push("Sliding sets the limit everywhere on this chart (it comes before wheel lift-off).".into());
-    }
-    let level_unsafe = env.points.iter().any(|p| fields.iter().any(|f| {
-        let (sl, li) = p.magnitudes(choice);
-        match f {
-            Field::Allowable => sl == Some(0.0) || li == Some(0.0),
-            Field::Slide => sl == Some(0.0),
-            Field::Liftoff => li == Some(0.0),
+        let liftoff_limits =
+            fields.contains(&Field::Allowable) && env.points.iter().any(|p| p.allowable(choice).1 == Limiter::Liftoff);
+        if liftoff_limits {
+            notes.push("Hatched: a wheel lifts off before the helicopter slides (lift-off sets the limit); heavy line: its boundary. Elsewhere sliding sets it.".into());
+        } else if fields.contains(&Field::Allowable) {
+            notes.push("Sliding sets the limit everywhere on this chart (it comes before wheel lift-off).".into());
         }
-    }));
-    if level_unsafe {
-        notes.push("Cross-hatched: no roll is safe; the helicopter slides or lifts a wheel with the deck level.".into());
-    }
-    if capped {
-        notes.push(format!("Top colour: not reached within {:.0} deg, or at or above the top of the scale.", bound_deg()));
-    }
-    for (k, n) in notes.iter().enumerate() {
-        root.draw(&Text::new(n.clone(), (24, h as i32 - 22 * (notes.len() - k) as i32 - 8), text(15.0, INK, HPos::Left, VPos::Center)))
+        let level_unsafe = env.points.iter().any(|p| {
+            fields.iter().any(|f| {
+                let (sl, li) = p.magnitudes(choice);
+                match f {
+                    Field::Allowable => sl == Some(0.0) || li == Some(0.0),
+                    Field::Slide => sl == Some(0.0),
+                    Field::Liftoff => li == Some(0.0),
+                }
+            })
+        });
+        if level_unsafe {
+            notes.push(
+                "Cross-hatched: no roll is safe; the helicopter slides or lifts a wheel with the deck level.".into(),
+            );
+        }
+        if capped {
+            notes.push(format!(
+                "Top colour: not reached within {:.0} deg, or at or above the top of the scale.",
+                bound_deg()
+            ));
+        }
+        for (k, n) in notes.iter().enumerate() {
+            root.draw(&Text::new(
+                n.clone(),
+                (24, h as i32 - 22 * (notes.len() - k) as i32 - 8),
+                text(15.0, INK, HPos::Left, VPos::Center),
+            ))
             .map_err(&err)?;
-    }
-    Ok(())
+        }
+        Ok(())
     })
 }
 

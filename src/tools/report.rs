@@ -12,10 +12,10 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
+use super::ToolError;
 use super::linechart::{self, BLUE, Figure, GREEN, Line, Markers, Panel, Shape, VERMILION};
 use super::thresholds::ConditionArgs;
 use super::units::{kt_to_mps, n_to_lbf};
-use super::ToolError;
 
 /// The reference tables' file name, looked for in `../shared/data/` beside the repository.
 const REFERENCE_NAME: &str = "reference_tables_1_2.csv";
@@ -51,7 +51,8 @@ struct Cond {
 
 impl Cond {
     fn model(&self, base: &Config) -> (Config, DeckState) {
-        let cfg = Config { friction: self.friction, heading_rad: self.heading_deg.to_radians(), rotor: self.rotor, ..*base };
+        let cfg =
+            Config { friction: self.friction, heading_rad: self.heading_deg.to_radians(), rotor: self.rotor, ..*base };
         let deck = DeckState {
             wind_speed_mps: kt_to_mps(self.wind_speed_kt),
             wind_direction_rad: self.wind_dir_deg.to_radians(),
@@ -79,7 +80,8 @@ impl Cond {
         let calm = self.wind_speed_kt == 0.0 && o.wind_speed_kt == 0.0;
         eq(self.friction, o.friction)
             && eq(self.wind_speed_kt, o.wind_speed_kt)
-            && (calm || (eq(self.wind_dir_deg.rem_euclid(360.0), o.wind_dir_deg.rem_euclid(360.0)) && self.rotor == o.rotor))
+            && (calm
+                || (eq(self.wind_dir_deg.rem_euclid(360.0), o.wind_dir_deg.rem_euclid(360.0)) && self.rotor == o.rotor))
             && eq(self.heading_deg, o.heading_deg)
             && eq(self.lat_accel_g, o.lat_accel_g)
             && eq(self.vert_accel_g, o.vert_accel_g)
@@ -288,14 +290,27 @@ fn evaluate(ac: &Aircraft, base: &Config, spec: &FigureSpec, v: &Variant) -> Vec
 
 type Pick = fn(&helideck::analysis::thresholds::ThresholdPoint) -> f64;
 
-fn line(label: String, xs: &[f64], t: &[Thresholds], c: Criterion, pick: Pick, colour: plotters::style::RGBColor, dashed: bool) -> Line {
+fn line(
+    label: String,
+    xs: &[f64],
+    t: &[Thresholds],
+    c: Criterion,
+    pick: Pick,
+    colour: plotters::style::RGBColor,
+    dashed: bool,
+) -> Line {
     let points = xs
         .iter()
         .zip(t)
-        .map(|(x, t)| (*x, match c {
-            Criterion::Slide => t.slide.as_ref().map(pick),
-            Criterion::Liftoff => t.liftoff.as_ref().map(pick),
-        }))
+        .map(|(x, t)| {
+            (
+                *x,
+                match c {
+                    Criterion::Slide => t.slide.as_ref().map(pick),
+                    Criterion::Liftoff => t.liftoff.as_ref().map(pick),
+                },
+            )
+        })
         .collect();
     Line { label, points, colour, dashed }
 }
@@ -306,7 +321,8 @@ fn build_figure(ac: &Aircraft, base: &Config, spec: &FigureSpec, cells: &[Refere
     let xs = &spec.xs;
     let roll: Pick = |p| p.ship_roll_rad.to_degrees().abs();
     let helo: Pick = |p| p.helo_roll_rad.to_degrees().abs();
-    let wheel: [Pick; 3] = [|p| n_to_lbf(p.wheel_normal_n[0]), |p| n_to_lbf(p.wheel_normal_n[1]), |p| n_to_lbf(p.wheel_normal_n[2])];
+    let wheel: [Pick; 3] =
+        [|p| n_to_lbf(p.wheel_normal_n[0]), |p| n_to_lbf(p.wheel_normal_n[1]), |p| n_to_lbf(p.wheel_normal_n[2])];
 
     // reference cells lying on the primary curve
     let on_curve: Vec<&ReferenceCell> = cells
@@ -321,7 +337,13 @@ fn build_figure(ac: &Aircraft, base: &Config, spec: &FigureSpec, cells: &[Refere
     let refs = |c: Criterion, f: &dyn Fn(&ReferenceCell) -> f64| -> Vec<(f64, f64)> {
         on_curve.iter().filter(|r| r.event == c).map(|r| (spec.var.get(&Cond::of_cell(r)), f(r))).collect()
     };
-    let mk = |label: &str, points: Vec<(f64, f64)>, colour, shape| Markers { label: label.into(), points, colour, shape, filled: false };
+    let mk = |label: &str, points: Vec<(f64, f64)>, colour, shape| Markers {
+        label: label.into(),
+        points,
+        colour,
+        shape,
+        filled: false,
+    };
 
     let pl = &spec.primary.label;
     let mut roll_lines = vec![
@@ -340,19 +362,29 @@ fn build_figure(ac: &Aircraft, base: &Config, spec: &FigureSpec, cells: &[Refere
     }
     let wheel_colours = [BLUE, VERMILION, GREEN];
     let wheel_names = ["right", "left", "tail"];
-    let wheel_panel = |c: Criterion, what: &str| {
-        let mut lines: Vec<Line> = (0..3)
-            .map(|k| line(format!("{}, {pl}", wheel_names[k]), xs, &prim, c, wheel[k], wheel_colours[k], false))
-            .collect();
-        if let Some((v, t)) = &sec {
-            lines.extend((0..3).map(|k| line(format!("{}, {}", wheel_names[k], v.label), xs, t, c, wheel[k], wheel_colours[k], true)));
-        }
-        let markers = (0..3)
-            .map(|k| mk(&format!("reference, {}", wheel_names[k]), refs(c, &|r| r.wheel_lbf[k]), wheel_colours[k], Shape::Square))
-            .filter(|m| !m.points.is_empty())
-            .collect();
-        Panel { y_label: format!("wheel loads at {what}, lbf"), lines, markers }
-    };
+    let wheel_panel =
+        |c: Criterion, what: &str| {
+            let mut lines: Vec<Line> = (0..3)
+                .map(|k| line(format!("{}, {pl}", wheel_names[k]), xs, &prim, c, wheel[k], wheel_colours[k], false))
+                .collect();
+            if let Some((v, t)) = &sec {
+                lines.extend((0..3).map(|k| {
+                    line(format!("{}, {}", wheel_names[k], v.label), xs, t, c, wheel[k], wheel_colours[k], true)
+                }));
+            }
+            let markers = (0..3)
+                .map(|k| {
+                    mk(
+                        &format!("reference, {}", wheel_names[k]),
+                        refs(c, &|r| r.wheel_lbf[k]),
+                        wheel_colours[k],
+                        Shape::Square,
+                    )
+                })
+                .filter(|m| !m.points.is_empty())
+                .collect();
+            Panel { y_label: format!("wheel loads at {what}, lbf"), lines, markers }
+        };
     let roll_markers = vec![
         mk("reference, slide", refs(Criterion::Slide, &|r| r.ship_roll_deg), BLUE, Shape::Circle),
         mk("reference, lift-off", refs(Criterion::Liftoff, &|r| r.ship_roll_deg), VERMILION, Shape::Triangle),
@@ -399,7 +431,8 @@ fn reference_path(arg: Option<&Path>) -> Option<PathBuf> {
 
 /// Reads and parses the reference tables; errors name the file and line.
 fn read_reference(path: &Path) -> Result<Vec<ReferenceCell>, ToolError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ToolError::input(format!("--reference {}: {e}", path.display())))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| ToolError::input(format!("--reference {}: {e}", path.display())))?;
     parse_reference(&text).map_err(|e| ToolError::input(format!("--reference {}: {e}", path.display())))
 }
 
@@ -443,7 +476,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         }
         None => None,
     };
-    std::fs::create_dir_all(&args.out_dir).map_err(|e| ToolError::input(format!("--out-dir {}: {e}", args.out_dir.display())))?;
+    std::fs::create_dir_all(&args.out_dir)
+        .map_err(|e| ToolError::input(format!("--out-dir {}: {e}", args.out_dir.display())))?;
     let cells: &[ReferenceCell] = reference.as_ref().map_or(&[], |(_, c)| c.as_slice());
     let mut md = String::new();
     md.push_str(&format!("# {name}: slide and lift-off thresholds\n\n"));
@@ -462,7 +496,9 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     match &reference {
         Some((p, cells)) => md.push_str(&reference_section(&ac, p, cells)),
         None => {
-            eprintln!("helideck report: {REFERENCE_NAME} not found beside the repository; pass --reference FILE for the table");
+            eprintln!(
+                "helideck report: {REFERENCE_NAME} not found beside the repository; pass --reference FILE for the table"
+            );
             md.push_str(&format!(
                 "## Model versus the reference analysis\n\n`{REFERENCE_NAME}` was not found; run with `--reference FILE`.\n\n"
             ));
@@ -479,7 +515,14 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         let fig = build_figure(&ac, &cfg, spec, cells, &name);
         let path = args.out_dir.join(spec.file);
         linechart::write(&path, &fig, 1300, 300)?;
-        md.push_str(&format!("### {}. {}\n\n![{}]({})\n\n{}\n\n", k + 1, spec.heading, spec.heading, spec.file, spec.caption));
+        md.push_str(&format!(
+            "### {}. {}\n\n![{}]({})\n\n{}\n\n",
+            k + 1,
+            spec.heading,
+            spec.heading,
+            spec.file,
+            spec.caption
+        ));
     }
     let md_path = args.out_dir.join("report.md");
     std::fs::write(&md_path, md).map_err(|e| ToolError::new(format!("{}: {e}", md_path.display())))?;

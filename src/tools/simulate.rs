@@ -14,8 +14,14 @@ use super::units::{kt_to_mps, n_to_lbf};
 
 /// The embedded case run without `--motion`: sea state 5, 30 min, beam seas from port, frigate at
 /// 15 kt, seed 1, with 20 kt of relative wind from 60 deg (port bow) unless the wind options say otherwise.
-pub const DEFAULT_CASE: DefaultCase =
-    DefaultCase { sea_state: 5, duration_s: 1800.0, heading_to_waves_deg: 90.0, seed: 1, wind_speed_kt: 20.0, wind_dir_deg: 60.0 };
+pub const DEFAULT_CASE: DefaultCase = DefaultCase {
+    sea_state: 5,
+    duration_s: 1800.0,
+    heading_to_waves_deg: 90.0,
+    seed: 1,
+    wind_speed_kt: 20.0,
+    wind_dir_deg: 60.0,
+};
 
 #[derive(Debug, Clone, Copy)]
 pub struct DefaultCase {
@@ -77,10 +83,19 @@ fn input(args: &Args) -> Result<Input, ToolError> {
         Some(path) => {
             let rec = read_motion(path)?;
             if !rec.ignored.is_empty() {
-                eprintln!("helideck simulate: {}: ignoring columns that are no FMU input: {}", path.display(), rec.ignored.join(", "));
+                eprintln!(
+                    "helideck simulate: {}: ignoring columns that are no FMU input: {}",
+                    path.display(),
+                    rec.ignored.join(", ")
+                );
             }
             let file_wind = rec.has("wind.speed") || rec.has("wind.direction");
-            let label = format!("{} ({} samples{})", path.display(), rec.samples.len(), if file_wind { ", wind from the file" } else { "" });
+            let label = format!(
+                "{} ({} samples{})",
+                path.display(),
+                rec.samples.len(),
+                if file_wind { ", wind from the file" } else { "" }
+            );
             let default_wind = if file_wind { None } else { Some((0.0, 90.0)) };
             Ok(Input { samples: rec.samples, lines: rec.lines, label, default_wind })
         }
@@ -113,7 +128,10 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     for (name, v) in [("--wind-speed-kt", args.wind_speed_kt), ("--wind-dir-deg", args.wind_dir_deg)] {
         if let Some(v) = v {
             if !v.is_finite() || (name == "--wind-speed-kt" && v < 0.0) {
-                return Err(ToolError::input(format!("{name} {v}: must be finite{}", if name == "--wind-speed-kt" { " and >= 0" } else { "" })));
+                return Err(ToolError::input(format!(
+                    "{name} {v}: must be finite{}",
+                    if name == "--wind-speed-kt" { " and >= 0" } else { "" }
+                )));
             }
         }
     }
@@ -140,19 +158,23 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     } else {
         ProgressBar::hidden()
     };
-    let outputs = run_parallel(&ac, &cfg, &samples, with_limits, CHUNK_SAMPLES, &|done| bar.inc(done as u64)).map_err(|e| {
-        let where_ = match &args.motion {
-            Some(p) => format!("{}:{}", p.display(), lines[e.index]),
-            None => format!("embedded case, sample {}", e.index),
-        };
-        ToolError::input(format!("{where_}: {}", e.error))
-    })?;
+    let outputs =
+        run_parallel(&ac, &cfg, &samples, with_limits, CHUNK_SAMPLES, &|done| bar.inc(done as u64)).map_err(|e| {
+            let where_ = match &args.motion {
+                Some(p) => format!("{}:{}", p.display(), lines[e.index]),
+                None => format!("embedded case, sample {}", e.index),
+            };
+            ToolError::input(format!("{where_}: {}", e.error))
+        })?;
     bar.finish_and_clear();
 
     if let Some(path) = &args.out {
-        let file = std::fs::File::create(path).map_err(|e| ToolError::input(format!("--out {}: {e}", path.display())))?;
+        let file =
+            std::fs::File::create(path).map_err(|e| ToolError::input(format!("--out {}: {e}", path.display())))?;
         let mut w = BufWriter::new(file);
-        write_outputs(&mut w, &outputs).and_then(|_| w.flush()).map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
+        write_outputs(&mut w, &outputs)
+            .and_then(|_| w.flush())
+            .map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
     }
     let summary = summarize(&outputs);
     let wind = match (wind_speed_kt, wind_dir_deg) {
@@ -163,7 +185,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     };
     if let Some(path) = &args.plot {
         let title = format!("{label}; {wind}, friction {}, rotor {}", cfg.friction, cfg.rotor.name());
-        super::history_plot::draw(path, &outputs, &summary, &title).map_err(|e| ToolError::new(format!("--plot {}: {e}", path.display())))?;
+        super::history_plot::draw(path, &outputs, &summary, &title)
+            .map_err(|e| ToolError::new(format!("--plot {}: {e}", path.display())))?;
     }
     if args.json {
         println!("{}", summary_json(&summary, with_limits));

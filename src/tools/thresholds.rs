@@ -82,7 +82,9 @@ impl ConditionArgs {
             if !(w.is_finite() && w > 0.0) {
                 return Err(ToolError::input(format!("--weight-lbf {w}: must be a positive weight")));
             }
-            ac = ac.with_mass_kg(lbf_to_n(w) / STANDARD_GRAVITY).map_err(|e| ToolError::input(format!("--weight-lbf {w}: {e}")))?;
+            ac = ac
+                .with_mass_kg(lbf_to_n(w) / STANDARD_GRAVITY)
+                .map_err(|e| ToolError::input(format!("--weight-lbf {w}: {e}")))?;
         }
         let cfg = Config {
             friction: self.friction,
@@ -95,7 +97,11 @@ impl ConditionArgs {
         };
         cfg.validate().map_err(|e| ToolError::input(format!("option {}", option_of(&e.to_string()))))?;
         let deck = DeckState {
-            accel_deck_mps2: Vector3::new(0.0, self.lat_accel_g * STANDARD_GRAVITY, self.vert_accel_g * STANDARD_GRAVITY),
+            accel_deck_mps2: Vector3::new(
+                0.0,
+                self.lat_accel_g * STANDARD_GRAVITY,
+                self.vert_accel_g * STANDARD_GRAVITY,
+            ),
             ..Default::default()
         };
         for (name, v) in [("--lat-accel-g", self.lat_accel_g), ("--vert-accel-g", self.vert_accel_g)] {

@@ -90,8 +90,10 @@ pub fn read_motion(path: &Path) -> Result<MotionRecord, ToolError> {
 
 /// [`read_motion`] on text already read; `name` is used in messages.
 pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (header_line, header) = lines.next().ok_or_else(|| ToolError::input(format!("{name}: empty file (no header line)")))?;
+    let mut lines =
+        text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let (header_line, header) =
+        lines.next().ok_or_else(|| ToolError::input(format!("{name}: empty file (no header line)")))?;
     let columns: Vec<String> = header.split(',').map(|c| c.trim().trim_matches('"').trim().to_string()).collect();
     for (i, c) in columns.iter().enumerate() {
         if columns[..i].contains(c) {
@@ -110,12 +112,8 @@ pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
     let inputs: Vec<String> = columns.iter().filter(|c| c.as_str() != "time" && known(c)).cloned().collect();
     let ignored: Vec<String> = columns.iter().filter(|c| !known(c)).cloned().collect();
     let index = |c: &str| columns.iter().position(|x| x == c);
-    let slots: Vec<Option<usize>> = ["time"]
-        .iter()
-        .chain(MOTION_COLUMNS.iter())
-        .chain(OPTIONAL_INPUT_COLUMNS.iter())
-        .map(|c| index(c))
-        .collect();
+    let slots: Vec<Option<usize>> =
+        ["time"].iter().chain(MOTION_COLUMNS.iter()).chain(OPTIONAL_INPUT_COLUMNS.iter()).map(|c| index(c)).collect();
 
     let mut samples = Vec::new();
     let mut line_numbers = Vec::new();
@@ -131,9 +129,9 @@ pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
         }
         for (k, f) in fields.iter().enumerate() {
             let f = f.trim().trim_matches('"');
-            let v: f64 = f
-                .parse()
-                .map_err(|_| ToolError::input(format!("{name}:{line}: column \"{}\": \"{f}\" is not a number", columns[k])))?;
+            let v: f64 = f.parse().map_err(|_| {
+                ToolError::input(format!("{name}:{line}: column \"{}\": \"{f}\" is not a number", columns[k]))
+            })?;
             if !v.is_finite() {
                 return Err(ToolError::input(format!("{name}:{line}: column \"{}\": {f} is not finite", columns[k])));
             }
@@ -143,7 +141,9 @@ pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
         let time_s = get(0);
         if let Some(prev) = samples.last().map(|s: &Sample| s.time_s) {
             if time_s <= prev {
-                return Err(ToolError::input(format!("{name}:{line}: time {time_s} does not increase (previous {prev})")));
+                return Err(ToolError::input(format!(
+                    "{name}:{line}: time {time_s} does not increase (previous {prev})"
+                )));
             }
         }
         let deck = DeckState {
@@ -178,7 +178,8 @@ pub fn output_columns() -> Vec<&'static str> {
 /// Writes a run: [`output_columns`], SI (N, rad, m; margins 1; booleans and integers as 0/1/2/3).
 pub fn write_outputs(w: &mut impl Write, outputs: &[StepOutput]) -> std::io::Result<()> {
     writeln!(w, "{}", output_columns().join(","))?;
-    let integral = |name: &str| name.ends_with(".active") || name == "liftoff.wheel" || name == "limit.valid" || name == "status";
+    let integral =
+        |name: &str| name.ends_with(".active") || name == "liftoff.wheel" || name == "limit.valid" || name == "status";
     for o in outputs {
         write!(w, "{}", fixed(o.time_s, 6))?;
         for (name, v) in OUTPUT_NAMES.iter().zip(o.values()) {

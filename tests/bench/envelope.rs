@@ -19,7 +19,9 @@ fn bench(c: &mut Criterion) {
     });
     g.finish();
     c.bench_function("envelope_point/90deg_40kt", |b| {
-        b.iter(|| point(black_box(&ac), black_box(&cfg), black_box(&deck), 90f64.to_radians(), 40.0 / 1.9438444924406046))
+        b.iter(|| {
+            point(black_box(&ac), black_box(&cfg), black_box(&deck), 90f64.to_radians(), 40.0 / 1.9438444924406046)
+        })
     });
 }
 

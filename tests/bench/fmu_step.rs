@@ -34,7 +34,8 @@ fn bench(c: &mut Criterion) {
     let inst = support::instance("master");
     assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[false]), fmi2OK);
     assert_eq!(inst.initialize(), fmi2OK);
-    let inputs: Vec<u32> = VARIABLES.iter().filter(|v| v.causality == helideck::fmi::variables::Causality::Input).map(|v| v.vr).collect();
+    let inputs: Vec<u32> =
+        VARIABLES.iter().filter(|v| v.causality == helideck::fmi::variables::Causality::Input).map(|v| v.vr).collect();
     let outputs: Vec<u32> = VARIABLES
         .iter()
         .filter(|v| v.causality == helideck::fmi::variables::Causality::Output && v.ty == VarType::Real)

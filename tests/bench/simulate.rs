@@ -17,7 +17,8 @@ const STEP_S: f64 = 1.0 / 3.0;
 
 fn hour_of_motion(wind_kt: f64) -> Vec<Sample> {
     let sea = Seaway::sea_state(5, 90f64.to_radians()).expect("sea state 5");
-    let generator = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 1 }).expect("generator");
+    let generator =
+        MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 1 }).expect("generator");
     generator
         .series(HOUR_S, STEP_S)
         .iter()
@@ -40,12 +41,15 @@ fn bench(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(3));
     g.bench_function("generate_motion_256_components", |b| {
         let sea = Seaway::sea_state(5, 90f64.to_radians()).unwrap();
-        let generator = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 1 }).unwrap();
+        let generator =
+            MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 1 }).unwrap();
         b.iter(|| black_box(generator.series(black_box(HOUR_S), STEP_S)))
     });
     g.bench_function("simulate_limits_off", |b| b.iter(|| run(&ac, &cfg, black_box(&samples), false, |_| {}).unwrap()));
     g.bench_function("simulate_limits_on", |b| b.iter(|| run(&ac, &cfg, black_box(&samples), true, |_| {}).unwrap()));
-    g.bench_function("simulate_limits_off_calm", |b| b.iter(|| run(&ac, &cfg, black_box(&calm), false, |_| {}).unwrap()));
+    g.bench_function("simulate_limits_off_calm", |b| {
+        b.iter(|| run(&ac, &cfg, black_box(&calm), false, |_| {}).unwrap())
+    });
     g.bench_function("simulate_limits_on_calm", |b| b.iter(|| run(&ac, &cfg, black_box(&calm), true, |_| {}).unwrap()));
     g.bench_function("simulate_limits_on_parallel", |b| {
         b.iter(|| run_parallel(&ac, &cfg, black_box(&samples), true, CHUNK_SAMPLES, &|_| {}).unwrap())

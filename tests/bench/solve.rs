@@ -25,8 +25,12 @@ fn conditions() -> (Aircraft, Config, [(&'static str, DeckState); 2]) {
 fn bench(c: &mut Criterion) {
     let (ac, cfg, cases) = conditions();
     for (name, deck) in cases {
-        c.bench_function(&format!("solve/{name}"), |b| b.iter(|| solve(black_box(&ac), black_box(&cfg), black_box(&deck))));
-        c.bench_function(&format!("assess/{name}"), |b| b.iter(|| assess(black_box(&ac), black_box(&cfg), black_box(&deck))));
+        c.bench_function(&format!("solve/{name}"), |b| {
+            b.iter(|| solve(black_box(&ac), black_box(&cfg), black_box(&deck)))
+        });
+        c.bench_function(&format!("assess/{name}"), |b| {
+            b.iter(|| assess(black_box(&ac), black_box(&cfg), black_box(&deck)))
+        });
         c.bench_function(&format!("limits_unseeded/{name}"), |b| {
             b.iter(|| limit_angles(black_box(&ac), black_box(&cfg), black_box(&deck), None))
         });

@@ -59,5 +59,6 @@ pub fn resources_uri() -> String {
 
 /// A Co-Simulation instance with logging on, in Instantiated state.
 pub fn instance(name: &str) -> Instance<'static> {
-    Instance::new(library(), name, helideck::fmi::GUID, &resources_uri(), true).unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"))
+    Instance::new(library(), name, helideck::fmi::GUID, &resources_uri(), true)
+        .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"))
 }
