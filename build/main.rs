@@ -857,6 +857,23 @@ fn generate(md: &ModelDescription, vars: &[Var]) -> String {
     }
     writeln!(w, "];").unwrap();
     writeln!(w).unwrap();
+    writeln!(
+        w,
+        "/// Each declared display unit's factor as a constant `<UNIT>_TO_<DISPLAY>` (display = factor * SI + offset;"
+    )
+    .unwrap();
+    writeln!(w, "/// '/' spelled PER): the one source of the tools' unit conversions.").unwrap();
+    writeln!(w, "pub mod factor {{").unwrap();
+    let unit_const = |n: &str| n.replace('/', "_per_").replace(['.', ' '], "_").to_ascii_uppercase();
+    for u in &md.units.units {
+        for d in &u.display_units {
+            let f = d.factor.as_deref().unwrap_or("1").trim().parse::<f64>().unwrap_or(1.0);
+            writeln!(w, "    pub const {}_TO_{}: f64 = {};", unit_const(&u.name), unit_const(&d.name), rust_f64(f))
+                .unwrap();
+        }
+    }
+    writeln!(w, "}}").unwrap();
+    writeln!(w).unwrap();
     writeln!(w, "pub const N_REAL: usize = {};", count(BaseType::Real)).unwrap();
     writeln!(w, "pub const N_INTEGER: usize = {};", count(BaseType::Integer)).unwrap();
     writeln!(w, "pub const N_BOOLEAN: usize = {};", count(BaseType::Boolean)).unwrap();

@@ -26,8 +26,6 @@ import numpy as np
 
 from fmpy import read_model_description, simulate_fmu
 
-KN_PER_MPS = 1.9438444924406046
-LBF_PER_N = 0.22480894309971047
 ROTOR_CODES = {"turning": 1, "stopped": 2, "folded": 3}
 
 OUTPUTS = [
@@ -99,6 +97,16 @@ def with_constant_inputs(motion, inputs, speed_mps, direction_rad):
     return out
 
 
+def display_factor(md, unit, display):
+    """The FMU's own conversion: display value = factor x SI value, as its UnitDefinitions declare it."""
+    for u in md.unitDefinitions:
+        if u.name == unit:
+            for d in u.displayUnits:
+                if d.name == display:
+                    return float(d.factor)
+    sys.exit(f"the FMU declares no display unit {display!r} of {unit!r}")
+
+
 def rising_edges(flags):
     f = np.asarray(flags, dtype=bool)
     return int(np.count_nonzero(f[1:] & ~f[:-1]) + (1 if len(f) and f[0] else 0))
@@ -108,7 +116,9 @@ def run(args):
     md = read_model_description(args.fmu)
     inputs = {v.name: float(v.start or 0.0) for v in md.modelVariables if v.causality == "input"}
     motion = read_motion(args.motion, set(inputs))
-    signals = with_constant_inputs(motion, inputs, args.wind_speed_kt / KN_PER_MPS, math.radians(args.wind_dir_deg))
+    kn_per_mps = display_factor(md, "m/s", "kn")
+    deg_per_rad = display_factor(md, "rad", "deg")
+    signals = with_constant_inputs(motion, inputs, args.wind_speed_kt / kn_per_mps, args.wind_dir_deg / deg_per_rad)
 
     t = signals["time"]
     dt = float(np.median(np.diff(t)))
@@ -168,7 +178,7 @@ def write_csv(path, signals, res):
             f.write(f"{signals['time'][k]:.6f}," + ",".join(f"{float(res[n][k]):.9g}" for n in names) + "\n")
 
 
-def plot(path, signals, res, title):
+def plot(path, md, signals, res, title):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -198,7 +208,7 @@ def plot(path, signals, res, title):
         ("gear.left.normalForce", "#D55E00", "left main"),
         ("gear.tail.normalForce", "#009E73", "tail"),
     ]:
-        ax[1].plot(t, res[name] * LBF_PER_N, color=colour, lw=1, label=label)
+        ax[1].plot(t, res[name] * display_factor(md, "N", "lbf"), color=colour, lw=1, label=label)
     ax[1].set_ylabel("wheel load, lbf")
     ax[1].set_ylim(bottom=0)
 
@@ -249,7 +259,7 @@ def main(argv=None):
             f"{md.modelName}: {args.motion}, wind {args.wind_speed_kt:g} kt from {args.wind_dir_deg:g} deg, "
             f"friction {args.friction:g}, rotor {args.rotor}, heading {args.heading_deg:g} deg"
         )
-        plot(args.plot, signals, res, title)
+        plot(args.plot, md, signals, res, title)
 
 
 if __name__ == "__main__":

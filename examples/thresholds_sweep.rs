@@ -11,7 +11,7 @@ use helideck::analysis::thresholds::thresholds;
 use helideck::model::{Aircraft, Config, DeckState, Side};
 
 /// m/s per kt.
-const MPS_PER_KT: f64 = 1.0 / 1.9438444924406046;
+use helideck::units::MPS_PER_KT;
 
 fn main() {
     let ac = Aircraft::sh2f();

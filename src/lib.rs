@@ -6,3 +6,4 @@
 pub mod analysis;
 pub mod fmi;
 pub mod model;
+pub mod units;

@@ -56,11 +56,3 @@ fn readme_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() 
     assert!(html.contains("<code>gear.left.normalForce</code>"), "index.html carries the variable table");
     assert!(html.contains("glibc 2.35 or newer"), "index.html states the binary's glibc requirement");
 }
-
-#[test]
-fn simulate_csv_columns_are_the_fmus_outputs_in_model_description_order() {
-    use helideck::fmi::variables::Causality;
-    let outputs: Vec<&str> =
-        helideck::fmi::VARIABLES.iter().filter(|v| v.causality == Causality::Output).map(|v| v.name).collect();
-    assert_eq!(outputs, helideck::analysis::simulate::OUTPUT_NAMES.to_vec());
-}

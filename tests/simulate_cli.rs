@@ -5,7 +5,7 @@
 
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{Sample, run, run_parallel};
-use helideck::model::{Aircraft, Config};
+use helideck::model::{Aircraft, Config, StepSettings};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -203,7 +203,8 @@ fn missing_optional_columns_read_as_zero() {
     );
     for l in text.lines().skip(1) {
         let (time, roll) = l.split_once(',').unwrap();
-        t += &format!("{time},0,{roll},0,0,0,0,0,0,0,0,0,0\n");
+        // a file without wind columns gets the calm default, wind "from 90 deg" (pi/2 exactly)
+        t += &format!("{time},0,{roll},0,0,0,0,0,0,0,0,1.5707963267948966,0\n");
     }
     std::fs::write(&full, t).unwrap();
     let (a, b) = (scratch("short_out.csv"), scratch("full_out.csv"));
@@ -311,8 +312,18 @@ fn chunked_parallel_run_equals_the_sequential_run_bit_for_bit() {
         .collect();
     let ac = Aircraft::sh2f();
     let cfg = Config::reference(ac.friction_efficiency);
-    let a = run(&ac, &cfg, &samples, true, |_| {}).unwrap();
-    let b = run_parallel(&ac, &cfg, &samples, true, 23, &|_| {}).unwrap();
-    assert_eq!(a.len(), samples.len());
-    assert!(a == b, "parallel and sequential runs differ");
+    // With ship.differentiateAngles each chunk must also start from the right angle history.
+    for differentiate_angles in [false, true] {
+        let settings = StepSettings { config: cfg, differentiate_angles, limits: true };
+        let a = run(&ac, &settings, &samples, |_| {}).unwrap();
+        let b = run_parallel(&ac, &settings, &samples, 23, &|_| {}).unwrap();
+        assert_eq!(a.len(), samples.len());
+        assert!(a == b, "parallel and sequential runs differ (differentiateAngles {differentiate_angles})");
+        if differentiate_angles {
+            // the derived rates are the record's own to the backward-difference error, not zero
+            let k = 100;
+            let (given, derived) = (samples[k].deck.roll_rate_radps, a[k].result.deck.roll_rate_radps);
+            assert!(derived != 0.0 && (derived - given).abs() < 0.2 * given.abs().max(1e-3), "{derived} vs {given}");
+        }
+    }
 }

@@ -28,7 +28,6 @@ import time
 
 import numpy as np
 
-KN_PER_MPS = 1.9438444924406046
 ROTOR_CODES = {"turning": 1, "stopped": 2, "folded": 3}
 OUTPUTS = ["slide.active", "slide.margin", "liftoff.active", "liftoff.margin", "limit.slideRoll", "limit.liftoffRoll", "status"]
 
@@ -53,6 +52,16 @@ def _fmu_on_worker(fmu_bytes):
     return _EXTRACTED[key]
 
 
+def display_factor(md, unit, display):
+    """The FMU's own conversion: display value = factor x SI value, as its UnitDefinitions declare it."""
+    for u in md.unitDefinitions:
+        if u.name == unit:
+            for d in u.displayUnits:
+                if d.name == display:
+                    return float(d.factor)
+    raise ValueError(f"the FMU declares no display unit {display!r} of {unit!r}")
+
+
 def _rising_edges(flags):
     f = np.asarray(flags, dtype=bool)
     return int(np.count_nonzero(f[1:] & ~f[:-1]) + (1 if len(f) and f[0] else 0))
@@ -71,8 +80,8 @@ def run_case(fmu_bytes, motion, case):
         signals[n] = motion[n]
     for n in extra:
         signals[n] = inputs[n]
-    signals["wind.speed"] = case["wind_speed_kt"] / KN_PER_MPS
-    signals["wind.direction"] = math.radians(case["wind_dir_deg"])
+    signals["wind.speed"] = case["wind_speed_kt"] / display_factor(md, "m/s", "kn")
+    signals["wind.direction"] = case["wind_dir_deg"] / display_factor(md, "rad", "deg")
 
     t = signals["time"]
     dt = float(t[1] - t[0])

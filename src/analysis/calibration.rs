@@ -6,10 +6,8 @@ use crate::analysis::thresholds::{ThresholdPoint, thresholds};
 use crate::model::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
 use nalgebra::{DMatrix, DVector, Vector3};
 
-/// lbf per N (the reference tables are in pounds).
-const LBF_PER_N: f64 = 0.22480894309971047;
-/// m/s per kt.
-const MPS_PER_KT: f64 = 1.0 / 1.9438444924406046;
+// The reference tables are in pounds and knots.
+use crate::units::{LBF_PER_N, MPS_PER_KT};
 
 /// One row of the reference tables.
 #[derive(Debug, Clone, PartialEq)]
@@ -58,62 +56,88 @@ impl ReferenceCell {
     }
 }
 
+/// One CSV row of the reference tables, as the file spells it.
+#[derive(Debug, serde::Deserialize)]
+struct ReferenceRow {
+    table: u32,
+    case: String,
+    friction: f64,
+    wind_speed_kt: f64,
+    wind_dir_deg: f64,
+    heading_deg: f64,
+    lat_accel_g: f64,
+    vert_accel_g: f64,
+    rotor: RotorColumn,
+    tail_wheel: TailWheelColumn,
+    event: EventColumn,
+    ship_roll_deg: f64,
+    helo_roll_deg: f64,
+    right_lbf: f64,
+    left_lbf: f64,
+    tail_lbf: f64,
+}
+
+#[derive(Debug, Clone, Copy, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum RotorColumn {
+    Turning,
+    Stopped,
+    Folded,
+}
+
+#[derive(Debug, Clone, Copy, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum TailWheelColumn {
+    Locked,
+    Castoring,
+}
+
+#[derive(Debug, Clone, Copy, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+enum EventColumn {
+    Slide,
+    Liftoff,
+}
+
 /// Parses `reference_tables_1_2.csv` (comment lines start with `#`). Errors name the line.
 pub fn parse_reference(text: &str) -> Result<Vec<ReferenceCell>, String> {
-    let mut header: Option<Vec<&str>> = None;
+    let mut reader = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).from_reader(text.as_bytes());
+    let headers = reader.headers().map_err(|e| e.to_string())?.clone();
+    let describe = |e: csv::Error| {
+        let line = e.position().map_or(String::new(), |p| format!("line {}: ", p.line()));
+        match e.kind() {
+            csv::ErrorKind::Deserialize { err, .. } => {
+                let column = err.field().and_then(|k| headers.get(k as usize)).unwrap_or("?");
+                format!("{line}column `{column}`: {}", err.kind())
+            }
+            _ => format!("{line}{e}"),
+        }
+    };
     let mut cells = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let n = i + 1;
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let Some(h) = &header else {
-            header = Some(fields);
-            continue;
-        };
-        if fields.len() != h.len() {
-            return Err(format!("line {n}: {} fields, the header has {}", fields.len(), h.len()));
-        }
-        let get = |name: &str| -> Result<&str, String> {
-            h.iter().position(|c| *c == name).map(|k| fields[k]).ok_or_else(|| format!("no column `{name}`"))
-        };
-        let num = |name: &str| -> Result<f64, String> {
-            let s = get(name)?;
-            s.parse::<f64>().map_err(|_| format!("line {n}: column `{name}`: `{s}` is not a number"))
-        };
-        let rotor = match get("rotor")? {
-            "turning" => RotorState::Turning,
-            "stopped" => RotorState::Stopped,
-            "folded" => RotorState::Folded,
-            other => return Err(format!("line {n}: rotor `{other}` is not turning, stopped or folded")),
-        };
-        let tail_wheel_locked = match get("tail_wheel")? {
-            "locked" => true,
-            "castoring" => false,
-            other => return Err(format!("line {n}: tail_wheel `{other}` is not locked or castoring")),
-        };
-        let event = match get("event")? {
-            "slide" => Criterion::Slide,
-            "liftoff" => Criterion::Liftoff,
-            other => return Err(format!("line {n}: event `{other}` is not slide or liftoff")),
-        };
+    for row in reader.deserialize::<ReferenceRow>() {
+        let r = row.map_err(describe)?;
         cells.push(ReferenceCell {
-            table: num("table")? as u32,
-            case: get("case")?.to_string(),
-            friction: num("friction")?,
-            wind_speed_kt: num("wind_speed_kt")?,
-            wind_dir_deg: num("wind_dir_deg")?,
-            heading_deg: num("heading_deg")?,
-            lat_accel_g: num("lat_accel_g")?,
-            vert_accel_g: num("vert_accel_g")?,
-            rotor,
-            tail_wheel_locked,
-            event,
-            ship_roll_deg: num("ship_roll_deg")?,
-            helo_roll_deg: num("helo_roll_deg")?,
-            wheel_lbf: [num("right_lbf")?, num("left_lbf")?, num("tail_lbf")?],
+            table: r.table,
+            case: r.case,
+            friction: r.friction,
+            wind_speed_kt: r.wind_speed_kt,
+            wind_dir_deg: r.wind_dir_deg,
+            heading_deg: r.heading_deg,
+            lat_accel_g: r.lat_accel_g,
+            vert_accel_g: r.vert_accel_g,
+            rotor: match r.rotor {
+                RotorColumn::Turning => RotorState::Turning,
+                RotorColumn::Stopped => RotorState::Stopped,
+                RotorColumn::Folded => RotorState::Folded,
+            },
+            tail_wheel_locked: matches!(r.tail_wheel, TailWheelColumn::Locked),
+            event: match r.event {
+                EventColumn::Slide => Criterion::Slide,
+                EventColumn::Liftoff => Criterion::Liftoff,
+            },
+            ship_roll_deg: r.ship_roll_deg,
+            helo_roll_deg: r.helo_roll_deg,
+            wheel_lbf: [r.right_lbf, r.left_lbf, r.tail_lbf],
         });
     }
     if cells.is_empty() {

@@ -1,39 +1,8 @@
-//! Time-history runs: a ship-motion record stepped through the model as the FMU steps it (one
-//! quasi-steady assessment per sample, the limit search seeded by the previous step), and the summary
+//! Time-history runs: a ship-motion record stepped through the model's stepping core exactly as the FMU
+//! steps it (one quasi-steady assessment per sample, the limit search seeded by the previous step), and the summary
 //! an analyst reads (first slide, first lift-off, time at risk, minimum margins, events per hour).
 
-use nalgebra::Vector3;
-
-use crate::model::{Aircraft, Assessment, Config, DeckState, InputError, LimitSeed, Status, assess, limit_angles};
-
-/// The FMU's outputs in INTERFACE.md order: the column names of a run's CSV (tests/fmu_docs.rs checks them
-/// against modelDescription.xml).
-pub const OUTPUT_NAMES: [&str; 24] = [
-    "gear.right.normalForce",
-    "gear.left.normalForce",
-    "gear.tail.normalForce",
-    "gear.right.sideForce",
-    "gear.left.sideForce",
-    "gear.tail.sideForce",
-    "gear.right.dragForce",
-    "gear.left.dragForce",
-    "gear.tail.dragForce",
-    "helo.roll",
-    "helo.pitch",
-    "helo.yaw",
-    "helo.x",
-    "helo.y",
-    "helo.z",
-    "slide.active",
-    "slide.margin",
-    "liftoff.active",
-    "liftoff.wheel",
-    "liftoff.margin",
-    "limit.slideRoll",
-    "limit.liftoffRoll",
-    "limit.valid",
-    "status",
-];
+use crate::model::{Aircraft, DeckState, Status, StepError, StepResult, StepSettings, Stepper};
 
 /// One input sample: time and the FMU inputs held from it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,80 +11,18 @@ pub struct Sample {
     pub deck: DeckState,
 }
 
-/// What the FMU reports after one step (INTERFACE.md outputs), SI.
+/// One step of a run: the sample's time and the stepping core's answer (the deck state it used, rates
+/// derived where asked, the assessment and the limit angles), exactly what the FMU reports.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StepOutput {
+pub struct Record {
     pub time_s: f64,
-    /// Deck on helicopter, H axes (x drag, y side, z normal), right, left, tail.
-    pub gear_force_n: [Vector3<f64>; 3],
-    pub rotation_rad: Vector3<f64>,
-    pub displacement_m: Vector3<f64>,
-    pub slide_active: bool,
-    pub slide_margin: f64,
-    pub liftoff_active: bool,
-    /// 0 none, 1 right, 2 left, 3 tail.
-    pub liftoff_wheel: i32,
-    pub liftoff_margin: f64,
-    /// `limit.*`: 0 when not computed (`limit_valid` false).
-    pub limit_slide_roll_rad: f64,
-    pub limit_liftoff_roll_rad: f64,
-    pub limit_valid: bool,
-    pub status: Status,
-    /// The input `ship.roll` of this step, echoed for plots and summaries.
-    pub ship_roll_rad: f64,
+    pub result: StepResult,
 }
 
-impl StepOutput {
-    fn new(sample: &Sample, a: &Assessment, limits: Option<(f64, f64)>) -> StepOutput {
-        let (slide_roll, liftoff_roll) = limits.unwrap_or((0.0, 0.0));
-        StepOutput {
-            time_s: sample.time_s,
-            gear_force_n: a.gear_force_n,
-            rotation_rad: a.rotation_rad,
-            displacement_m: a.displacement_m,
-            slide_active: a.slide_active,
-            slide_margin: a.margins.slide,
-            liftoff_active: a.liftoff_active,
-            liftoff_wheel: a.liftoff_wheel.map_or(0, |w| w.code()),
-            liftoff_margin: a.margins.liftoff,
-            limit_slide_roll_rad: slide_roll,
-            limit_liftoff_roll_rad: liftoff_roll,
-            limit_valid: limits.is_some(),
-            status: a.status,
-            ship_roll_rad: sample.deck.roll_rad,
-        }
-    }
-
-    /// The values in [`OUTPUT_NAMES`] order (booleans 0/1, integers as reals).
-    pub fn values(&self) -> [f64; OUTPUT_NAMES.len()] {
-        let f = &self.gear_force_n;
-        let b = |x: bool| if x { 1.0 } else { 0.0 };
-        [
-            f[0].z,
-            f[1].z,
-            f[2].z,
-            f[0].y,
-            f[1].y,
-            f[2].y,
-            f[0].x,
-            f[1].x,
-            f[2].x,
-            self.rotation_rad.x,
-            self.rotation_rad.y,
-            self.rotation_rad.z,
-            self.displacement_m.x,
-            self.displacement_m.y,
-            self.displacement_m.z,
-            b(self.slide_active),
-            self.slide_margin,
-            b(self.liftoff_active),
-            self.liftoff_wheel as f64,
-            self.liftoff_margin,
-            self.limit_slide_roll_rad,
-            self.limit_liftoff_roll_rad,
-            b(self.limit_valid),
-            self.status as i32 as f64,
-        ]
+impl Record {
+    /// The input `ship.roll` of this step.
+    pub fn ship_roll_rad(&self) -> f64 {
+        self.result.deck.roll_rad
     }
 }
 
@@ -123,37 +30,60 @@ impl StepOutput {
 #[derive(Debug, Clone, PartialEq)]
 pub struct SampleError {
     pub index: usize,
-    pub error: InputError,
+    pub error: StepError,
 }
 
-/// Steps `samples` through the model: `assess` at each, and with `with_limits` the limit angles seeded
-/// by the previous step (the seed only speeds the search; MODEL.md section 5). `progress` is called with
-/// the number of samples done, every 512 samples and at the end.
+/// The communication step that starts at sample `k`: up to the next sample, the last one as long as the
+/// one before it (1/3 s, the reference use, for a record of one sample).
+pub fn step_size(samples: &[Sample], k: usize) -> f64 {
+    match (samples.get(k), samples.get(k + 1)) {
+        (Some(a), Some(b)) => b.time_s - a.time_s,
+        _ if k >= 1 && k < samples.len() => samples[k].time_s - samples[k - 1].time_s,
+        _ => 1.0 / 3.0,
+    }
+}
+
+/// Steps `samples` through the stepping core as the FMU steps them: `fmi2DoStep(t_k, t_{k+1} - t_k)`
+/// with sample k's inputs held, the angle history of `settings.differentiate_angles` and the limit seed
+/// carried from step to step. `progress` is called with the number of samples done, every 512 samples
+/// and at the end.
 pub fn run(
     ac: &Aircraft,
-    cfg: &Config,
+    settings: &StepSettings,
     samples: &[Sample],
-    with_limits: bool,
+    progress: impl FnMut(usize),
+) -> Result<Vec<Record>, SampleError> {
+    run_from(ac, settings, samples, 0, samples.len(), progress)
+}
+
+/// Samples `[begin, end)` of `samples`, as they come out of a run over the whole record: the angle history
+/// is primed with the two samples before `begin` (it depends on nothing earlier), and the limit search's
+/// seed changes the cost only (MODEL.md section 5).
+fn run_from(
+    ac: &Aircraft,
+    settings: &StepSettings,
+    samples: &[Sample],
+    begin: usize,
+    end: usize,
     mut progress: impl FnMut(usize),
-) -> Result<Vec<StepOutput>, SampleError> {
-    let mut out = Vec::with_capacity(samples.len());
-    let mut seed: Option<LimitSeed> = None;
-    for (index, s) in samples.iter().enumerate() {
-        s.deck.validate().map_err(|error| SampleError { index, error })?;
-        let a = assess(ac, cfg, &s.deck);
-        let limits = if with_limits {
-            let l = limit_angles(ac, cfg, &s.deck, seed.as_ref());
-            seed = Some(l.seed);
-            Some((l.slide_roll_rad, l.liftoff_roll_rad))
-        } else {
-            None
-        };
-        out.push(StepOutput::new(s, &a, limits));
-        if (index + 1) % 512 == 0 {
-            progress(index + 1);
+) -> Result<Vec<Record>, SampleError> {
+    let mut stepper = Stepper::new(ac.clone());
+    let mut memory = stepper.memory();
+    for k in begin.saturating_sub(2)..begin {
+        let d = &samples[k].deck;
+        memory.history = memory.history.step(d.roll_rad, d.pitch_rad, step_size(samples, k)).1;
+    }
+    stepper.set_memory(memory);
+    let mut out = Vec::with_capacity(end - begin);
+    for (index, s) in samples.iter().enumerate().take(end).skip(begin) {
+        let result =
+            stepper.step(settings, &s.deck, step_size(samples, index)).map_err(|error| SampleError { index, error })?;
+        out.push(Record { time_s: s.time_s, result });
+        if (index + 1 - begin) % 512 == 0 {
+            progress(index + 1 - begin);
         }
     }
-    progress(samples.len());
+    progress(end - begin);
     Ok(out)
 }
 
@@ -161,27 +91,26 @@ pub fn run(
 /// extra search per chunk.
 pub const CHUNK_SAMPLES: usize = 512;
 
-/// [`run`] over chunks of `chunk_samples` (e.g. [`CHUNK_SAMPLES`]) on the rayon thread pool. The outputs are those of [`run`] bit
-/// for bit: the model's answer does not depend on the seed (MODEL.md section 5), only its cost does.
-/// `progress` is called with the samples done by each finished chunk; an error names the earliest
-/// refused sample.
+/// [`run`] over chunks of `chunk_samples` (e.g. [`CHUNK_SAMPLES`]) on the rayon thread pool. The records are
+/// those of [`run`] bit for bit: each chunk primes its angle history from the two samples before it, and the
+/// model's answer does not depend on the limit seed (MODEL.md section 5), only its cost does. `progress` is
+/// called with the samples done by each finished chunk; an error names the earliest refused sample.
 pub fn run_parallel(
     ac: &Aircraft,
-    cfg: &Config,
+    settings: &StepSettings,
     samples: &[Sample],
-    with_limits: bool,
     chunk_samples: usize,
     progress: &(dyn Fn(usize) + Sync),
-) -> Result<Vec<StepOutput>, SampleError> {
+) -> Result<Vec<Record>, SampleError> {
     use rayon::prelude::*;
     let chunk_samples = chunk_samples.max(1);
-    let chunks: Vec<Result<Vec<StepOutput>, SampleError>> = samples
-        .par_chunks(chunk_samples)
-        .enumerate()
-        .map(|(i, chunk)| {
-            let r = run(ac, cfg, chunk, with_limits, |_| {})
-                .map_err(|e| SampleError { index: e.index + i * chunk_samples, error: e.error });
-            progress(chunk.len());
+    let starts: Vec<usize> = (0..samples.len()).step_by(chunk_samples).collect();
+    let chunks: Vec<Result<Vec<Record>, SampleError>> = starts
+        .par_iter()
+        .map(|&begin| {
+            let end = (begin + chunk_samples).min(samples.len());
+            let r = run_from(ac, settings, samples, begin, end, |_| {});
+            progress(end - begin);
             r
         })
         .collect();
@@ -224,7 +153,7 @@ pub struct Summary {
 }
 
 /// The summary of a run (`outputs` in time order; an empty run has zero duration and margins 1).
-pub fn summarize(outputs: &[StepOutput]) -> Summary {
+pub fn summarize(outputs: &[Record]) -> Summary {
     let n = outputs.len();
     let duration_s = if n > 1 { outputs[n - 1].time_s - outputs[0].time_s } else { 0.0 };
     let mut s = Summary {
@@ -246,31 +175,32 @@ pub fn summarize(outputs: &[StepOutput]) -> Summary {
     };
     let (mut was_sliding, mut was_lifted) = (false, false);
     for (i, o) in outputs.iter().enumerate() {
-        if o.slide_active && s.first_slide_s.is_none() {
+        let a = &o.result.assessment;
+        if a.slide_active && s.first_slide_s.is_none() {
             s.first_slide_s = Some(o.time_s);
         }
-        if o.liftoff_active && s.first_liftoff_s.is_none() {
+        if a.liftoff_active && s.first_liftoff_s.is_none() {
             s.first_liftoff_s = Some(o.time_s);
         }
-        if o.slide_active && !was_sliding {
+        if a.slide_active && !was_sliding {
             s.slide_events += 1;
         }
-        if o.liftoff_active && !was_lifted {
+        if a.liftoff_active && !was_lifted {
             s.liftoff_events += 1;
         }
-        (was_sliding, was_lifted) = (o.slide_active, o.liftoff_active);
-        if o.status != Status::Secure {
+        (was_sliding, was_lifted) = (a.slide_active, a.liftoff_active);
+        if a.status != Status::Secure {
             let before = if i > 0 { o.time_s - outputs[i - 1].time_s } else { 0.0 };
             let after = if i + 1 < n { outputs[i + 1].time_s - o.time_s } else { 0.0 };
             s.time_at_risk_s += 0.5 * (before + after);
         }
-        if o.slide_margin < s.min_slide_margin {
-            (s.min_slide_margin, s.min_slide_margin_time_s) = (o.slide_margin, o.time_s);
+        if a.margins.slide < s.min_slide_margin {
+            (s.min_slide_margin, s.min_slide_margin_time_s) = (a.margins.slide, o.time_s);
         }
-        if o.liftoff_margin < s.min_liftoff_margin {
-            (s.min_liftoff_margin, s.min_liftoff_margin_time_s) = (o.liftoff_margin, o.time_s);
+        if a.margins.liftoff < s.min_liftoff_margin {
+            (s.min_liftoff_margin, s.min_liftoff_margin_time_s) = (a.margins.liftoff, o.time_s);
         }
-        s.max_abs_roll_rad = s.max_abs_roll_rad.max(o.ship_roll_rad.abs());
+        s.max_abs_roll_rad = s.max_abs_roll_rad.max(o.ship_roll_rad().abs());
     }
     if duration_s > 0.0 {
         s.risk_fraction = s.time_at_risk_s / duration_s;
@@ -281,7 +211,7 @@ pub fn summarize(outputs: &[StepOutput]) -> Summary {
 }
 
 /// Intervals `[start, end]` (sample times) over which `flag` holds, for plots and reports.
-pub fn intervals(outputs: &[StepOutput], flag: impl Fn(&StepOutput) -> bool) -> Vec<(f64, f64)> {
+pub fn intervals(outputs: &[Record], flag: impl Fn(&Record) -> bool) -> Vec<(f64, f64)> {
     let mut v: Vec<(f64, f64)> = Vec::new();
     let mut open: Option<f64> = None;
     let mut last = 0.0;

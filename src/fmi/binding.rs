@@ -1,17 +1,63 @@
 //! Where the FMU's variables meet the model's API: copies values between the variable table's slots
-//! and `Config` / `DeckState` / `Assessment`. No physics here: every number comes from or goes to the
-//! model unchanged (SI both sides).
+//! and the model's `StepSettings` / `DeckState` / `StepResult`, and names the model's typed fields
+//! with the FMU's variable names. No physics here: every number comes from or goes to the model
+//! unchanged (SI both sides). The tools use the same mapping, so `helideck simulate` writes exactly
+//! what the FMU reports.
 
-use crate::model::{Aircraft, Assessment, Config, DeckState, InputError, LimitAngles, RotorState};
+use crate::model::{Config, DeckState, Field, InputError, RotorState, StepError, StepResult, StepSettings};
 use nalgebra::Vector3;
 
-use super::variables::{Values, slot};
+use super::variables::{Values, VarType, Variable, lookup, slot, vr};
 
-/// The parameters as a model configuration, validated (the error names the FMU variable).
+/// The FMU variable that carries a model field.
+pub fn variable(field: Field) -> &'static Variable {
+    let r = match field {
+        Field::ShipRoll => vr::SHIP_ROLL,
+        Field::ShipPitch => vr::SHIP_PITCH,
+        Field::ShipRollRate => vr::SHIP_ROLL_RATE,
+        Field::ShipPitchRate => vr::SHIP_PITCH_RATE,
+        Field::ShipRollAccel => vr::SHIP_ROLL_ACCEL,
+        Field::ShipPitchAccel => vr::SHIP_PITCH_ACCEL,
+        Field::ShipAccelX => vr::SHIP_ACCEL_X,
+        Field::ShipAccelY => vr::SHIP_ACCEL_Y,
+        Field::ShipAccelZ => vr::SHIP_ACCEL_Z,
+        Field::WindSpeed => vr::WIND_SPEED,
+        Field::WindDirection => vr::WIND_DIRECTION,
+        Field::RotorThrust => vr::ROTOR_THRUST,
+        Field::Friction => vr::DECK_FRICTION,
+        Field::FrictionEfficiency => vr::DECK_FRICTION_EFFICIENCY,
+        Field::Heading => vr::AIRCRAFT_HEADING,
+        Field::RotorState => vr::ROTOR_STATE,
+        Field::BladeAzimuth => vr::ROTOR_BLADE_AZIMUTH,
+        Field::SpotX => vr::SPOT_X,
+        Field::SpotY => vr::SPOT_Y,
+        Field::SpotZ => vr::SPOT_Z,
+        Field::Mass => vr::AIRCRAFT_MASS,
+    };
+    lookup(r).expect("every model field has its generated FMU variable")
+}
+
+/// An input error in the FMU's words: `name = value is refused: expected ...`.
+pub fn describe_input(e: &InputError) -> String {
+    format!("{} = {} is refused: expected {}", variable(e.field).name, e.value, e.expected)
+}
+
+/// A step refusal in the FMU's words.
+pub fn describe_step(e: &StepError) -> String {
+    match e {
+        StepError::Input(e) => describe_input(e),
+        StepError::Derived { error, h_prev_s } => format!(
+            "ship.differentiateAngles: the derived {} (previous step h = {h_prev_s} s is too short for these angle changes)",
+            describe_input(error)
+        ),
+    }
+}
+
+/// The parameters as a model configuration, validated.
 pub fn config(v: &Values) -> Result<Config, InputError> {
     let code = v.integer[slot::ROTOR_STATE];
     let rotor = RotorState::from_code(code).ok_or(InputError {
-        variable: "rotor.state",
+        field: Field::RotorState,
         value: f64::from(code),
         expected: "1 (turning), 2 (stopped) or 3 (folded)",
     })?;
@@ -28,23 +74,36 @@ pub fn config(v: &Values) -> Result<Config, InputError> {
     Ok(cfg)
 }
 
+/// Every setting a step reads, validated.
+pub fn settings(v: &Values) -> Result<StepSettings, InputError> {
+    Ok(StepSettings {
+        config: config(v)?,
+        differentiate_angles: v.boolean[slot::SHIP_DIFFERENTIATE_ANGLES],
+        limits: v.boolean[slot::OUTPUT_LIMITS],
+    })
+}
+
 /// The inputs as a deck state (not yet validated: see [`DeckState::validate`]).
 pub fn deck(v: &Values) -> DeckState {
+    let r = |f: Field| v.real[variable(f).slot];
     DeckState {
-        roll_rad: v.real[slot::SHIP_ROLL],
-        pitch_rad: v.real[slot::SHIP_PITCH],
-        roll_rate_radps: v.real[slot::SHIP_ROLL_RATE],
-        pitch_rate_radps: v.real[slot::SHIP_PITCH_RATE],
-        roll_accel_radps2: v.real[slot::SHIP_ROLL_ACCEL],
-        pitch_accel_radps2: v.real[slot::SHIP_PITCH_ACCEL],
-        accel_deck_mps2: Vector3::new(
-            v.real[slot::SHIP_ACCEL_X],
-            v.real[slot::SHIP_ACCEL_Y],
-            v.real[slot::SHIP_ACCEL_Z],
-        ),
-        wind_speed_mps: v.real[slot::WIND_SPEED],
-        wind_direction_rad: v.real[slot::WIND_DIRECTION],
-        rotor_thrust_n: v.real[slot::ROTOR_THRUST],
+        roll_rad: r(Field::ShipRoll),
+        pitch_rad: r(Field::ShipPitch),
+        roll_rate_radps: r(Field::ShipRollRate),
+        pitch_rate_radps: r(Field::ShipPitchRate),
+        roll_accel_radps2: r(Field::ShipRollAccel),
+        pitch_accel_radps2: r(Field::ShipPitchAccel),
+        accel_deck_mps2: Vector3::new(r(Field::ShipAccelX), r(Field::ShipAccelY), r(Field::ShipAccelZ)),
+        wind_speed_mps: r(Field::WindSpeed),
+        wind_direction_rad: r(Field::WindDirection),
+        rotor_thrust_n: r(Field::RotorThrust),
+    }
+}
+
+/// Writes a deck state into the input slots (the inverse of [`deck`]).
+pub fn write_deck(v: &mut Values, d: &DeckState) {
+    for field in Field::DECK_MOTION.into_iter().chain([Field::WindSpeed, Field::WindDirection, Field::RotorThrust]) {
+        v.real[variable(field).slot] = d.get(field).expect("a deck field");
     }
 }
 
@@ -52,36 +111,21 @@ pub fn mass_kg(v: &Values) -> f64 {
     v.real[slot::AIRCRAFT_MASS]
 }
 
-/// The aircraft at the `aircraft.mass` parameter, or the refusal naming it.
-pub fn aircraft_at_mass(base: &Aircraft, v: &Values) -> Result<Aircraft, InputError> {
-    let m = mass_kg(v);
-    base.with_mass_kg(m).map_err(|_| InputError {
-        variable: "aircraft.mass",
-        value: m,
-        expected: "finite and > 0 (kg)",
-    })
-}
-
-pub fn differentiate_angles(v: &Values) -> bool {
-    v.boolean[slot::SHIP_DIFFERENTIATE_ANGLES]
-}
-
-pub fn limits_on(v: &Values) -> bool {
-    v.boolean[slot::OUTPUT_LIMITS]
-}
-
 /// Every input and parameter in range (the aircraft mass included).
-pub fn validate(base: &Aircraft, v: &Values) -> Result<(), InputError> {
+pub fn validate(v: &Values) -> Result<(), InputError> {
     config(v)?;
     deck(v).validate()?;
-    if !(mass_kg(v).is_finite() && mass_kg(v) > 0.0) {
-        aircraft_at_mass(base, v)?;
+    let m = mass_kg(v);
+    if !(m.is_finite() && m > 0.0) {
+        return Err(InputError { field: Field::Mass, value: m, expected: "finite and > 0 (kg)" });
     }
     Ok(())
 }
 
-/// Writes one assessment (and the limit angles, when computed) into the output slots.
-pub fn write_outputs(v: &mut Values, a: &Assessment, limits: Option<&LimitAngles>) {
+/// Writes one step's answer into the output slots.
+pub fn write_outputs(v: &mut Values, result: &StepResult) {
+    let a = &result.assessment;
+    let limits = result.limits.as_ref();
     let f = &a.gear_force_n;
     let r = &mut v.real;
     r[slot::GEAR_RIGHT_NORMAL_FORCE] = f[0].z;
@@ -111,6 +155,16 @@ pub fn write_outputs(v: &mut Values, a: &Assessment, limits: Option<&LimitAngles
     let i = &mut v.integer;
     i[slot::LIFTOFF_WHEEL] = a.liftoff_wheel.map_or(0, |w| w.code());
     i[slot::STATUS] = a.status as i32;
+}
+
+/// A variable's value as a real number (Integer and Boolean as 0, 1, 2, ...), by its type and slot.
+pub fn value_of(v: &Values, var: &Variable) -> f64 {
+    match var.ty {
+        VarType::Real => v.real[var.slot],
+        VarType::Integer => f64::from(v.integer[var.slot]),
+        VarType::Boolean => f64::from(u8::from(v.boolean[var.slot])),
+        VarType::String => f64::NAN,
+    }
 }
 
 /// The status output (0 secure .. 3 airborne).

@@ -500,7 +500,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
-        let snap = Snapshot::new(inst.core, inst.aircraft_digest);
+        let snap = Snapshot::new(inst.core, inst.memory(), inst.aircraft_digest);
         // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
         let slot = unsafe { &mut *FMUstate };
         if slot.is_null() {
@@ -521,8 +521,8 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
         if snap.aircraft_digest != inst.aircraft_digest {
             return Err("the FMU state was made with other aircraft data (resources/sh2f.toml differs)".into());
         }
-        let core = snap.core;
-        inst.restore(&core)
+        let (core, memory) = (snap.core, snap.memory);
+        inst.restore(&core, &memory)
     })
 }
 
@@ -618,7 +618,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                         .into(),
                 );
             }
-            inst.admissible(&snap.core).map_err(|e| format!("serialized state refused: {e}"))?;
+            inst.admissible(&snap.core, &snap.memory).map_err(|e| format!("serialized state refused: {e}"))?;
             // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
             let slot = unsafe { &mut *FMUstate };
             if slot.is_null() {

@@ -13,7 +13,7 @@
 
 use std::path::PathBuf;
 
-use crate::model::{Aircraft, LimitSeed, RESOURCE_FILE_NAME, assess, limit_angles};
+use crate::model::{Aircraft, RESOURCE_FILE_NAME, StepMemory, StepResult, Stepper};
 
 use super::binding;
 use super::calls::CallState;
@@ -26,50 +26,8 @@ use super::variables::{self, GUID, SetPhase, Values, VarType, Variable};
 /// rather than used where possible.
 pub const INSTANCE_MAGIC: u64 = 0x6865_6c69_6465_636b; // "helideck"
 
-/// Backward differences of ship.roll and ship.pitch for `ship.differentiateAngles` (INTERFACE.md):
-/// at step k, rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1};
-/// rates 0 on the first step, accelerations 0 on the first two.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct AngleHistory {
-    /// Steps taken so far (saturates; only 0, 1 and 2+ matter).
-    pub steps: u32,
-    pub roll_rad: f64,
-    pub pitch_rad: f64,
-    pub roll_rate_radps: f64,
-    pub pitch_rate_radps: f64,
-    /// Size of the last step, s.
-    pub h_prev_s: f64,
-}
-
-/// Derived (roll rate, pitch rate, roll accel, pitch accel).
-pub type Derived = [f64; 4];
-
-impl AngleHistory {
-    /// The derivatives at a step with these angles, and the history after the step of size `h`.
-    pub fn step(&self, roll: f64, pitch: f64, h: f64) -> (Derived, AngleHistory) {
-        let (roll_rate, pitch_rate) = if self.steps >= 1 {
-            ((roll - self.roll_rad) / self.h_prev_s, (pitch - self.pitch_rad) / self.h_prev_s)
-        } else {
-            (0.0, 0.0)
-        };
-        let (roll_accel, pitch_accel) = if self.steps >= 2 {
-            ((roll_rate - self.roll_rate_radps) / self.h_prev_s, (pitch_rate - self.pitch_rate_radps) / self.h_prev_s)
-        } else {
-            (0.0, 0.0)
-        };
-        let next = AngleHistory {
-            steps: self.steps.saturating_add(1),
-            roll_rad: roll,
-            pitch_rad: pitch,
-            roll_rate_radps: roll_rate,
-            pitch_rate_radps: pitch_rate,
-            h_prev_s: h,
-        };
-        ([roll_rate, pitch_rate, roll_accel, pitch_accel], next)
-    }
-}
-
-/// Everything that determines the instance's future answers: an FMU state is a copy of this.
+/// Everything that determines the instance's future answers besides the stepper's memory: an FMU state
+/// is a copy of this and of [`StepMemory`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Core {
     pub state: CallState,
@@ -81,9 +39,6 @@ pub struct Core {
     pub time: f64,
     /// (t, h) of the last step taken.
     pub last_step: Option<(f64, f64)>,
-    pub history: AngleHistory,
-    /// The limit search's cells from the last step (changes the work, never the answer).
-    pub seed: LimitSeed,
 }
 
 impl Core {
@@ -95,8 +50,6 @@ impl Core {
             start_time: 0.0,
             time: 0.0,
             last_step: None,
-            history: AngleHistory::default(),
-            seed: LimitSeed::default(),
         }
     }
 }
@@ -105,9 +58,9 @@ pub struct Instance {
     magic: u64,
     pub log: Logger,
     logging_on_at_start: bool,
-    /// The aircraft as read from resources/sh2f.toml, and at the `aircraft.mass` parameter.
-    base: Aircraft,
-    aircraft: Aircraft,
+    /// The model's stepping core: the aircraft from resources/sh2f.toml at the `aircraft.mass` parameter,
+    /// and what the steps remember.
+    stepper: Stepper,
     /// FNV-1a of the aircraft file: a saved state restores only into an instance of the same data.
     pub aircraft_digest: u64,
     pub core: Core,
@@ -224,13 +177,15 @@ fn describe(vr: u32, var: &Variable) -> String {
 impl Instance {
     pub fn new(log: Logger, logging_on: bool, base: Aircraft, aircraft_digest: u64) -> Result<Instance, String> {
         let values = Values::start();
-        let aircraft = binding::aircraft_at_mass(&base, &values).map_err(|e| format!("start value refused: {e}"))?;
+        let mut stepper = Stepper::new(base);
+        stepper
+            .set_mass_kg(binding::mass_kg(&values))
+            .map_err(|e| format!("start value refused: {}", binding::describe_input(&e)))?;
         Ok(Instance {
             magic: INSTANCE_MAGIC,
             log,
             logging_on_at_start: logging_on,
-            base,
-            aircraft,
+            stepper,
             aircraft_digest,
             core: Core::start(),
         })
@@ -246,7 +201,12 @@ impl Instance {
     }
 
     pub fn aircraft(&self) -> &Aircraft {
-        &self.aircraft
+        self.stepper.aircraft()
+    }
+
+    /// What the steps remember (part of an FMU state).
+    pub fn memory(&self) -> StepMemory {
+        self.stepper.memory()
     }
 
     // ---------------------------------------------------------------------------------------------
@@ -302,8 +262,8 @@ impl Instance {
     /// fmi2Reset: as if freshly instantiated (same resources, logging as at instantiation).
     pub fn reset(&mut self) -> Answer {
         let start = Core::start();
-        let aircraft = binding::aircraft_at_mass(&self.base, &start.values).map_err(|e| e.to_string())?;
-        self.aircraft = aircraft;
+        self.stepper.set_mass_kg(binding::mass_kg(&start.values)).map_err(|e| binding::describe_input(&e))?;
+        self.stepper.reset();
         self.core = start;
         self.log.reset(self.logging_on_at_start);
         self.log.event("reset to the state after fmi2Instantiate");
@@ -319,55 +279,36 @@ impl Instance {
         if !self.core.dirty {
             return Ok(());
         }
-        let (values, _, seed) = self.evaluate(&self.core.values, None)?;
-        self.core.values = values;
-        self.core.seed = seed;
+        self.core.values = self.evaluate(None)?;
         self.core.dirty = false;
         Ok(())
     }
 
-    /// The outputs for `values`; with `step = Some(h)` also the angle history after a step of size h.
-    fn evaluate(&self, values: &Values, step: Option<f64>) -> Result<(Values, AngleHistory, LimitSeed), String> {
-        let cfg = binding::config(values).map_err(|e| e.to_string())?;
-        let mut deck = binding::deck(values);
-        let mut history = self.core.history;
-        if binding::differentiate_angles(values) {
-            let derived = match step {
-                Some(h) => {
-                    let (d, next) = self.core.history.step(deck.roll_rad, deck.pitch_rad, h);
-                    history = next;
-                    d
-                }
-                None => [0.0; 4],
-            };
-            deck.roll_rate_radps = derived[0];
-            deck.pitch_rate_radps = derived[1];
-            deck.roll_accel_radps2 = derived[2];
-            deck.pitch_accel_radps2 = derived[3];
-            if let Err(e) = deck.validate() {
-                return Err(format!(
-                    "ship.differentiateAngles: the derived {e} (previous step h = {} s is too short for these angle changes)",
-                    self.core.history.h_prev_s
-                ));
-            }
+    /// The values after the stepper's answer for the present values: `step = Some(h)` takes a step of
+    /// size h, `None` evaluates before the first step. Nothing is committed on a refusal.
+    fn evaluate(&mut self, step: Option<f64>) -> Result<Values, String> {
+        let values = &self.core.values;
+        let settings = binding::settings(values).map_err(|e| binding::describe_input(&e))?;
+        let deck = binding::deck(values);
+        let memory = self.stepper.memory();
+        let result: StepResult = match step {
+            Some(h) => self.stepper.step(&settings, &deck, h),
+            None => self.stepper.evaluate(&settings, &deck),
         }
-        deck.validate().map_err(|e| e.to_string())?;
-        let a = assess(&self.aircraft, &cfg, &deck);
-        let limits =
-            binding::limits_on(values).then(|| limit_angles(&self.aircraft, &cfg, &deck, Some(&self.core.seed)));
+        .map_err(|e| binding::describe_step(&e))?;
         let mut out = *values;
-        binding::write_outputs(&mut out, &a, limits.as_ref());
+        binding::write_outputs(&mut out, &result);
         // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
         // this holds it to that before anything is committed.
         if let Some(bad) = variables::VARIABLES.iter().find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
         {
+            self.stepper.set_memory(memory);
             return Err(format!(
                 "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
                 bad.name, out.real[bad.slot]
             ));
         }
-        let seed = limits.map_or(self.core.seed, |l| l.seed);
-        Ok((out, history, seed))
+        Ok(out)
     }
 
     /// fmi2DoStep(t, h): t must continue the last step (a few ulps of drift accepted).
@@ -395,10 +336,8 @@ impl Instance {
             return Err(format!("t + h = {t} + {h} is not finite"));
         }
         let before = binding::status(&self.core.values);
-        let (values, history, seed) = self.evaluate(&self.core.values, Some(h))?;
+        let values = self.evaluate(Some(h))?;
         self.core.values = values;
-        self.core.history = history;
-        self.core.seed = seed;
         self.core.last_step = Some((t, h));
         self.core.time = end;
         let after = binding::status(&values);
@@ -466,17 +405,18 @@ impl Instance {
             value.store(&mut candidate, var.slot);
             mass_changed |= var.slot == variables::slot::AIRCRAFT_MASS && T::TYPE == VarType::Real;
         }
-        if let Err(e) = binding::validate(&self.base, &candidate) {
-            let kept = variables::by_name(e.variable).map(|v| match v.ty {
+        if let Err(e) = binding::validate(&candidate) {
+            let v = binding::variable(e.field);
+            let kept = match v.ty {
                 VarType::Real => format!("{}", self.core.values.real[v.slot]),
                 VarType::Integer => self.core.values.integer[v.slot].to_string(),
                 VarType::Boolean => self.core.values.boolean[v.slot].to_string(),
                 VarType::String => String::new(),
-            });
-            return Err(format!("{e}; the previous value {} is kept", kept.unwrap_or_default()));
+            };
+            return Err(format!("{}; the previous value {kept} is kept", binding::describe_input(&e)));
         }
         if mass_changed {
-            self.aircraft = binding::aircraft_at_mass(&self.base, &candidate).map_err(|e| e.to_string())?;
+            self.stepper.set_mass_kg(binding::mass_kg(&candidate)).map_err(|e| binding::describe_input(&e))?;
         }
         self.core.values = candidate;
         if matches!(phase, SetPhase::Instantiated | SetPhase::Initialization) && !vrs.is_empty() {
@@ -488,11 +428,11 @@ impl Instance {
     // ---------------------------------------------------------------------------------------------
     // FMU state
 
-    /// Replaces the whole core (fmi2SetFMUstate); the snapshot was validated when it was made.
-    pub fn restore(&mut self, core: &Core) -> Answer {
-        if binding::mass_kg(&core.values).to_bits() != binding::mass_kg(&self.core.values).to_bits() {
-            self.aircraft = binding::aircraft_at_mass(&self.base, &core.values).map_err(|e| e.to_string())?;
-        }
+    /// Replaces the whole core and the stepper's memory (fmi2SetFMUstate); the snapshot was validated
+    /// when it was made.
+    pub fn restore(&mut self, core: &Core, memory: &StepMemory) -> Answer {
+        self.stepper.set_mass_kg(binding::mass_kg(&core.values)).map_err(|e| binding::describe_input(&e))?;
+        self.stepper.set_memory(*memory);
         self.core = *core;
         if self.log.enabled(variables::category::LOG_EVENTS) {
             self.log.event(&format!("FMU state restored: {} at t = {} s", core.state.name(), core.time));
@@ -501,25 +441,15 @@ impl Instance {
     }
 
     /// Checks that a core (from a snapshot made elsewhere, or deserialized) can be restored here.
-    pub fn admissible(&self, core: &Core) -> Result<(), String> {
-        binding::validate(&self.base, &core.values).map_err(|e| format!("the state holds {e}"))?;
+    pub fn admissible(&self, core: &Core, memory: &StepMemory) -> Result<(), String> {
+        binding::validate(&core.values).map_err(|e| format!("the state holds {}", binding::describe_input(&e)))?;
         for v in variables::VARIABLES.iter().filter(|v| v.ty == VarType::Real) {
             if !core.values.real[v.slot].is_finite() {
                 return Err(format!("the state holds {} = {}", v.name, core.values.real[v.slot]));
             }
         }
-        let times = [
-            core.start_time,
-            core.time,
-            core.history.roll_rad,
-            core.history.pitch_rad,
-            core.history.roll_rate_radps,
-            core.history.pitch_rate_radps,
-            core.history.h_prev_s,
-        ];
-        if times.iter().any(|x| !x.is_finite())
-            || core.last_step.is_some_and(|(t, h)| !(t.is_finite() && h.is_finite() && h > 0.0))
-        {
+        let times_finite = core.start_time.is_finite() && core.time.is_finite() && memory.history.is_finite();
+        if !times_finite || core.last_step.is_some_and(|(t, h)| !(t.is_finite() && h.is_finite() && h > 0.0)) {
             return Err("the state holds a non-finite time or angle history".into());
         }
         Ok(())
@@ -535,22 +465,6 @@ pub fn guid_matches(given: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn differentiated_rates_start_at_zero_and_follow_backward_differences() {
-        let h0 = AngleHistory::default();
-        let (d1, h1) = h0.step(0.10, 0.0, 0.5);
-        assert_eq!(d1, [0.0; 4]);
-        let (d2, h2) = h1.step(0.20, -0.05, 0.25);
-        assert!((d2[0] - 0.2).abs() < 1e-15 && (d2[1] + 0.1).abs() < 1e-15, "rates over h_prev = 0.5: {d2:?}");
-        assert_eq!([d2[2], d2[3]], [0.0, 0.0], "accelerations 0 on the second step");
-        let (d3, _) = h2.step(0.25, -0.05, 0.25);
-        assert!((d3[0] - 0.2).abs() < 1e-15, "rate over h_prev = 0.25: {d3:?}");
-        assert!(
-            (d3[2] - 0.0).abs() < 1e-12 && (d3[3] - 0.4).abs() < 1e-12,
-            "accel = (rate - previous rate) / h_prev: {d3:?}"
-        );
-    }
 
     #[test]
     fn guid_check_accepts_only_this_fmus_guid() {

@@ -5,14 +5,15 @@
 //!   `modelDescription/modelDescription.xml` (the one source of truth).
 //! - [`types`]: the C types of the FMI 2.0 headers.
 //! - [`calls`]: the call-state machine (which function is allowed in which state).
-//! - `instance`: one instance's values, semantics and life cycle; `binding` copies values between
-//!   the variable table and the model's `Config` / `DeckState` / `Assessment`.
+//! - `instance`: one instance's values, semantics and life cycle over the model's stepping core
+//!   ([`crate::model::Stepper`]); [`binding`] copies values between the variable table and the model's
+//!   `StepSettings` / `DeckState` / `StepResult` and names the model's fields (the tools use it too).
 //! - `snapshot`: FMU states and their versioned, checksummed serialized form.
 //! - `log`: the importer's logger, with the declared log categories.
 //! - `uri`: the resource location as a file URI.
 //! - [`exports`]: the 34 `extern "C"` functions, each wrapped so no panic crosses the boundary.
 
-mod binding;
+pub mod binding;
 pub mod calls;
 pub mod exports;
 mod instance;

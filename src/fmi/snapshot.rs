@@ -17,10 +17,10 @@
 //! refused with the reason; values that pass the checksum are still validated like set values, so
 //! no byte string can bring a NaN or an out-of-range parameter into an instance.
 
-use crate::model::LimitSeed;
+use crate::model::{AngleHistory, LimitSeed, StepMemory};
 
 use super::calls::CallState;
-use super::instance::{AngleHistory, Core, fnv1a};
+use super::instance::{Core, fnv1a};
 use super::variables::{GUID, N_BOOLEAN, N_INTEGER, N_REAL, VARIABLES, Values, VarType};
 
 pub const MAGIC: [u8; 8] = *b"HDKSTATE";
@@ -39,12 +39,14 @@ pub const SNAPSHOT_MAGIC: u64 = 0x6864_6b5f_7374_6174;
 pub struct Snapshot {
     pub magic: u64,
     pub core: Core,
+    /// The stepping core's memory (angle history, limit seed).
+    pub memory: StepMemory,
     pub aircraft_digest: u64,
 }
 
 impl Snapshot {
-    pub fn new(core: Core, aircraft_digest: u64) -> Snapshot {
-        Snapshot { magic: SNAPSHOT_MAGIC, core, aircraft_digest }
+    pub fn new(core: Core, memory: StepMemory, aircraft_digest: u64) -> Snapshot {
+        Snapshot { magic: SNAPSHOT_MAGIC, core, memory, aircraft_digest }
     }
 
     pub fn is_live(&self) -> bool {
@@ -66,12 +68,13 @@ impl Snapshot {
         b.push(u8::from(c.last_step.is_some()));
         put_f64(&mut b, t);
         put_f64(&mut b, h);
-        let hist = &c.history;
+        let hist = &self.memory.history;
         b.extend_from_slice(&hist.steps.to_le_bytes());
         for x in [hist.roll_rad, hist.pitch_rad, hist.roll_rate_radps, hist.pitch_rate_radps, hist.h_prev_s] {
             put_f64(&mut b, x);
         }
-        for cell in c.seed.slide.iter().chain(c.seed.liftoff.iter()) {
+        let seed = &self.memory.seed;
+        for cell in seed.slide.iter().chain(seed.liftoff.iter()) {
             b.push(u8::from(cell.is_some()));
             b.extend_from_slice(&cell.unwrap_or(0).to_le_bytes());
         }
@@ -170,9 +173,8 @@ impl Snapshot {
                 return Err(format!("the state holds {} = {x}, outside its declared range", v.name));
             }
         }
-        let core =
-            Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)), history, seed };
-        Ok(Snapshot::new(core, aircraft_digest))
+        let core = Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)) };
+        Ok(Snapshot::new(core, StepMemory { history, seed }, aircraft_digest))
     }
 }
 
@@ -225,9 +227,10 @@ mod tests {
         core.values.real[0] = 0.1234567890123;
         core.time = 12.5;
         core.last_step = Some((12.0, 0.5));
-        core.seed.slide = [Some(1929), None];
-        core.history.steps = 3;
-        Snapshot::new(core, 0xdead_beef)
+        let mut memory = StepMemory::default();
+        memory.seed.slide = [Some(1929), None];
+        memory.history.steps = 3;
+        Snapshot::new(core, memory, 0xdead_beef)
     }
 
     #[test]

@@ -39,19 +39,19 @@ impl Config {
         }
     }
 
-    /// Refuses values outside their physical range, naming the parameter.
+    /// Refuses values outside their physical range, naming the field.
     pub fn validate(&self) -> Result<(), InputError> {
-        check("deck.friction", self.friction, self.friction.is_finite() && self.friction >= 0.0, ">= 0")?;
+        check(Field::Friction, self.friction, self.friction.is_finite() && self.friction >= 0.0, ">= 0")?;
         check(
-            "deck.frictionEfficiency",
+            Field::FrictionEfficiency,
             self.friction_efficiency,
             self.friction_efficiency > 0.0 && self.friction_efficiency <= 1.0,
             "in (0, 1]",
         )?;
-        check("aircraft.heading", self.heading_rad, self.heading_rad.is_finite(), "finite")?;
-        check("rotor.bladeAzimuth", self.blade_azimuth_rad, self.blade_azimuth_rad.is_finite(), "finite")?;
-        for (name, v) in ["spot.x", "spot.y", "spot.z"].iter().zip(self.spot_m.iter()) {
-            check(name, *v, v.is_finite(), "finite")?;
+        check(Field::Heading, self.heading_rad, self.heading_rad.is_finite(), "finite")?;
+        check(Field::BladeAzimuth, self.blade_azimuth_rad, self.blade_azimuth_rad.is_finite(), "finite")?;
+        for (field, v) in [Field::SpotX, Field::SpotY, Field::SpotZ].into_iter().zip(self.spot_m.iter()) {
+            check(field, *v, v.is_finite(), "finite")?;
         }
         Ok(())
     }
@@ -79,26 +79,26 @@ pub struct DeckState {
 }
 
 impl DeckState {
-    /// Refuses non-finite inputs (and a negative wind speed), naming the FMU input.
+    /// Refuses non-finite inputs (and a negative wind speed), naming the field.
     pub fn validate(&self) -> Result<(), InputError> {
         let v = [
-            ("ship.roll", self.roll_rad),
-            ("ship.pitch", self.pitch_rad),
-            ("ship.rollRate", self.roll_rate_radps),
-            ("ship.pitchRate", self.pitch_rate_radps),
-            ("ship.rollAccel", self.roll_accel_radps2),
-            ("ship.pitchAccel", self.pitch_accel_radps2),
-            ("ship.accelX", self.accel_deck_mps2.x),
-            ("ship.accelY", self.accel_deck_mps2.y),
-            ("ship.accelZ", self.accel_deck_mps2.z),
-            ("wind.direction", self.wind_direction_rad),
-            ("rotor.thrust", self.rotor_thrust_n),
+            (Field::ShipRoll, self.roll_rad),
+            (Field::ShipPitch, self.pitch_rad),
+            (Field::ShipRollRate, self.roll_rate_radps),
+            (Field::ShipPitchRate, self.pitch_rate_radps),
+            (Field::ShipRollAccel, self.roll_accel_radps2),
+            (Field::ShipPitchAccel, self.pitch_accel_radps2),
+            (Field::ShipAccelX, self.accel_deck_mps2.x),
+            (Field::ShipAccelY, self.accel_deck_mps2.y),
+            (Field::ShipAccelZ, self.accel_deck_mps2.z),
+            (Field::WindDirection, self.wind_direction_rad),
+            (Field::RotorThrust, self.rotor_thrust_n),
         ];
         for (name, x) in v {
             check(name, x, x.is_finite(), "finite")?;
         }
         check(
-            "wind.speed",
+            Field::WindSpeed,
             self.wind_speed_mps,
             self.wind_speed_mps.is_finite() && self.wind_speed_mps >= 0.0,
             "finite and >= 0",
@@ -106,22 +106,113 @@ impl DeckState {
     }
 }
 
-/// An input or parameter outside its range.
+/// A quantity of the model's inputs, named by what it is, not by an interface's spelling: the FMI layer
+/// maps it to its variable name, the command line to its option or column (each in its own units).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Field {
+    ShipRoll,
+    ShipPitch,
+    ShipRollRate,
+    ShipPitchRate,
+    ShipRollAccel,
+    ShipPitchAccel,
+    ShipAccelX,
+    ShipAccelY,
+    ShipAccelZ,
+    WindSpeed,
+    WindDirection,
+    RotorThrust,
+    Friction,
+    FrictionEfficiency,
+    Heading,
+    RotorState,
+    BladeAzimuth,
+    SpotX,
+    SpotY,
+    SpotZ,
+    Mass,
+}
+
+impl Field {
+    /// The deck-motion fields of [`DeckState`], in its order (what a ship-motion record carries).
+    pub const DECK_MOTION: [Field; 9] = [
+        Field::ShipRoll,
+        Field::ShipPitch,
+        Field::ShipRollRate,
+        Field::ShipPitchRate,
+        Field::ShipRollAccel,
+        Field::ShipPitchAccel,
+        Field::ShipAccelX,
+        Field::ShipAccelY,
+        Field::ShipAccelZ,
+    ];
+
+    /// What the quantity is and its SI unit, for messages that have no interface name at hand.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Field::ShipRoll => "ship roll (rad)",
+            Field::ShipPitch => "ship pitch (rad)",
+            Field::ShipRollRate => "ship roll rate (rad/s)",
+            Field::ShipPitchRate => "ship pitch rate (rad/s)",
+            Field::ShipRollAccel => "ship roll acceleration (rad/s2)",
+            Field::ShipPitchAccel => "ship pitch acceleration (rad/s2)",
+            Field::ShipAccelX => "deck acceleration x (m/s2)",
+            Field::ShipAccelY => "deck acceleration y (m/s2)",
+            Field::ShipAccelZ => "deck acceleration z (m/s2)",
+            Field::WindSpeed => "wind speed (m/s)",
+            Field::WindDirection => "wind direction (rad)",
+            Field::RotorThrust => "rotor thrust (N)",
+            Field::Friction => "deck friction",
+            Field::FrictionEfficiency => "friction-utilisation factor",
+            Field::Heading => "helicopter heading on deck (rad)",
+            Field::RotorState => "rotor state",
+            Field::BladeAzimuth => "blade azimuth (rad)",
+            Field::SpotX => "spot x (m)",
+            Field::SpotY => "spot y (m)",
+            Field::SpotZ => "spot z (m)",
+            Field::Mass => "aircraft mass (kg)",
+        }
+    }
+}
+
+impl DeckState {
+    /// The value of one deck-motion or wind field (`None` for a configuration field).
+    pub fn get(&self, field: Field) -> Option<f64> {
+        Some(match field {
+            Field::ShipRoll => self.roll_rad,
+            Field::ShipPitch => self.pitch_rad,
+            Field::ShipRollRate => self.roll_rate_radps,
+            Field::ShipPitchRate => self.pitch_rate_radps,
+            Field::ShipRollAccel => self.roll_accel_radps2,
+            Field::ShipPitchAccel => self.pitch_accel_radps2,
+            Field::ShipAccelX => self.accel_deck_mps2.x,
+            Field::ShipAccelY => self.accel_deck_mps2.y,
+            Field::ShipAccelZ => self.accel_deck_mps2.z,
+            Field::WindSpeed => self.wind_speed_mps,
+            Field::WindDirection => self.wind_direction_rad,
+            Field::RotorThrust => self.rotor_thrust_n,
+            _ => return None,
+        })
+    }
+}
+
+/// An input or parameter outside its range: which quantity (SI value) and what was expected.
 #[derive(Debug, Clone, PartialEq)]
 pub struct InputError {
-    pub variable: &'static str,
+    pub field: Field,
     pub value: f64,
     pub expected: &'static str,
 }
 
 impl fmt::Display for InputError {
+    /// Without an interface's names: the FMI layer and the command line word it their own way.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {} is refused: expected {}", self.variable, self.value, self.expected)
+        write!(f, "{} = {} is refused: expected {}", self.field.describe(), self.value, self.expected)
     }
 }
 
 impl std::error::Error for InputError {}
 
-fn check(variable: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), InputError> {
-    if ok && value.is_finite() { Ok(()) } else { Err(InputError { variable, value, expected }) }
+fn check(field: Field, value: f64, ok: bool, expected: &'static str) -> Result<(), InputError> {
+    if ok && value.is_finite() { Ok(()) } else { Err(InputError { field, value, expected }) }
 }

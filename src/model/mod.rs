@@ -17,11 +17,13 @@ pub mod criteria;
 pub mod equilibrium;
 pub mod frames;
 pub mod limits;
+pub mod stepper;
 
 pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
 pub use aircraft::{Aircraft, DataError, Gear, RESOURCE_FILE_NAME, SH2F_TOML, Wheel};
-pub use conditions::{Config, DeckState, InputError};
+pub use conditions::{Config, DeckState, Field, InputError};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
 pub use equilibrium::{Equilibrium, Prepared, solve};
 pub use frames::STANDARD_GRAVITY;
 pub use limits::{Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles};
+pub use stepper::{AngleHistory, StepError, StepMemory, StepResult, StepSettings, Stepper};

@@ -7,7 +7,6 @@
 //! a 30 kt wind from the port beam, on a worn deck (friction 0.5), rotor turning, step 1/3 s (the
 //! reference use). Every step's inputs and outputs go to `target/fmu/default_run.csv` (SI, FMU names).
 
-use std::fmt::Write as _;
 use std::path::Path;
 
 use helideck::fmi::types::fmi2OK;
@@ -16,6 +15,7 @@ use helideck::fmi::variables::{Causality, DEFAULT_STEP_SIZE, GUID, MODEL_IDENTIF
 use super::ToolError;
 use super::fmu::{Instance, Library, file_uri};
 use super::package;
+use super::timeseries::real_text;
 use super::units;
 
 const RAMP_END_DEG: f64 = 40.0;
@@ -83,28 +83,25 @@ pub fn run() -> Result<(), ToolError> {
 
     let columns: Vec<_> =
         VARIABLES.iter().filter(|v| matches!(v.causality, Causality::Input | Causality::Output)).collect();
-    let mut csv = String::from("time");
-    for v in &columns {
-        write!(csv, ",{}", v.name).expect("write to String");
-    }
-    csv.push('\n');
+    let mut csv = csv::Writer::from_writer(Vec::new());
+    let header = ["time"].into_iter().chain(columns.iter().map(|v| v.name));
+    csv.write_record(header).expect("write to memory");
+    let mut row: Vec<String> = Vec::with_capacity(columns.len() + 1);
     let (mut slide, mut liftoff): (Option<Onset>, Option<Onset>) = (None, None);
     for k in 0..steps {
         let t = k as f64 * h;
         let roll = rate * t;
         check(inst.set_real(&[vr::SHIP_ROLL], &[roll]), "fmi2SetReal(ship.roll)", &inst)?;
         check(inst.do_step(t, h), "fmi2DoStep", &inst)?;
-        write!(csv, "{}", (k + 1) as f64 * h).expect("write to String");
-        for v in &columns {
-            match v.ty {
-                VarType::Real => write!(csv, ",{}", inst.real(v.vr)),
-                VarType::Integer => write!(csv, ",{}", inst.integer(v.vr)),
-                VarType::Boolean => write!(csv, ",{}", u8::from(inst.boolean(v.vr))),
-                VarType::String => Ok(()),
-            }
-            .expect("write to String");
-        }
-        csv.push('\n');
+        row.clear();
+        row.push(real_text((k + 1) as f64 * h));
+        row.extend(columns.iter().map(|v| match v.ty {
+            VarType::Real => real_text(inst.real(v.vr)),
+            VarType::Integer => inst.integer(v.vr).to_string(),
+            VarType::Boolean => u8::from(inst.boolean(v.vr)).to_string(),
+            VarType::String => String::new(),
+        }));
+        csv.write_record(&row).expect("write to memory");
         let onset = || Onset {
             t,
             roll_deg: deg(roll),
@@ -126,6 +123,7 @@ pub fn run() -> Result<(), ToolError> {
     check(inst.terminate(), "fmi2Terminate", &inst)?;
     drop(inst);
     let csv_path = dir.join("default_run.csv");
+    let csv = csv.into_inner().map_err(|e| ToolError::new(format!("{}: {e}", csv_path.display())))?;
     std::fs::write(&csv_path, csv).map_err(|e| ToolError::new(format!("{}: {e}", csv_path.display())))?;
 
     println!();

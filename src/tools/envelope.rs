@@ -110,6 +110,21 @@ pub fn condition_line(c: &ConditionArgs, ac: &helideck::model::Aircraft, cfg: &h
     )
 }
 
+/// One grid point of the envelope CSV (the header is these field names).
+#[derive(serde::Serialize)]
+struct EnvelopeRow {
+    direction_deg: String,
+    speed_kt: String,
+    slide_roll_stbd_deg: String,
+    slide_roll_port_deg: String,
+    liftoff_roll_stbd_deg: String,
+    liftoff_roll_port_deg: String,
+    loaded_side: &'static str,
+    allowable_side: &'static str,
+    allowable_roll_deg: String,
+    limited_by: &'static str,
+}
+
 /// CSV: one row per grid point. Rolls are signed deg (+ starboard down); empty = not reached within 60 deg.
 fn write_csv(path: &PathBuf, env: &Envelope, choice: SideChoice, condition: &str) -> Result<(), ToolError> {
     let mut out = String::new();
@@ -125,26 +140,26 @@ fn write_csv(path: &PathBuf, env: &Envelope, choice: SideChoice, condition: &str
             SideChoice::Fixed(Side::Port) => "port",
         }
     ));
-    out.push_str(
-        "direction_deg,speed_kt,slide_roll_stbd_deg,slide_roll_port_deg,liftoff_roll_stbd_deg,liftoff_roll_port_deg,\
-         loaded_side,allowable_side,allowable_roll_deg,limited_by\n",
-    );
+    let mut table = csv::Writer::from_writer(Vec::new());
     for p in &env.points {
         let (allow, lim, side) = p.allowable(choice);
-        out.push_str(&format!(
-            "{:.3},{:.3},{},{},{},{},{},{},{},{}\n",
-            p.direction_rad.to_degrees(),
-            p.speed_mps * KN_PER_MPS,
-            deg(p.slide.starboard),
-            deg(p.slide.port),
-            deg(p.liftoff.starboard),
-            deg(p.liftoff.port),
-            side_name(p.loaded_side()),
-            if lim == Limiter::None { "" } else { side_name(side) },
-            deg(allow),
-            lim.name()
-        ));
+        table
+            .serialize(EnvelopeRow {
+                direction_deg: format!("{:.3}", p.direction_rad.to_degrees()),
+                speed_kt: format!("{:.3}", p.speed_mps * KN_PER_MPS),
+                slide_roll_stbd_deg: deg(p.slide.starboard),
+                slide_roll_port_deg: deg(p.slide.port),
+                liftoff_roll_stbd_deg: deg(p.liftoff.starboard),
+                liftoff_roll_port_deg: deg(p.liftoff.port),
+                loaded_side: side_name(p.loaded_side()),
+                allowable_side: if lim == Limiter::None { "" } else { side_name(side) },
+                allowable_roll_deg: deg(allow),
+                limited_by: lim.name(),
+            })
+            .map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
     }
+    let rows = table.into_inner().map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
+    out.push_str(std::str::from_utf8(&rows).expect("the CSV writer writes UTF-8"));
     std::fs::write(path, out).map_err(|e| ToolError::new(format!("{}: {e}", path.display())))
 }
 

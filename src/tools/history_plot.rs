@@ -1,7 +1,7 @@
 //! The PNG of a time-history run: deck roll, wheel normal loads and margins over time; sliding and
 //! lift-off intervals shaded on every panel, their samples and starts marked on the roll panel.
 
-use helideck::analysis::simulate::{StepOutput, Summary, intervals};
+use helideck::analysis::simulate::{Record, Summary, intervals};
 use plotters::prelude::*;
 use std::error::Error;
 use std::path::Path;
@@ -32,7 +32,7 @@ fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
 }
 
 /// Draws the three-panel figure (1400 x 1050 px) to `path`.
-pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str) -> Result<(), Box<dyn Error>> {
+pub fn draw(path: &Path, outputs: &[Record], summary: &Summary, label: &str) -> Result<(), Box<dyn Error>> {
     let root = BitMapBackend::new(path, (1400, 1050)).into_drawing_area();
     root.fill(&WHITE)?;
     let (title, body) = root.split_vertically(60);
@@ -58,10 +58,13 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
     let panels = body.split_evenly((3, 1));
     let t0 = outputs.first().map_or(0.0, |o| o.time_s);
     let t1 = outputs.last().map_or(1.0, |o| o.time_s).max(t0 + 1e-6);
-    let (slides, lifts) = (intervals(outputs, |o| o.slide_active), intervals(outputs, |o| o.liftoff_active));
+    let (slides, lifts) = (
+        intervals(outputs, |o| o.result.assessment.slide_active),
+        intervals(outputs, |o| o.result.assessment.liftoff_active),
+    );
 
     // Panel 1: deck roll, samples in an event marked.
-    let (r0, r1) = range(outputs.iter().map(|o| o.ship_roll_rad.to_degrees()), 0.1);
+    let (r0, r1) = range(outputs.iter().map(|o| o.ship_roll_rad().to_degrees()), 0.1);
     let mut chart = ChartBuilder::on(&panels[0])
         .margin(12)
         .x_label_area_size(30)
@@ -77,7 +80,7 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
     shade(&mut chart, &slides, &lifts, r0, r1)?;
     chart
         .draw_series(LineSeries::new(
-            outputs.iter().map(|o| (o.time_s, o.ship_roll_rad.to_degrees())),
+            outputs.iter().map(|o| (o.time_s, o.ship_roll_rad().to_degrees())),
             BLUE.stroke_width(1),
         ))?
         .label("ship.roll")
@@ -86,8 +89,8 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .draw_series(
             outputs
                 .iter()
-                .filter(|o| o.slide_active && !o.liftoff_active)
-                .map(|o| Circle::new((o.time_s, o.ship_roll_rad.to_degrees()), 4, SLIDE.filled())),
+                .filter(|o| o.result.assessment.slide_active && !o.result.assessment.liftoff_active)
+                .map(|o| Circle::new((o.time_s, o.ship_roll_rad().to_degrees()), 4, SLIDE.filled())),
         )?
         .label("sliding (slide.active)")
         .legend(|(x, y)| Circle::new((x + 10, y), 4, SLIDE.filled()));
@@ -95,8 +98,8 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .draw_series(
             outputs
                 .iter()
-                .filter(|o| o.liftoff_active)
-                .map(|o| Circle::new((o.time_s, o.ship_roll_rad.to_degrees()), 4, LIFTOFF.filled())),
+                .filter(|o| o.result.assessment.liftoff_active)
+                .map(|o| Circle::new((o.time_s, o.ship_roll_rad().to_degrees()), 4, LIFTOFF.filled())),
         )?
         .label("wheel off (liftoff.active)")
         .legend(|(x, y)| Circle::new((x + 10, y), 4, LIFTOFF.filled()));
@@ -112,7 +115,7 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .draw()?;
 
     // Panel 2: wheel normal loads.
-    let loads = |o: &StepOutput, i: usize| n_to_lbf(o.gear_force_n[i].z);
+    let loads = |o: &Record, i: usize| n_to_lbf(o.result.assessment.gear_force_n[i].z);
     let (l0, l1) = range(outputs.iter().flat_map(|o| [loads(o, 0), loads(o, 1), loads(o, 2)]), 0.08);
     let (l0, l1) = (l0.min(0.0), l1);
     let mut chart = ChartBuilder::on(&panels[1])
@@ -144,7 +147,12 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
         .draw()?;
 
     // Panel 3: margins (shown down to -1; the model clamps them at -1000).
-    let m0 = outputs.iter().flat_map(|o| [o.slide_margin, o.liftoff_margin]).fold(1.0, f64::min).max(-1.0) - 0.05;
+    let m0 = outputs
+        .iter()
+        .flat_map(|o| [o.result.assessment.margins.slide, o.result.assessment.margins.liftoff])
+        .fold(1.0, f64::min)
+        .max(-1.0)
+        - 0.05;
     let mut chart = ChartBuilder::on(&panels[2])
         .margin(12)
         .x_label_area_size(30)
@@ -160,8 +168,8 @@ pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str)
     shade(&mut chart, &slides, &lifts, m0, 1.05)?;
     chart.draw_series(LineSeries::new([(t0, 0.0), (t1, 0.0)], BLACK.stroke_width(1)))?;
     for (name, colour, f) in [
-        ("slide.margin", SLIDE, (|o: &StepOutput| o.slide_margin) as fn(&StepOutput) -> f64),
-        ("liftoff.margin", LIFTOFF, |o: &StepOutput| o.liftoff_margin),
+        ("slide.margin", SLIDE, (|o: &Record| o.result.assessment.margins.slide) as fn(&Record) -> f64),
+        ("liftoff.margin", LIFTOFF, |o: &Record| o.result.assessment.margins.liftoff),
     ] {
         chart
             .draw_series(LineSeries::new(outputs.iter().map(|o| (o.time_s, f(o).max(m0))), colour.stroke_width(1)))?

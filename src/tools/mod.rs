@@ -60,3 +60,24 @@ pub fn load_aircraft(path: Option<&std::path::Path>) -> Result<helideck::model::
         }
     }
 }
+
+/// A model refusal in the command line's words: the option that set the quantity and its value in the
+/// option's unit (degrees, knots, g, pounds); a quantity no option sets is named by its FMU variable, as
+/// a motion file's column is.
+pub fn option_error(e: &helideck::model::InputError) -> ToolError {
+    use helideck::model::{Field, STANDARD_GRAVITY};
+    let (name, value) = match e.field {
+        Field::Friction => ("--friction", e.value),
+        Field::FrictionEfficiency => ("--friction-efficiency", e.value),
+        Field::Heading => ("--heading-deg", e.value.to_degrees()),
+        Field::BladeAzimuth => ("--blade-azimuth-deg", e.value.to_degrees()),
+        Field::WindSpeed => ("--wind-speed-kt", e.value * units::KN_PER_MPS),
+        Field::WindDirection => ("--wind-dir-deg", e.value.to_degrees()),
+        Field::ShipAccelY => ("--lat-accel-g", e.value / STANDARD_GRAVITY),
+        Field::ShipAccelZ => ("--vert-accel-g", e.value / STANDARD_GRAVITY),
+        Field::Mass => ("--weight-lbf", units::n_to_lbf(e.value * STANDARD_GRAVITY)),
+        other => (helideck::fmi::binding::variable(other).name, e.value),
+    };
+    let what = e.field.describe().split(" (").next().unwrap_or_default();
+    ToolError::input(format!("option {name} {value}: refused, expected {} ({what})", e.expected))
+}

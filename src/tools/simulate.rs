@@ -2,7 +2,8 @@
 //! an optional PNG (deck roll, wheel loads, margins, slide and lift-off events) and a summary.
 
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
-use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, StepOutput, Summary, run_parallel, summarize};
+use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, Summary, run_parallel, summarize};
+use helideck::model::StepSettings;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::{BufWriter, IsTerminal, Write};
 use std::path::PathBuf;
@@ -51,7 +52,8 @@ pub struct Args {
     /// Where the wind comes from, deg from the bow, + toward port [default: the file's wind.direction, else 90].
     #[arg(long, allow_negative_numbers = true)]
     pub wind_dir_deg: Option<f64>,
-    /// Write every FMU output to this CSV (time, INTERFACE.md output names, SI; plus the input ship.roll).
+    /// Write every FMU output to this CSV (time, then the FMU's outputs and inputs by their variable names,
+    /// SI, reals exact), as the FMU reports them step by step.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Write a PNG of deck roll, wheel normal loads and margins with slide and lift-off events marked.
@@ -63,6 +65,10 @@ pub struct Args {
     /// Skip the limit-angle search (limit.* read 0, limit.valid 0).
     #[arg(long, overrides_with = "limits")]
     pub no_limits: bool,
+    /// Derive roll and pitch rates and accelerations from the angles by backward differences, as the FMU's
+    /// ship.differentiateAngles does (the record's rate and acceleration columns are then ignored).
+    #[arg(long)]
+    pub differentiate_angles: bool,
     /// Print the summary as JSON.
     #[arg(long)]
     pub json: bool,
@@ -150,6 +156,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         s.deck.accel_deck_mps2 += offsets.accel_deck_mps2;
     }
     let with_limits = !args.no_limits;
+    let settings = StepSettings { config: cfg, differentiate_angles: args.differentiate_angles, limits: with_limits };
 
     let bar = if samples.len() >= PROGRESS_MIN_SAMPLES && std::io::stderr().is_terminal() {
         let b = ProgressBar::new(samples.len() as u64);
@@ -158,14 +165,13 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     } else {
         ProgressBar::hidden()
     };
-    let outputs =
-        run_parallel(&ac, &cfg, &samples, with_limits, CHUNK_SAMPLES, &|done| bar.inc(done as u64)).map_err(|e| {
-            let where_ = match &args.motion {
-                Some(p) => format!("{}:{}", p.display(), lines[e.index]),
-                None => format!("embedded case, sample {}", e.index),
-            };
-            ToolError::input(format!("{where_}: {}", e.error))
-        })?;
+    let outputs = run_parallel(&ac, &settings, &samples, CHUNK_SAMPLES, &|done| bar.inc(done as u64)).map_err(|e| {
+        let where_ = match &args.motion {
+            Some(p) => format!("{}:{}", p.display(), lines[e.index]),
+            None => format!("embedded case, sample {}", e.index),
+        };
+        ToolError::input(format!("{where_}: {}", helideck::fmi::binding::describe_step(&e.error)))
+    })?;
     bar.finish_and_clear();
 
     if let Some(path) = &args.out {
@@ -212,11 +218,11 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     Ok(())
 }
 
-fn roll_at(outputs: &[StepOutput], t: f64) -> f64 {
-    outputs.iter().find(|o| o.time_s == t).map_or(f64::NAN, |o| o.ship_roll_rad.to_degrees())
+fn roll_at(outputs: &[Record], t: f64) -> f64 {
+    outputs.iter().find(|o| o.time_s == t).map_or(f64::NAN, |o| o.ship_roll_rad().to_degrees())
 }
 
-fn print_summary(s: &Summary, outputs: &[StepOutput]) {
+fn print_summary(s: &Summary, outputs: &[Record]) {
     let first = |t: Option<f64>| match t {
         Some(t) => format!("{t:.2} s (ship roll {:+.2} deg)", roll_at(outputs, t)),
         None => "none".into(),
@@ -230,7 +236,10 @@ fn print_summary(s: &Summary, outputs: &[StepOutput]) {
     println!("{:<22} {} ({:.1} per hour)", "slide events", s.slide_events, s.slide_events_per_hour);
     println!("{:<22} {} ({:.1} per hour)", "lift-off events", s.liftoff_events, s.liftoff_events_per_hour);
     println!("{:<22} {:.2} deg", "largest |ship roll|", s.max_abs_roll_rad.to_degrees());
-    let peak = outputs.iter().map(|o| o.gear_force_n[0].z.max(o.gear_force_n[1].z)).fold(0.0, f64::max);
+    let peak = outputs
+        .iter()
+        .map(|o| o.result.assessment.gear_force_n[0].z.max(o.result.assessment.gear_force_n[1].z))
+        .fold(0.0, f64::max);
     println!("{:<22} {:.0} lbf", "largest main-wheel load", n_to_lbf(peak));
 }
 

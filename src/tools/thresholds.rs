@@ -95,7 +95,7 @@ impl ConditionArgs {
             tail_wheel_locked: matches!(self.tail_wheel, TailWheelArg::Locked),
             spot_m: Vector3::zeros(),
         };
-        cfg.validate().map_err(|e| ToolError::input(format!("option {}", option_of(&e.to_string()))))?;
+        cfg.validate().map_err(|e| super::option_error(&e))?;
         let deck = DeckState {
             accel_deck_mps2: Vector3::new(
                 0.0,
@@ -111,14 +111,6 @@ impl ConditionArgs {
         }
         Ok((ac, cfg, deck))
     }
-}
-
-/// Renames an FMU variable in a validation message to the command-line option that sets it.
-fn option_of(msg: &str) -> String {
-    msg.replace("deck.frictionEfficiency", "--friction-efficiency")
-        .replace("deck.friction", "--friction")
-        .replace("aircraft.heading", "--heading-deg (in rad)")
-        .replace("rotor.bladeAzimuth", "--blade-azimuth-deg (in rad)")
 }
 
 #[derive(clap::Args, Debug)]

@@ -1,65 +1,73 @@
-//! Time-history CSV files: ship motion in (the FMU's input names, SI) and a run's outputs out.
+//! Time-history CSV files: ship motion in (the FMU's input names, SI) and a run's outputs out. Every
+//! column name, its kind (Real, Integer, Boolean) and its unit come from the generated variable table
+//! (modelDescription.xml), mapped to the model through the FMU's own binding, so a run's CSV holds
+//! exactly what the FMU reports.
 //!
-//! Format: comma-separated, one header line of column names, one row per sample; blank lines and lines
-//! starting with `#` are skipped; column names may be quoted. `time` (s, increasing) is required.
+//! Format: comma-separated, one header line of column names, one row per sample; lines starting with `#`
+//! are skipped; column names may be quoted. `time` (s, increasing) is required. Reals are written in the
+//! shortest form that reads back to the same bits.
 
 use helideck::analysis::motion::DeckMotion;
-use helideck::analysis::simulate::{OUTPUT_NAMES, Sample, StepOutput};
-use helideck::model::DeckState;
+use helideck::analysis::simulate::{Record, Sample};
+use helideck::fmi::binding;
+use helideck::fmi::variables::{Causality, VARIABLES, Values, VarType, Variable};
+use helideck::model::Field;
 use std::io::Write;
 use std::path::Path;
 
 use super::ToolError;
 
-/// Ship-motion columns `helideck motion` writes, in order (INTERFACE.md inputs, SI).
-pub const MOTION_COLUMNS: [&str; 9] = [
-    "ship.roll",
-    "ship.pitch",
-    "ship.rollRate",
-    "ship.pitchRate",
-    "ship.rollAccel",
-    "ship.pitchAccel",
-    "ship.accelX",
-    "ship.accelY",
-    "ship.accelZ",
-];
+/// Columns a motion file must have besides `time`.
+pub const REQUIRED_FIELDS: [Field; 1] = [Field::ShipRoll];
 
-/// Further FMU inputs a motion file may carry (0 when absent).
-pub const OPTIONAL_INPUT_COLUMNS: [&str; 3] = ["wind.speed", "wind.direction", "rotor.thrust"];
-
-/// Columns a motion file must have.
-pub const REQUIRED_COLUMNS: [&str; 2] = ["time", "ship.roll"];
-
-/// Fixed-point text of a value with `decimals`, without a negative zero.
-fn fixed(v: f64, decimals: usize) -> String {
-    let s = format!("{v:.decimals$}");
-    if s.starts_with('-') && s[1..].bytes().all(|b| b == b'0' || b == b'.') { s[1..].to_string() } else { s }
+/// The FMU's inputs, in modelDescription order: what a motion file may carry.
+pub fn input_variables() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| v.causality == Causality::Input)
 }
 
-/// Writes a ship-motion record: `time` and [`MOTION_COLUMNS`], SI (angles rad, rates rad/s, angular
-/// accelerations rad/s2, linear accelerations m/s2), 9 decimals.
+/// The FMU's outputs, in modelDescription order: the columns of a run after `time`.
+pub fn output_variables() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| v.causality == Causality::Output)
+}
+
+/// A real in the shortest text that parses back to the same bits, without a negative zero.
+pub fn real_text(v: f64) -> String {
+    if v == 0.0 { "0".to_string() } else { format!("{v}") }
+}
+
+/// One variable's value as CSV text: Integer and Boolean as integers, Real exact.
+fn cell(values: &Values, var: &Variable) -> String {
+    match var.ty {
+        VarType::Real => real_text(values.real[var.slot]),
+        VarType::Integer => values.integer[var.slot].to_string(),
+        VarType::Boolean => u8::from(values.boolean[var.slot]).to_string(),
+        VarType::String => String::new(),
+    }
+}
+
+fn csv_error(e: csv::Error) -> std::io::Error {
+    match e.into_kind() {
+        csv::ErrorKind::Io(e) => e,
+        other => std::io::Error::other(format!("{other:?}")),
+    }
+}
+
+/// Writes a ship-motion record: `time` and the deck-motion inputs (ship.roll ... ship.accelZ), SI (angles
+/// rad, rates rad/s, angular accelerations rad/s2, linear accelerations m/s2).
 pub fn write_motion(w: &mut impl Write, motion: &[DeckMotion]) -> std::io::Result<()> {
-    writeln!(w, "time,{}", MOTION_COLUMNS.join(","))?;
+    let mut out = csv::Writer::from_writer(w);
+    let fields = Field::DECK_MOTION;
+    let header: Vec<&str> = ["time"].into_iter().chain(fields.iter().map(|f| binding::variable(*f).name)).collect();
+    out.write_record(&header).map_err(csv_error)?;
+    let mut row = Vec::with_capacity(header.len());
     for m in motion {
         let d = m.deck_state();
-        let v = [
-            d.roll_rad,
-            d.pitch_rad,
-            d.roll_rate_radps,
-            d.pitch_rate_radps,
-            d.roll_accel_radps2,
-            d.pitch_accel_radps2,
-            d.accel_deck_mps2.x,
-            d.accel_deck_mps2.y,
-            d.accel_deck_mps2.z,
-        ];
-        write!(w, "{}", fixed(m.time_s, 6))?;
-        for x in v {
-            write!(w, ",{}", fixed(x, 9))?;
-        }
-        writeln!(w)?;
+        row.clear();
+        row.push(real_text(m.time_s));
+        row.extend(fields.iter().map(|f| real_text(d.get(*f).expect("a deck field"))));
+        out.write_record(&row).map_err(csv_error)?;
     }
-    Ok(())
+    out.flush()
 }
 
 /// A motion file read: the samples, the file line of each, and what the header held.
@@ -67,7 +75,7 @@ pub fn write_motion(w: &mut impl Write, motion: &[DeckMotion]) -> std::io::Resul
 pub struct MotionRecord {
     pub samples: Vec<Sample>,
     pub lines: Vec<usize>,
-    /// Recognised input columns present (besides `time`).
+    /// FMU input columns present (besides `time`).
     pub inputs: Vec<String>,
     /// Columns present that are no FMU input (ignored).
     pub ignored: Vec<String>,
@@ -79,9 +87,9 @@ impl MotionRecord {
     }
 }
 
-/// Reads a motion CSV: `time` and `ship.roll` required, the other [`MOTION_COLUMNS`] and
-/// [`OPTIONAL_INPUT_COLUMNS`] default to 0; a missing column, a bad cell, a short row or a time that
-/// does not increase is refused with the file name and line number.
+/// Reads a motion CSV: `time` and `ship.roll` required, every other FMU input optional (its start value
+/// when absent); a missing column, a bad cell, a short row or a time that does not increase is refused
+/// with the file name and line number.
 pub fn read_motion(path: &Path) -> Result<MotionRecord, ToolError> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|e| ToolError::input(format!("{name}: {e}")))?;
@@ -90,55 +98,98 @@ pub fn read_motion(path: &Path) -> Result<MotionRecord, ToolError> {
 
 /// [`read_motion`] on text already read; `name` is used in messages.
 pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
-    let mut lines =
-        text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (header_line, header) =
-        lines.next().ok_or_else(|| ToolError::input(format!("{name}: empty file (no header line)")))?;
-    let columns: Vec<String> = header.split(',').map(|c| c.trim().trim_matches('"').trim().to_string()).collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let mut rows = reader.records();
+    let line_of = |r: &csv::StringRecord| r.position().map_or(0, |p| p.line() as usize);
+    let bad = |e: csv::Error| {
+        let line = e.position().map_or(0, |p| p.line());
+        ToolError::input(format!("{name}:{line}: {e}"))
+    };
+    let header = loop {
+        match rows.next() {
+            None => return Err(ToolError::input(format!("{name}: empty file (no header line)"))),
+            Some(r) => {
+                let r = r.map_err(bad)?;
+                if !(r.len() == 1 && r[0].is_empty()) {
+                    break r;
+                }
+            }
+        }
+    };
+    let header_line = line_of(&header);
+    let columns: Vec<String> = header.iter().map(|c| c.trim().to_string()).collect();
     for (i, c) in columns.iter().enumerate() {
         if columns[..i].contains(c) {
             return Err(ToolError::input(format!("{name}:{header_line}: column \"{c}\" appears twice")));
         }
     }
-    for required in REQUIRED_COLUMNS {
-        if !columns.iter().any(|c| c == required) {
+    let required = ["time"].into_iter().chain(REQUIRED_FIELDS.iter().map(|f| binding::variable(*f).name));
+    for r in required {
+        if !columns.iter().any(|c| c == r) {
             return Err(ToolError::input(format!(
-                "{name}:{header_line}: missing column \"{required}\" (the header has: {})",
+                "{name}:{header_line}: missing column \"{r}\" (the header has: {})",
                 columns.join(", ")
             )));
         }
     }
-    let known = |c: &str| c == "time" || MOTION_COLUMNS.contains(&c) || OPTIONAL_INPUT_COLUMNS.contains(&c);
-    let inputs: Vec<String> = columns.iter().filter(|c| c.as_str() != "time" && known(c)).cloned().collect();
-    let ignored: Vec<String> = columns.iter().filter(|c| !known(c)).cloned().collect();
-    let index = |c: &str| columns.iter().position(|x| x == c);
-    let slots: Vec<Option<usize>> =
-        ["time"].iter().chain(MOTION_COLUMNS.iter()).chain(OPTIONAL_INPUT_COLUMNS.iter()).map(|c| index(c)).collect();
+    // Each column: None for time, Some(variable) for an FMU input, ignored otherwise.
+    let time_col = columns.iter().position(|c| c == "time").expect("checked above");
+    let input_of: Vec<Option<&'static Variable>> =
+        columns.iter().map(|c| input_variables().find(|v| v.name == c)).collect();
+    let inputs: Vec<String> =
+        columns.iter().zip(&input_of).filter(|(_, v)| v.is_some()).map(|(c, _)| c.clone()).collect();
+    let ignored: Vec<String> = columns
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| *k != time_col && input_of[*k].is_none())
+        .map(|(_, c)| c.clone())
+        .collect();
 
     let mut samples = Vec::new();
     let mut line_numbers = Vec::new();
-    let mut cells = vec![0.0; columns.len()];
-    for (line, row) in lines {
-        let fields: Vec<&str> = row.split(',').collect();
-        if fields.len() != columns.len() {
+    for row in rows {
+        let row = row.map_err(bad)?;
+        let line = line_of(&row);
+        if row.len() == 1 && row[0].is_empty() {
+            continue;
+        }
+        if row.len() != columns.len() {
             return Err(ToolError::input(format!(
                 "{name}:{line}: {} fields where the header has {} columns",
-                fields.len(),
+                row.len(),
                 columns.len()
             )));
         }
-        for (k, f) in fields.iter().enumerate() {
-            let f = f.trim().trim_matches('"');
+        let mut values = Values::start();
+        let mut time_s = 0.0;
+        for (k, f) in row.iter().enumerate() {
+            let f = f.trim_matches('"');
+            if k != time_col && input_of[k].is_none() {
+                continue;
+            }
             let v: f64 = f.parse().map_err(|_| {
                 ToolError::input(format!("{name}:{line}: column \"{}\": \"{f}\" is not a number", columns[k]))
             })?;
             if !v.is_finite() {
                 return Err(ToolError::input(format!("{name}:{line}: column \"{}\": {f} is not finite", columns[k])));
             }
-            cells[k] = v;
+            match input_of[k] {
+                Some(var) if var.ty == VarType::Real => values.real[var.slot] = v,
+                Some(var) => {
+                    return Err(ToolError::input(format!(
+                        "{name}:{line}: column \"{}\" is a {} input; motion files carry Real inputs only",
+                        var.name,
+                        var.ty.name()
+                    )));
+                }
+                None => time_s = v,
+            }
         }
-        let get = |slot: usize| slots[slot].map_or(0.0, |k| cells[k]);
-        let time_s = get(0);
         if let Some(prev) = samples.last().map(|s: &Sample| s.time_s) {
             if time_s <= prev {
                 return Err(ToolError::input(format!(
@@ -146,19 +197,7 @@ pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
                 )));
             }
         }
-        let deck = DeckState {
-            roll_rad: get(1),
-            pitch_rad: get(2),
-            roll_rate_radps: get(3),
-            pitch_rate_radps: get(4),
-            roll_accel_radps2: get(5),
-            pitch_accel_radps2: get(6),
-            accel_deck_mps2: nalgebra::Vector3::new(get(7), get(8), get(9)),
-            wind_speed_mps: get(10),
-            wind_direction_rad: get(11),
-            rotor_thrust_n: get(12),
-        };
-        samples.push(Sample { time_s, deck });
+        samples.push(Sample { time_s, deck: binding::deck(&values) });
         line_numbers.push(line);
     }
     if samples.is_empty() {
@@ -167,29 +206,32 @@ pub fn parse_motion(name: &str, text: &str) -> Result<MotionRecord, ToolError> {
     Ok(MotionRecord { samples, lines: line_numbers, inputs, ignored })
 }
 
-/// Column names of a run's CSV: `time`, every FMU output ([`OUTPUT_NAMES`]), and the input `ship.roll`.
+/// Column names of a run's CSV: `time`, every FMU output, then every FMU input as held over the step
+/// (rates and accelerations as derived when `ship.differentiateAngles` is on), in modelDescription order.
 pub fn output_columns() -> Vec<&'static str> {
-    let mut v = vec!["time"];
-    v.extend(OUTPUT_NAMES);
-    v.push("ship.roll");
+    ["time"].into_iter().chain(output_variables().chain(input_variables()).map(|v| v.name)).collect()
+}
+
+/// The FMU's values after one step of a run (outputs, and the inputs the model used).
+pub fn step_values(r: &Record) -> Values {
+    let mut v = Values::start();
+    binding::write_deck(&mut v, &r.result.deck);
+    binding::write_outputs(&mut v, &r.result);
     v
 }
 
 /// Writes a run: [`output_columns`], SI (N, rad, m; margins 1; booleans and integers as 0/1/2/3).
-pub fn write_outputs(w: &mut impl Write, outputs: &[StepOutput]) -> std::io::Result<()> {
-    writeln!(w, "{}", output_columns().join(","))?;
-    let integral =
-        |name: &str| name.ends_with(".active") || name == "liftoff.wheel" || name == "limit.valid" || name == "status";
-    for o in outputs {
-        write!(w, "{}", fixed(o.time_s, 6))?;
-        for (name, v) in OUTPUT_NAMES.iter().zip(o.values()) {
-            if integral(name) {
-                write!(w, ",{}", v as i64)?;
-            } else {
-                write!(w, ",{}", fixed(v, 9))?;
-            }
-        }
-        writeln!(w, ",{}", fixed(o.ship_roll_rad, 9))?;
+pub fn write_outputs(w: &mut impl Write, outputs: &[Record]) -> std::io::Result<()> {
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(output_columns()).map_err(csv_error)?;
+    let vars: Vec<&Variable> = output_variables().chain(input_variables()).collect();
+    let mut row = Vec::with_capacity(vars.len() + 1);
+    for r in outputs {
+        let values = step_values(r);
+        row.clear();
+        row.push(real_text(r.time_s));
+        row.extend(vars.iter().map(|v| cell(&values, v)));
+        out.write_record(&row).map_err(csv_error)?;
     }
-    Ok(())
+    out.flush()
 }

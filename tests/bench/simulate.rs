@@ -8,7 +8,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, run, run_parallel};
-use helideck::model::{Aircraft, Config};
+use helideck::model::{Aircraft, Config, StepSettings};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -24,7 +24,7 @@ fn hour_of_motion(wind_kt: f64) -> Vec<Sample> {
         .iter()
         .map(|m| {
             let mut deck = m.deck_state();
-            deck.wind_speed_mps = wind_kt / 1.9438444924406046;
+            deck.wind_speed_mps = wind_kt * helideck::units::MPS_PER_KT;
             deck.wind_direction_rad = 60f64.to_radians();
             Sample { time_s: m.time_s, deck }
         })
@@ -34,6 +34,8 @@ fn hour_of_motion(wind_kt: f64) -> Vec<Sample> {
 fn bench(c: &mut Criterion) {
     let ac = Aircraft::sh2f();
     let cfg = Config::reference(ac.friction_efficiency);
+    let on = StepSettings { config: cfg, differentiate_angles: false, limits: true };
+    let off = StepSettings { limits: false, ..on };
     let samples = hour_of_motion(20.0);
     let calm = hour_of_motion(0.0);
     let mut g = c.benchmark_group("hour_3hz");
@@ -45,14 +47,12 @@ fn bench(c: &mut Criterion) {
             MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 1 }).unwrap();
         b.iter(|| black_box(generator.series(black_box(HOUR_S), STEP_S)))
     });
-    g.bench_function("simulate_limits_off", |b| b.iter(|| run(&ac, &cfg, black_box(&samples), false, |_| {}).unwrap()));
-    g.bench_function("simulate_limits_on", |b| b.iter(|| run(&ac, &cfg, black_box(&samples), true, |_| {}).unwrap()));
-    g.bench_function("simulate_limits_off_calm", |b| {
-        b.iter(|| run(&ac, &cfg, black_box(&calm), false, |_| {}).unwrap())
-    });
-    g.bench_function("simulate_limits_on_calm", |b| b.iter(|| run(&ac, &cfg, black_box(&calm), true, |_| {}).unwrap()));
+    g.bench_function("simulate_limits_off", |b| b.iter(|| run(&ac, &off, black_box(&samples), |_| {}).unwrap()));
+    g.bench_function("simulate_limits_on", |b| b.iter(|| run(&ac, &on, black_box(&samples), |_| {}).unwrap()));
+    g.bench_function("simulate_limits_off_calm", |b| b.iter(|| run(&ac, &off, black_box(&calm), |_| {}).unwrap()));
+    g.bench_function("simulate_limits_on_calm", |b| b.iter(|| run(&ac, &on, black_box(&calm), |_| {}).unwrap()));
     g.bench_function("simulate_limits_on_parallel", |b| {
-        b.iter(|| run_parallel(&ac, &cfg, black_box(&samples), true, CHUNK_SAMPLES, &|_| {}).unwrap())
+        b.iter(|| run_parallel(&ac, &on, black_box(&samples), CHUNK_SAMPLES, &|_| {}).unwrap())
     });
     g.finish();
 }

@@ -1,0 +1,297 @@
+//! The stepping core: one communication step of the model, as the FMU and `helideck simulate` both take
+//! it. A [`Stepper`] owns everything a step needs beyond the inputs: the aircraft at the mass override,
+//! the angle history of `ship.differentiateAngles` and the limit search's seed ([`StepMemory`], a plain
+//! copyable value that an FMU state holds). Later modes add their state to the memory.
+//!
+//! Semantics (INTERFACE.md "Semantics"): inputs hold over the step; the outputs after `step(deck, h)` are
+//! the quasi-steady equilibrium for them (MODEL.md sections 4-5). A step that is refused changes nothing.
+
+use super::aircraft::{Aircraft, DataError};
+use super::conditions::{Config, DeckState, Field, InputError};
+use super::criteria::{Assessment, assess};
+use super::limits::{LimitAngles, LimitSeed, limit_angles};
+
+/// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
+/// rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1}; rates 0 on the
+/// first step, accelerations 0 on the first two.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AngleHistory {
+    /// Steps taken so far (saturates; only 0, 1 and 2+ matter).
+    pub steps: u32,
+    pub roll_rad: f64,
+    pub pitch_rad: f64,
+    pub roll_rate_radps: f64,
+    pub pitch_rate_radps: f64,
+    /// Size of the last step, s.
+    pub h_prev_s: f64,
+}
+
+/// Derived (roll rate, pitch rate, roll accel, pitch accel).
+pub type Derived = [f64; 4];
+
+impl AngleHistory {
+    /// The derivatives at a step with these angles, and the history after the step of size `h`.
+    pub fn step(&self, roll: f64, pitch: f64, h: f64) -> (Derived, AngleHistory) {
+        let (roll_rate, pitch_rate) = if self.steps >= 1 {
+            ((roll - self.roll_rad) / self.h_prev_s, (pitch - self.pitch_rad) / self.h_prev_s)
+        } else {
+            (0.0, 0.0)
+        };
+        let (roll_accel, pitch_accel) = if self.steps >= 2 {
+            ((roll_rate - self.roll_rate_radps) / self.h_prev_s, (pitch_rate - self.pitch_rate_radps) / self.h_prev_s)
+        } else {
+            (0.0, 0.0)
+        };
+        let next = AngleHistory {
+            steps: self.steps.saturating_add(1),
+            roll_rad: roll,
+            pitch_rad: pitch,
+            roll_rate_radps: roll_rate,
+            pitch_rate_radps: pitch_rate,
+            h_prev_s: h,
+        };
+        ([roll_rate, pitch_rate, roll_accel, pitch_accel], next)
+    }
+
+    /// Every number finite (a restored history must be).
+    pub fn is_finite(&self) -> bool {
+        [self.roll_rad, self.pitch_rad, self.roll_rate_radps, self.pitch_rate_radps, self.h_prev_s]
+            .iter()
+            .all(|x| x.is_finite())
+    }
+}
+
+/// What a run remembers between steps: the whole of it is part of an FMU state.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StepMemory {
+    pub history: AngleHistory,
+    /// The limit search's cells from the last step (changes the work, never the answer).
+    pub seed: LimitSeed,
+}
+
+/// The settings a step reads besides the inputs (the FMU's parameters).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepSettings {
+    pub config: Config,
+    /// Derive rates and accelerations from the angles (the inputs' rates and accelerations are ignored).
+    pub differentiate_angles: bool,
+    /// Compute the limit angles.
+    pub limits: bool,
+}
+
+/// One step's answer: the deck state the model used (rates derived where asked), the assessment, and the
+/// limit angles when asked for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepResult {
+    pub deck: DeckState,
+    pub assessment: Assessment,
+    pub limits: Option<LimitAngles>,
+}
+
+/// Why a step is refused.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// An input or parameter out of range.
+    Input(InputError),
+    /// A rate or acceleration derived from the angles is out of range: the previous step of `h_prev_s`
+    /// is too short for the angle change.
+    Derived { error: InputError, h_prev_s: f64 },
+}
+
+impl From<InputError> for StepError {
+    fn from(e: InputError) -> StepError {
+        StepError::Input(e)
+    }
+}
+
+impl StepError {
+    /// The quantity refused.
+    pub fn input(&self) -> &InputError {
+        match self {
+            StepError::Input(e) | StepError::Derived { error: e, .. } => e,
+        }
+    }
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::Input(e) => e.fmt(f),
+            StepError::Derived { error, h_prev_s } => {
+                write!(f, "the derived {error} (previous step h = {h_prev_s} s is too short for these angle changes)")
+            }
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// The stepping core.
+#[derive(Debug, Clone)]
+pub struct Stepper {
+    /// The aircraft as loaded, and at the mass in force.
+    base: Aircraft,
+    aircraft: Aircraft,
+    memory: StepMemory,
+}
+
+impl Stepper {
+    /// At the data file's mass, with an empty memory.
+    pub fn new(base: Aircraft) -> Stepper {
+        Stepper { aircraft: base.clone(), base, memory: StepMemory::default() }
+    }
+
+    pub fn aircraft(&self) -> &Aircraft {
+        &self.aircraft
+    }
+
+    /// The aircraft as loaded (before any mass override).
+    pub fn base(&self) -> &Aircraft {
+        &self.base
+    }
+
+    /// Mass override, kg (the data file's weight otherwise); refused unless finite and > 0.
+    pub fn set_mass_kg(&mut self, mass_kg: f64) -> Result<(), InputError> {
+        if mass_kg.to_bits() == self.aircraft.mass_kg().to_bits() {
+            return Ok(());
+        }
+        self.aircraft = Self::at_mass(&self.base, mass_kg)?;
+        Ok(())
+    }
+
+    /// The aircraft `base` at `mass_kg`, or the refusal naming the mass.
+    pub fn at_mass(base: &Aircraft, mass_kg: f64) -> Result<Aircraft, InputError> {
+        base.with_mass_kg(mass_kg).map_err(|_: DataError| InputError {
+            field: Field::Mass,
+            value: mass_kg,
+            expected: "finite and > 0 (kg)",
+        })
+    }
+
+    pub fn memory(&self) -> StepMemory {
+        self.memory
+    }
+
+    /// Replaces the memory (an FMU state restored).
+    pub fn set_memory(&mut self, memory: StepMemory) {
+        self.memory = memory;
+    }
+
+    /// Forgets every step taken (a fresh run).
+    pub fn reset(&mut self) {
+        self.memory = StepMemory::default();
+    }
+
+    /// The outputs for the inputs as they stand before the first step (Initialization Mode): derived rates
+    /// and accelerations are 0 there. Only the limit seed is remembered.
+    pub fn evaluate(&mut self, settings: &StepSettings, deck: &DeckState) -> Result<StepResult, StepError> {
+        let (result, memory) = self.compute(settings, deck, None)?;
+        self.memory.seed = memory.seed;
+        Ok(result)
+    }
+
+    /// One communication step of size `h` (s) with `deck` held over it.
+    pub fn step(&mut self, settings: &StepSettings, deck: &DeckState, h: f64) -> Result<StepResult, StepError> {
+        let (result, memory) = self.compute(settings, deck, Some(h))?;
+        self.memory = memory;
+        Ok(result)
+    }
+
+    /// The answer and the memory after it, committing nothing.
+    fn compute(
+        &self,
+        settings: &StepSettings,
+        deck: &DeckState,
+        step: Option<f64>,
+    ) -> Result<(StepResult, StepMemory), StepError> {
+        settings.config.validate()?;
+        let mut deck = *deck;
+        let mut memory = self.memory;
+        if settings.differentiate_angles {
+            let derived = match step {
+                Some(h) => {
+                    let (d, next) = self.memory.history.step(deck.roll_rad, deck.pitch_rad, h);
+                    memory.history = next;
+                    d
+                }
+                None => [0.0; 4],
+            };
+            deck.roll_rate_radps = derived[0];
+            deck.pitch_rate_radps = derived[1];
+            deck.roll_accel_radps2 = derived[2];
+            deck.pitch_accel_radps2 = derived[3];
+            if let Err(error) = deck.validate() {
+                let derived_field = matches!(
+                    error.field,
+                    Field::ShipRollRate | Field::ShipPitchRate | Field::ShipRollAccel | Field::ShipPitchAccel
+                );
+                if derived_field {
+                    return Err(StepError::Derived { error, h_prev_s: self.memory.history.h_prev_s });
+                }
+                return Err(StepError::Input(error));
+            }
+        }
+        deck.validate()?;
+        let cfg = &settings.config;
+        let assessment = assess(&self.aircraft, cfg, &deck);
+        let limits = settings.limits.then(|| limit_angles(&self.aircraft, cfg, &deck, Some(&self.memory.seed)));
+        if let Some(l) = &limits {
+            memory.seed = l.seed;
+        }
+        Ok((StepResult { deck, assessment, limits }, memory))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn differentiated_rates_start_at_zero_and_follow_backward_differences() {
+        let h0 = AngleHistory::default();
+        let (d1, h1) = h0.step(0.10, 0.0, 0.5);
+        assert_eq!(d1, [0.0; 4]);
+        let (d2, h2) = h1.step(0.20, -0.05, 0.25);
+        assert!((d2[0] - 0.2).abs() < 1e-15 && (d2[1] + 0.1).abs() < 1e-15, "rates over h_prev = 0.5: {d2:?}");
+        assert_eq!([d2[2], d2[3]], [0.0, 0.0], "accelerations 0 on the second step");
+        let (d3, _) = h2.step(0.25, -0.05, 0.25);
+        assert!((d3[0] - 0.2).abs() < 1e-15, "rate over h_prev = 0.25: {d3:?}");
+        assert!(
+            (d3[2] - 0.0).abs() < 1e-12 && (d3[3] - 0.4).abs() < 1e-12,
+            "accel = (rate - previous rate) / h_prev: {d3:?}"
+        );
+    }
+
+    fn settings(differentiate_angles: bool) -> StepSettings {
+        let ac = Aircraft::sh2f();
+        StepSettings { config: Config::reference(ac.friction_efficiency), differentiate_angles, limits: true }
+    }
+
+    #[test]
+    fn a_refused_step_changes_nothing() {
+        let mut s = Stepper::new(Aircraft::sh2f());
+        let set = settings(true);
+        let deck = DeckState { roll_rad: 0.1, ..Default::default() };
+        s.step(&set, &deck, 1.0 / 3.0).unwrap();
+        let before = s.memory();
+        let bad = DeckState { wind_speed_mps: -1.0, ..deck };
+        assert!(matches!(s.step(&set, &bad, 1.0 / 3.0), Err(StepError::Input(e)) if e.field == Field::WindSpeed));
+        assert_eq!(s.memory(), before);
+    }
+
+    #[test]
+    fn differentiated_rates_move_the_loads_as_given_rates_do() {
+        // A roll of 0.1 rad taken over 0.5 s is a rate of 0.2 rad/s: the same loads as that rate given.
+        let mut s = Stepper::new(Aircraft::sh2f());
+        let set = settings(true);
+        s.step(&set, &DeckState::default(), 0.5).unwrap();
+        let derived = s.step(&set, &DeckState { roll_rad: 0.1, ..Default::default() }, 0.5).unwrap();
+        let given = Stepper::new(Aircraft::sh2f())
+            .step(&settings(false), &DeckState { roll_rad: 0.1, roll_rate_radps: 0.1 / 0.5, ..Default::default() }, 0.5)
+            .unwrap();
+        assert_eq!(derived.deck.roll_rate_radps, 0.2);
+        for w in 0..3 {
+            assert_eq!(derived.assessment.gear_force_n[w], given.assessment.gear_force_n[w]);
+        }
+    }
+}
