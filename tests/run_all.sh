@@ -14,8 +14,12 @@ VENV=$ROOT/.venv
 REQ=$ROOT/tests/python/requirements.txt
 # apt: libtbb12 for ecospy's libecosc.so; valgrind for tests/memcheck.sh; pkg-config, libfontconfig1-dev
 # and fonts-dejavu-core for plotters (font-kit links fontconfig; charts need a font); binutils for the
-# objdump check of the FMU's glibc needs; python3-venv in case python3 is Debian's own.
-APT_PACKAGES=(libtbb12 valgrind pkg-config libfontconfig1-dev fonts-dejavu-core binutils python3-venv)
+# objdump check of the FMU's glibc needs; python3-venv in case python3 is Debian's own; the win64 binary
+# (build/win64.sh, tests/python/test_win64.py): rustc-web, cargo-web and rust-web-src (Rust 1.96 with the
+# standard library's source for -Z build-std), gcc-mingw-w64-x86-64 (linker, and the C harness of tests/wine),
+# wine64 (runs it), gcc (the same harness natively).
+APT_PACKAGES=(libtbb12 valgrind pkg-config libfontconfig1-dev fonts-dejavu-core binutils python3-venv
+    rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 gcc)
 
 PHASES=()
 CURRENT=""
@@ -97,6 +101,11 @@ section "package"
 cargo run --release --locked -- package
 test -s target/fmu/helideck.fmu || { echo "cargo run --release -- package wrote no target/fmu/helideck.fmu"; exit 1; }
 ls -l target/fmu/helideck.fmu
+
+section "win64"
+# cross-builds binaries/win64/helideck.dll (prints how long) and packages the FMU with both platforms
+bash build/win64.sh
+python3 -m zipfile -l target/fmu/helideck.fmu | grep -E 'binaries/(linux64|win64)/'
 
 section "cargo test"
 cargo test --release --locked

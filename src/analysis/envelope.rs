@@ -10,6 +10,7 @@
 //! [`crate::model::first_root`] per criterion and side), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
 //! the order of evaluation or the number of threads. Points are evaluated in parallel with rayon.
 
+#[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
 use crate::model::{Aircraft, Config, DeckState, Side, first_roots};
@@ -222,8 +223,11 @@ pub fn point(ac: &Aircraft, cfg: &Config, deck: &DeckState, direction_rad: f64, 
 /// The envelope over `grid` for the condition `cfg`, `deck` (deck roll and wind are the grid's; pitch,
 /// rates and accelerations are held). `progress` is called once per finished point, from any thread.
 pub fn envelope(ac: &Aircraft, cfg: &Config, deck: &DeckState, grid: &Grid, progress: &(dyn Fn() + Sync)) -> Envelope {
-    let points = (0..grid.len())
-        .into_par_iter()
+    let indices = 0..grid.len();
+    // the order of evaluation does not change a point (module note): sequential without the `parallel` feature
+    #[cfg(feature = "parallel")]
+    let indices = indices.into_par_iter();
+    let points = indices
         .map(|k| {
             let (i, j) = (k / grid.speeds, k % grid.speeds);
             let p = point(ac, cfg, deck, grid.direction_rad(i), grid.speed_mps(j));

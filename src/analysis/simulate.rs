@@ -165,6 +165,7 @@ pub const CHUNK_SAMPLES: usize = 512;
 /// for bit: the model's answer does not depend on the seed (MODEL.md section 5), only its cost does.
 /// `progress` is called with the samples done by each finished chunk; an error names the earliest
 /// refused sample.
+#[cfg(feature = "parallel")]
 pub fn run_parallel(
     ac: &Aircraft,
     cfg: &Config,

@@ -58,6 +58,7 @@ pub fn run() -> Result<(), ToolError> {
     println!(
         "  (modelDescription.xml, binaries/linux64/{MODEL_IDENTIFIER}.so, resources/sh2f.toml, documentation/index.html)"
     );
+    println!("  {}", package::WIN64_HINT);
 
     let unzipped = dir.join(MODEL_IDENTIFIER);
     package::extract(&fmu, &unzipped)?;

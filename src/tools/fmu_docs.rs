@@ -200,12 +200,20 @@ fn variables_html() -> String {
 
 /// `documentation/index.html`; `glibc` is the binary's newest glibc symbol version, when known.
 pub fn index_html(glibc: Option<&str>) -> String {
-    let platform = match glibc {
+    index_html_platforms(glibc, false)
+}
+
+/// `documentation/index.html` for an FMU that also ships `binaries/win64` when `win64`.
+pub fn index_html_platforms(glibc: Option<&str>, win64: bool) -> String {
+    let mut platform = match glibc {
         Some(v) => format!(
             "Linux x86_64 (<code>binaries/linux64</code>) with glibc {v} or newer (the newest glibc symbol version the binary uses)"
         ),
         None => "Linux x86_64 (<code>binaries/linux64</code>)".to_string(),
     };
+    if win64 {
+        platform.push_str(" and Windows x86_64 (<code>binaries/win64</code>, Windows 10 or newer)");
+    }
     let misuse = section(README, MISUSE_HEADING).map(markdown_html).unwrap_or_default();
     let count = |c: Causality| VARIABLES.iter().filter(|v| v.causality == c).count();
     format!(

@@ -3,6 +3,8 @@
 //!
 //! - `modelDescription.xml`: modelDescription/modelDescription.xml, byte for byte;
 //! - `binaries/linux64/helideck.so`: the cdylib cargo builds next to this binary (`libhelideck.so`);
+//! - `binaries/win64/helideck.dll` with `--win64 FILE`: the same library cross-built for Windows x86_64
+//!   (`bash build/win64.sh` builds it and packages both);
 //! - `resources/sh2f.toml`: the aircraft data file the FMU loads at instantiation;
 //! - `documentation/index.html`: what it models, its variables, limits and misuse behaviour.
 
@@ -25,7 +27,13 @@ pub struct Args {
     /// The FMU binary to ship [libhelideck.so beside this program]
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
+    /// Also ship this Windows x86_64 DLL as binaries/win64/helideck.dll (`bash build/win64.sh` cross-builds it)
+    #[arg(long, value_name = "FILE")]
+    pub win64: Option<PathBuf>,
 }
+
+/// How to add the win64 binary, for the messages of a linux64-only packaging.
+pub const WIN64_HINT: &str = "no win64 binary: `bash build/win64.sh` cross-builds binaries/win64/helideck.dll and packages both (README, Platforms)";
 
 /// The cargo target folder this program runs from (`target/`), else `./target`.
 pub fn target_dir() -> PathBuf {
@@ -79,17 +87,33 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         None => locate_library()?,
     };
     let out = args.out.clone().unwrap_or_else(|| fmu_dir().join(format!("{MODEL_IDENTIFIER}.fmu")));
-    package(&library, &out)?;
+    package_with(&library, args.win64.as_deref(), &out)?;
     println!("wrote {}", out.display());
+    if args.win64.is_none() {
+        println!("{WIN64_HINT}");
+    }
     Ok(())
 }
 
-/// Writes the FMU archive.
+/// Writes the FMU archive with the linux64 binary only.
 pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
+    package_with(library, None, out)
+}
+
+/// Writes the FMU archive: the linux64 binary `library`, and the win64 one when given.
+pub fn package_with(library: &Path, win64: Option<&Path>, out: &Path) -> Result<(), ToolError> {
     let binary = std::fs::read(library).map_err(|e| ToolError::input(format!("{}: {e}", library.display())))?;
     if binary.get(..4) != Some(b"\x7fELF") {
         return Err(ToolError::input(format!("{}: not an ELF shared library", library.display())));
     }
+    let dll = match win64 {
+        Some(p) => {
+            let dll = std::fs::read(p).map_err(|e| ToolError::input(format!("--win64 {}: {e}", p.display())))?;
+            check_win64_dll(&dll).map_err(|e| ToolError::input(format!("--win64 {}: {e}", p.display())))?;
+            Some(dll)
+        }
+        None => None,
+    };
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
     }
@@ -98,19 +122,44 @@ pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
     let text =
         SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
     let exe = text.unix_permissions(0o755);
-    let html = fmu_docs::index_html(glibc_requirement(&binary).as_deref());
-    let entries: [(String, &[u8], SimpleFileOptions); 4] = [
+    let html = fmu_docs::index_html_platforms(glibc_requirement(&binary).as_deref(), dll.is_some());
+    let mut entries: Vec<(String, &[u8], SimpleFileOptions)> = vec![
         ("modelDescription.xml".into(), MODEL_DESCRIPTION_XML.as_bytes(), text),
         (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary, exe),
-        (format!("resources/{RESOURCE_FILE_NAME}"), SH2F_TOML.as_bytes(), text),
-        ("documentation/index.html".into(), html.as_bytes(), text),
     ];
+    if let Some(dll) = &dll {
+        entries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), dll, exe));
+    }
+    entries.push((format!("resources/{RESOURCE_FILE_NAME}"), SH2F_TOML.as_bytes(), text));
+    entries.push(("documentation/index.html".into(), html.as_bytes(), text));
     let fail = |e: &dyn std::fmt::Display| ToolError::new(format!("{}: {e}", out.display()));
     for (name, bytes, options) in entries {
         zip.start_file(name.as_str(), options).map_err(|e| fail(&e))?;
         zip.write_all(bytes).map_err(|e| fail(&e))?;
     }
     zip.finish().map_err(|e| fail(&e))?;
+    Ok(())
+}
+
+/// A Windows x86_64 DLL (PE/COFF: `MZ`, the `PE` signature at the offset in 0x3c, machine 0x8664
+/// AMD64, the DLL characteristic bit), or why not.
+pub fn check_win64_dll(b: &[u8]) -> Result<(), String> {
+    if b.get(..2) != Some(b"MZ") {
+        return Err("not a Windows PE file (no MZ header)".into());
+    }
+    let at = b.get(0x3c..0x40).map(|x| u32::from_le_bytes([x[0], x[1], x[2], x[3]]) as usize).unwrap_or(usize::MAX);
+    let pe = at.checked_add(24).and_then(|end| b.get(at..end)).ok_or("truncated PE header")?;
+    if &pe[..4] != b"PE\0\0" {
+        return Err("not a Windows PE file (no PE signature)".into());
+    }
+    let machine = u16::from_le_bytes([pe[4], pe[5]]);
+    if machine != 0x8664 {
+        return Err(format!("PE machine 0x{machine:04x}, not x86_64 (0x8664)"));
+    }
+    let characteristics = u16::from_le_bytes([pe[22], pe[23]]);
+    if characteristics & 0x2000 == 0 {
+        return Err("a Windows x86_64 program, not a DLL".into());
+    }
     Ok(())
 }
 

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The FMU with a win64 binary beside linux64, built on Debian 12 (x86_64):
+#   bash build/win64.sh            # cross-builds helideck.dll, then packages target/fmu/helideck.fmu with both
+#   bash build/win64.sh --dll-only # cross-builds helideck.dll only (prints its path)
+# Toolchain (FMI-NOTES.md "A win64 binary from this Linux machine"): Debian's rustc-web / cargo-web (Rust 1.96,
+# in /usr/bin) with the standard library's source (rust-web-src), which `-Z build-std` compiles for the
+# x86_64-pc-windows-gnu target, and mingw-w64's gcc as the linker:
+#   apt-get install --no-install-recommends rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64
+# Only the library is built, without default features: the FMU needs none of the tools crates (clap,
+# plotters, rayon, ...). Cargo's output is target/win64/x86_64-pc-windows-gnu/release/helideck.dll (its own
+# target folder keeps it apart from the native build: another compiler, another fingerprint); the FMU gets
+# target/win64/helideck.dll, that DLL stripped of its symbol table.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+TRIPLE=x86_64-pc-windows-gnu
+TARGET_DIR=${HELIDECK_WIN64_TARGET_DIR:-$PWD/target/win64}
+BUILT=$TARGET_DIR/$TRIPLE/release/helideck.dll
+# what the FMU ships: the same DLL without its COFF symbol table (the exports stay), 2.1 MB instead of 3.0
+DLL=$TARGET_DIR/helideck.dll
+CARGO=${HELIDECK_WIN64_CARGO:-/usr/bin/cargo}
+RUSTC=${HELIDECK_WIN64_RUSTC:-/usr/bin/rustc}
+LINKER=x86_64-w64-mingw32-gcc
+
+missing=()
+[[ -x $CARGO ]] || missing+=(cargo-web)
+[[ -x $RUSTC ]] || missing+=(rustc-web)
+command -v "$LINKER" >/dev/null || missing+=(gcc-mingw-w64-x86-64)
+if [[ -x $RUSTC ]] && [[ ! -d "$("$RUSTC" --print sysroot)/lib/rustlib/src/rust/library" ]]; then
+    missing+=(rust-web-src)
+fi
+if [[ ${#missing[@]} -gt 0 ]]; then
+    echo "build/win64.sh: the win64 cross toolchain is missing: apt-get install --no-install-recommends ${missing[*]}" >&2
+    exit 1
+fi
+
+t0=$EPOCHREALTIME
+# RUSTC: /usr/bin/cargo would otherwise run the rustup rustc found first on PATH, which has no Windows std.
+# RUSTC_BOOTSTRAP: -Z build-std is unstable; Debian's stable compiler accepts it this way.
+env RUSTC="$RUSTC" RUSTC_BOOTSTRAP=1 CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$LINKER" \
+    "$CARGO" build --release --locked --lib --no-default-features \
+    -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
+t1=$EPOCHREALTIME
+test -s "$BUILT" || { echo "build/win64.sh: cargo wrote no $BUILT" >&2; exit 1; }
+x86_64-w64-mingw32-strip -o "$DLL" "$BUILT"
+awk -v a="$t0" -v b="$t1" -v f="$DLL" -v s="$(stat -c %s "$DLL")" \
+    'BEGIN { printf "win64 cross build: %.1f s; %s, %d bytes\n", b - a, f, s }'
+
+if [[ ${1:-} == --dll-only ]]; then
+    exit 0
+fi
+cargo run --release --locked -- package --win64 "$DLL"

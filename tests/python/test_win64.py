@@ -1,0 +1,244 @@
+"""The two-platform FMU (binaries/linux64 and binaries/win64), and its win64 binary under wine.
+
+Needs what `bash build/win64.sh` makes (target/fmu/helideck.fmu with binaries/win64/helideck.dll) and the
+apt packages of tests/run_all.sh (gcc-mingw-w64-x86-64, wine64, binutils). Nothing here skips: a missing
+piece fails with the command that provides it.
+
+The same C harness (tests/wine/harness.c) drives the linux64 .so natively (dlopen) and the win64 DLL under
+wine (LoadLibraryEx with LOAD_WITH_ALTERED_SEARCH_PATH from a Z:\\ path, a file:///Z:/ resource URI) through
+one call sequence; every output of every step must agree to 1e-9 relative. The test-only
+bcryptprimitives.dll shim (tests/wine/bcryptprimitives.c) is put beside the DLL in an unzipped copy, never
+in the FMU.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+
+import helideck_fmu as h
+
+WINE_DIR = h.REPO / "tests" / "wine"
+#: Relative tolerance of linux64 against win64 (the issue's figure: the two differ by libm at most).
+REL_TOL = 1e-9
+#: Where the measured figures are written (the run_all log and the README's Platforms section quote them).
+REPORT = h.REPO / "target" / "win64" / "wine_report.txt"
+#: DLLs that every Windows 10 or newer has (system DLLs and the api-ms-win-* API sets); a mingw runtime
+#: DLL (libgcc_s_seh-1.dll, libwinpthread-1.dll, libstdc++-6.dll) would have to be shipped beside ours.
+SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "advapi32.dll", "bcryptprimitives.dll", "msvcrt.dll",
+               "ucrtbase.dll", "ws2_32.dll", "userenv.dll", "bcrypt.dll", "user32.dll", "shell32.dll",
+               "ole32.dll", "oleaut32.dll", "secur32.dll", "crypt32.dll"}
+
+
+def need(tool: str, package: str) -> str:
+    path = shutil.which(tool)
+    if path is None:
+        pytest.fail(f"{tool} not found: apt-get install {package} (tests/run_all.sh installs it)", pytrace=False)
+    return path
+
+
+def wine_binary() -> str:
+    for candidate in ("wine64", "/usr/lib/wine/wine64", "wine"):
+        path = shutil.which(candidate)
+        if path:
+            return path
+    pytest.fail("wine64 not found: apt-get install wine64 (tests/run_all.sh installs it)", pytrace=False)
+
+
+def wine_env() -> dict:
+    env = dict(os.environ)
+    env.pop("DISPLAY", None)
+    env.update(
+        # its own prefix under target/, kept between runs (creating one takes a while)
+        WINEPREFIX=str(h.REPO / "target" / "wine-prefix"),
+        WINEDEBUG="-all",
+        # no Mono or Gecko installer prompts: the harness needs neither
+        WINEDLLOVERRIDES="mscoree,mshtml=",
+        WINEARCH="win64",
+    )
+    return env
+
+
+def z_path(p: Path) -> str:
+    """The Windows path wine gives a Linux path: drive Z: is the Linux root."""
+    return "Z:" + str(p.resolve()).replace("/", "\\")
+
+
+@pytest.fixture(scope="module")
+def fmu2() -> Path:
+    h.require_artefacts()
+    names = set(zipfile.ZipFile(h.FMU_PATH).namelist())
+    if "binaries/win64/helideck.dll" not in names:
+        pytest.fail(f"{h.FMU_PATH} has no binaries/win64/helideck.dll: run `bash build/win64.sh`", pytrace=False)
+    return h.FMU_PATH
+
+
+@pytest.fixture(scope="module")
+def guid(fmu2) -> str:
+    xml = zipfile.ZipFile(fmu2).read("modelDescription.xml").decode()
+    return re.search(r'guid="([^"]+)"', xml).group(1)
+
+
+@pytest.fixture(scope="module")
+def built(fmu2, tmp_path_factory) -> dict:
+    """The FMU unzipped (with the shim beside the DLL) and both harnesses built."""
+    work = tmp_path_factory.mktemp("win64")
+    unzipped = work / "helideck fmu"  # a space, so that the URI carries a percent escape
+    zipfile.ZipFile(fmu2).extractall(unzipped)
+    gcc = need("gcc", "gcc")
+    mingw = need("x86_64-w64-mingw32-gcc", "gcc-mingw-w64-x86-64")
+    harness = WINE_DIR / "harness.c"
+    subprocess.run([gcc, "-O1", "-Wall", "-Wextra", "-Werror", "-o", str(work / "harness"), str(harness), "-ldl"],
+                   check=True)
+    subprocess.run([mingw, "-O1", "-Wall", "-Wextra", "-Werror", "-o", str(work / "harness.exe"), str(harness)],
+                   check=True)
+    dll_dir = unzipped / "binaries" / "win64"
+    subprocess.run([mingw, "-shared", "-O1", "-Wall", "-Werror", "-o", str(dll_dir / "bcryptprimitives.dll"),
+                    str(WINE_DIR / "bcryptprimitives.c"), "-ladvapi32"], check=True)
+    return {"work": work, "unzipped": unzipped}
+
+
+def run_linux(built, guid, mode) -> subprocess.CompletedProcess:
+    so = built["unzipped"] / "binaries" / "linux64" / "helideck.so"
+    uri = (built["unzipped"] / "resources").resolve().as_uri()
+    return subprocess.run([str(built["work"] / "harness"), str(so), uri, guid, mode],
+                          capture_output=True, text=True, timeout=300)
+
+
+def run_wine(built, guid, mode) -> subprocess.CompletedProcess:
+    dll = z_path(built["unzipped"] / "binaries" / "win64" / "helideck.dll")
+    uri = "file:///" + z_path(built["unzipped"] / "resources").replace("\\", "/").replace(" ", "%20")
+    return subprocess.run([wine_binary(), str(built["work"] / "harness.exe"), dll, uri, guid, mode],
+                          capture_output=True, text=True, timeout=600, env=wine_env())
+
+
+def parsed(out: str) -> list[list[str]]:
+    return [line.split() for line in out.splitlines() if line.strip()]
+
+
+def test_the_fmu_ships_both_platforms_and_passes_fmpy_validate(fmu2):
+    from fmpy.validation import validate_fmu
+
+    names = set(zipfile.ZipFile(fmu2).namelist())
+    assert {"binaries/linux64/helideck.so", "binaries/win64/helideck.dll"} <= names, sorted(names)
+    assert not any("bcryptprimitives" in n for n in names), "the wine shim must never be in the FMU"
+    problems = validate_fmu(str(fmu2))
+    assert problems == [], problems
+    from fmpy import read_model_description
+
+    assert read_model_description(str(fmu2)).coSimulation.modelIdentifier == "helideck"
+
+
+def test_the_dll_imports_system_dlls_only(fmu2, tmp_path):
+    objdump = need("objdump", "binutils")
+    dll = tmp_path / "helideck.dll"
+    dll.write_bytes(zipfile.ZipFile(fmu2).read("binaries/win64/helideck.dll"))
+    dump = subprocess.run([objdump, "-p", str(dll)], capture_output=True, text=True, check=True).stdout
+    assert "pei-x86-64" in dump, dump[:400]
+    imports = sorted({m.lower() for m in re.findall(r"DLL Name: (\S+)", dump)})
+    foreign = [d for d in imports if d not in SYSTEM_DLLS and not d.startswith("api-ms-win-")]
+    assert imports and foreign == [], f"imports {imports}: not system DLLs: {foreign}"
+    exports = set(re.findall(r"\]\s+(fmi2\w+)", dump))
+    assert len(exports) == 34, sorted(exports)
+    REPORT.parent.mkdir(parents=True, exist_ok=True)
+    with REPORT.open("a") as f:
+        f.write(f"helideck.dll: {dll.stat().st_size} bytes; imports {', '.join(imports)}\n")
+
+
+def test_the_win64_binary_under_wine_gives_the_linux64_outputs(built, guid):
+    linux = run_linux(built, guid, "run")
+    assert linux.returncode == 0, linux.stderr[-2000:]
+    wine = run_wine(built, guid, "run")
+    assert wine.returncode == 0, wine.stderr[-3000:]
+    # the DLL resolved the Windows URI to a Windows path
+    assert re.search(r"from Z:\\.*helideck fmu\\resources\\sh2f\.toml", wine.stderr), wine.stderr[-2000:]
+    a, b = parsed(linux.stdout), parsed(wine.stdout)
+    assert [r[0] for r in a] == [r[0] for r in b]
+    assert a[-1] == ["done"] and len([r for r in a if r[0] == "ramp"]) == 400
+    worst, where, values = 0.0, None, 0
+    for ra, rb in zip(a, b):
+        assert len(ra) == len(rb), (ra, rb)
+        for k, (x, y) in enumerate(zip(ra[1:], rb[1:]), start=1):
+            if "." in x or "e" in x or "." in y or "e" in y:
+                fx, fy = float(x), float(y)
+                assert math.isfinite(fx) and math.isfinite(fy), (ra, rb)
+                rel = abs(fx - fy) / max(abs(fx), abs(fy), 1e-300) if fx != fy else 0.0
+                if rel > worst:
+                    worst, where = rel, (ra[0], ra[1], k)
+                values += 1
+            else:
+                assert x == y, (ra, rb)
+    assert worst <= REL_TOL, f"worst relative difference {worst:.3e} at {where}"
+
+    # the run means something: on the ramp in 30 kt from the port beam it slides, then a wheel lifts
+    # (README: slide from 17.17 deg, lift-off from 27.09 deg ship roll), and the restored and deserialized
+    # states repeat the steps after t = 20 s exactly
+    ramp = {r[1]: r for r in a if r[0] == "ramp"}
+    slide_col, liftoff_col = 1 + 19 + 1, 1 + 19 + 2
+    first = lambda col: min(float(t) for t, r in ramp.items() if r[col] == "1")  # noqa: E731
+    assert 17.0 < first(slide_col) < 17.5 and 26.5 < first(liftoff_col) < 27.5
+    for label in ("restored", "deserialized"):
+        rows = [r for r in a if r[0] == label]
+        assert len(rows) == 30 and all(r[1:] == ramp[r[1]][1:] for r in rows), label
+    REPORT.parent.mkdir(parents=True, exist_ok=True)
+    with REPORT.open("a") as f:
+        f.write(f"wine vs linux64: {values} real outputs over {len(a)} lines, worst relative difference "
+                f"{worst:.3e}{'' if where is None else f' at {where}'}\n")
+
+
+#: README misuse table rows the harness exercises: status (fmi2Error = 3; -1 = fmi2Instantiate gave NULL)
+#: and a word the logged message must hold.
+MISUSE = {
+    "null_instance": (3, ""),
+    "step_in_initialization": (3, "illegal call sequence"),
+    "setup_after_initialization": (3, "illegal call sequence"),
+    "nan_input": (3, "ship.roll"),
+    "negative_wind_speed": (3, "wind.speed"),
+    "unknown_value_reference": (3, "999"),
+    "wrong_type": (3, "rotor.state"),
+    "set_output": (3, "gear.right.normalForce"),
+    "null_array": (3, "NULL"),
+    "rotor_state_4": (3, "rotor.state"),
+    "zero_step": (3, "fmi2DoStep"),
+    "discontinuous_t": (3, "fmi2DoStep"),
+    "step_after_terminate": (3, "illegal call sequence"),
+    "deserialize_junk": (3, "fmi2DeSerializeFMUstate"),
+    "wrong_guid": (-1, "GUID"),
+    "model_exchange": (-1, "Model Exchange"),
+    "http_resources": (-1, "scheme"),
+    "null_resources": (-1, "fmuResourceLocation"),
+}
+
+
+def misuse_rows(out: str) -> dict:
+    rows = {}
+    for line in out.splitlines():
+        parts = line.split(" ", 3)
+        if parts[0] == "misuse":
+            rows[parts[1]] = (int(parts[2]) if parts[1] != "nan_input_kept" else float(parts[2]),
+                              parts[3] if len(parts) > 3 else "")
+    return rows
+
+
+def test_the_misuse_rows_answer_the_same_through_the_dll(built, guid):
+    linux = run_linux(built, guid, "misuse")
+    wine = run_wine(built, guid, "misuse")
+    assert linux.returncode == 0, linux.stderr[-2000:]
+    assert wine.returncode == 0, wine.stderr[-2000:]
+    for platform, out in (("linux64", linux.stdout), ("win64", wine.stdout)):
+        rows = misuse_rows(out)
+        assert set(rows) == set(MISUSE) | {"nan_input_kept"}, (platform, sorted(rows))
+        for name, (status, word) in MISUSE.items():
+            got, message = rows[name]
+            assert got == status, f"{platform} {name}: status {got}, want {status} ({message})"
+            assert word in message, f"{platform} {name}: {message!r} does not name {word!r}"
+        assert rows["nan_input_kept"][0] == pytest.approx(math.radians(20.0), rel=1e-15), platform
+    # the NULL-instance message goes to stderr on both
+    assert "NULL" in linux.stderr and "NULL" in wine.stderr
