@@ -129,11 +129,38 @@ def test_the_fmu_ships_both_platforms_and_passes_fmpy_validate(fmu2):
     names = set(zipfile.ZipFile(fmu2).namelist())
     assert {"binaries/linux64/helideck.so", "binaries/win64/helideck.dll"} <= names, sorted(names)
     assert not any("bcryptprimitives" in n for n in names), "the wine shim must never be in the FMU"
+    html = zipfile.ZipFile(fmu2).read("documentation/index.html").decode()
+    assert "<code>binaries/linux64</code>" in html and "<code>binaries/win64</code>" in html
     problems = validate_fmu(str(fmu2))
     assert problems == [], problems
     from fmpy import read_model_description
 
     assert read_model_description(str(fmu2)).coSimulation.modelIdentifier == "helideck"
+
+
+def test_package_without_win64_ships_linux64_and_says_how_to_add_win64(tmp_path):
+    h.require_artefacts()
+    out = tmp_path / "linux64-only.fmu"
+    r = subprocess.run([str(h.BIN_PATH), "package", "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "build/win64.sh" in r.stdout, r.stdout
+    names = zipfile.ZipFile(out).namelist()
+    assert "binaries/linux64/helideck.so" in names and not any(n.startswith("binaries/win64") for n in names)
+
+
+def test_package_refuses_a_win64_file_that_is_not_a_windows_x86_64_dll(tmp_path):
+    h.require_artefacts()
+    so = h.BIN_PATH.parent / "libhelideck.so"
+    out = tmp_path / "refused.fmu"
+    r = subprocess.run([str(h.BIN_PATH), "package", "--win64", str(so), "--out", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2, (r.returncode, r.stderr)
+    assert f"--win64 {so}" in r.stderr and "not a Windows PE file" in r.stderr, r.stderr
+    assert not out.exists()
+    missing = tmp_path / "no such.dll"
+    r = subprocess.run([str(h.BIN_PATH), "package", "--win64", str(missing), "--out", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and str(missing) in r.stderr, r.stderr
 
 
 def test_the_dll_imports_system_dlls_only(fmu2, tmp_path):
