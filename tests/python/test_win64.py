@@ -123,6 +123,22 @@ def parsed(out: str) -> list[list[str]]:
     return [line.split() for line in out.splitlines() if line.strip()]
 
 
+def test_the_harness_value_references_are_the_model_descriptions(fmu2):
+    """tests/wine/harness.c names its value references by number: they must be modelDescription.xml's."""
+    from fmpy import read_model_description
+
+    vr = {v.name: v.valueReference for v in read_model_description(str(fmu2)).modelVariables}
+    src = (WINE_DIR / "harness.c").read_text()
+    array = lambda name: [int(x) for x in re.search(name + r"\[\] = \{([^}]*)\}", src).group(1).split(",")]  # noqa: E731
+    assert array("REAL_OUT") == [vr[n] for n in h.REAL_OUTPUTS]
+    assert array("BOOL_OUT") == [vr[n] for n in h.BOOL_OUTPUTS]
+    assert array("INT_OUT") == [vr[n] for n in h.INT_OUTPUTS]
+    enum = dict(re.findall(r"(\w+) = (\d+)", re.search(r"enum \{ ROLL[^}]*\}", src).group(0)))
+    names = {"ROLL": "ship.roll", "ROLL_RATE": "ship.rollRate", "WIND_SPEED": "wind.speed",
+             "WIND_DIRECTION": "wind.direction", "FRICTION": "deck.friction", "ROTOR_STATE": "rotor.state"}
+    assert {k: int(v) for k, v in enum.items()} == {k: vr[n] for k, n in names.items()}
+
+
 def test_the_fmu_ships_both_platforms_and_passes_fmpy_validate(fmu2):
     from fmpy.validation import validate_fmu
 
