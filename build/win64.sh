@@ -2,6 +2,8 @@
 # The FMU with a win64 binary beside linux64, built on Debian 12 (x86_64):
 #   bash build/win64.sh            # cross-builds helideck.dll, then packages target/fmu/helideck.fmu with both
 #   bash build/win64.sh --dll-only # cross-builds helideck.dll only (prints its path)
+#   bash build/win64.sh --test     # cross-builds the library's unit tests and runs them under wine64 (the
+#                                  # resource-URI forms with their Windows expectations, the model, the FMI layer)
 # Toolchain (FMI-NOTES.md "A win64 binary from this Linux machine"): Debian's rustc-web / cargo-web (Rust 1.96,
 # in /usr/bin) with the standard library's source (rust-web-src), which `-Z build-std` compiles for the
 # x86_64-pc-windows-gnu target, and mingw-w64's gcc as the linker:
@@ -34,11 +36,33 @@ if [[ ${#missing[@]} -gt 0 ]]; then
     exit 1
 fi
 
-t0=$EPOCHREALTIME
 # RUSTC: /usr/bin/cargo would otherwise run the rustup rustc found first on PATH, which has no Windows std.
 # RUSTC_BOOTSTRAP: -Z build-std is unstable; Debian's stable compiler accepts it this way.
-env RUSTC="$RUSTC" RUSTC_BOOTSTRAP=1 CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$LINKER" \
-    "$CARGO" build --release --locked --lib --no-default-features \
+CROSS_ENV=(RUSTC="$RUSTC" RUSTC_BOOTSTRAP=1 CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER="$LINKER")
+
+if [[ ${1:-} == --test ]]; then
+    WINE=$(command -v wine64 || command -v /usr/lib/wine/wine64 || true)
+    [[ -n $WINE ]] || { echo "build/win64.sh --test: wine64 is missing: apt-get install wine64" >&2; exit 1; }
+    log=$(mktemp)
+    trap 'rm -f "$log"' EXIT
+    t0=$EPOCHREALTIME
+    env "${CROSS_ENV[@]}" "$CARGO" test --release --locked --lib --no-default-features --no-run \
+        -Z build-std=std,panic_unwind,test --target "$TRIPLE" --target-dir "$TARGET_DIR" 2>&1 | tee "$log"
+    awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { printf "win64 unit-test cross build: %.1f s\n", b - a }'
+    exe=$(sed -n 's/^ *Executable unittests src\/lib.rs (\(.*\))$/\1/p' "$log" | tail -n 1)
+    [[ -f $exe ]] || { echo "build/win64.sh --test: cargo named no unit-test executable" >&2; exit 1; }
+    # a folder of its own with the test-only ProcessPrng shim beside the program (tests/wine/bcryptprimitives.c)
+    run_dir=$TARGET_DIR/wine-tests
+    mkdir -p "$run_dir"
+    cp "$exe" "$run_dir/helideck-lib-tests.exe"
+    "$LINKER" -shared -O1 -o "$run_dir/bcryptprimitives.dll" tests/wine/bcryptprimitives.c -ladvapi32
+    env -u DISPLAY WINEPREFIX="${WINEPREFIX:-$PWD/target/wine-prefix}" WINEDEBUG=-all WINEARCH=win64 \
+        WINEDLLOVERRIDES="mscoree,mshtml=" "$WINE" "$run_dir/helideck-lib-tests.exe"
+    exit
+fi
+
+t0=$EPOCHREALTIME
+env "${CROSS_ENV[@]}" "$CARGO" build --release --locked --lib --no-default-features \
     -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
 t1=$EPOCHREALTIME
 test -s "$BUILT" || { echo "build/win64.sh: cargo wrote no $BUILT" >&2; exit 1; }
