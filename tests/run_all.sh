@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, from a bare Debian 12 machine with the Rust toolchain and Python 3.11:
 #   bash tests/run_all.sh
-# Phases: apt packages, Python venv (.venv, pinned), release build, FMU packaging, cargo test, valgrind
+# Phases: apt packages, Python venv (.venv, pinned), release build, FMU packaging, win64 cross build and
+# packaging of both platforms (build/win64.sh), the unit tests on win64 under wine, cargo test, valgrind
 # memcheck of the ABI tests (tests/memcheck.sh, when present), pytest over tests/python (fmpy, libcosimpy,
 # ecospy). Fails on the first failing phase; prints how long each phase took. Re-running reuses the venv
 # (reinstalled only when tests/python/requirements.txt changes) and cargo's incremental target/.
@@ -106,6 +107,11 @@ section "win64"
 # cross-builds binaries/win64/helideck.dll (prints how long) and packages the FMU with both platforms
 bash build/win64.sh
 python3 -m zipfile -l target/fmu/helideck.fmu | grep -E 'binaries/(linux64|win64)/'
+
+section "win64 tests"
+# the library's unit tests (resource-URI forms with their Windows expectations, model, FMI layer) built for
+# x86_64-pc-windows-gnu and run under wine64; the DLL itself is tested by tests/python/test_win64.py
+bash build/win64.sh --test
 
 section "cargo test"
 cargo test --release --locked
