@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, from a bare Debian 12 machine with the Rust toolchain and Python 3.11:
 #   bash tests/run_all.sh
-# Phases: apt packages, Python venv (.venv, pinned), release build, FMU packaging, cargo test, valgrind
+# Phases: apt packages, Python venv (.venv, pinned), release build, FMU packaging, win64 cross build and
+# packaging of both platforms (build/win64.sh), the unit tests on win64 under wine, cargo test, valgrind
 # memcheck of the ABI tests (tests/memcheck.sh, when present), pytest over tests/python (fmpy, libcosimpy,
 # ecospy). Fails on the first failing phase; prints how long each phase took. Re-running reuses the venv
 # (reinstalled only when tests/python/requirements.txt changes) and cargo's incremental target/.
@@ -14,8 +15,12 @@ VENV=$ROOT/.venv
 REQ=$ROOT/tests/python/requirements.txt
 # apt: libtbb12 for ecospy's libecosc.so; valgrind for tests/memcheck.sh; pkg-config, libfontconfig1-dev
 # and fonts-dejavu-core for plotters (font-kit links fontconfig; charts need a font); binutils for the
-# objdump check of the FMU's glibc needs; python3-venv in case python3 is Debian's own.
-APT_PACKAGES=(libtbb12 valgrind pkg-config libfontconfig1-dev fonts-dejavu-core binutils python3-venv)
+# objdump check of the FMU's glibc needs; python3-venv in case python3 is Debian's own; the win64 binary
+# (build/win64.sh, tests/python/test_win64.py): rustc-web, cargo-web and rust-web-src (Rust 1.96 with the
+# standard library's source for -Z build-std), gcc-mingw-w64-x86-64 (linker, and the C harness of tests/wine),
+# wine64 (runs it), gcc (the same harness natively).
+APT_PACKAGES=(libtbb12 valgrind pkg-config libfontconfig1-dev fonts-dejavu-core binutils python3-venv
+    rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 gcc)
 
 PHASES=()
 CURRENT=""
@@ -97,6 +102,16 @@ section "package"
 cargo run --release --locked -- package
 test -s target/fmu/helideck.fmu || { echo "cargo run --release -- package wrote no target/fmu/helideck.fmu"; exit 1; }
 ls -l target/fmu/helideck.fmu
+
+section "win64"
+# cross-builds binaries/win64/helideck.dll (prints how long) and packages the FMU with both platforms
+bash build/win64.sh
+python3 -m zipfile -l target/fmu/helideck.fmu | grep -E 'binaries/(linux64|win64)/'
+
+section "win64 tests"
+# the library's unit tests (resource-URI forms with their Windows expectations, model, FMI layer) built for
+# x86_64-pc-windows-gnu and run under wine64; the DLL itself is tested by tests/python/test_win64.py
+bash build/win64.sh --test
 
 section "cargo test"
 cargo test --release --locked

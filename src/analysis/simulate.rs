@@ -95,6 +95,7 @@ pub const CHUNK_SAMPLES: usize = 512;
 /// those of [`run`] bit for bit: each chunk primes its angle history from the two samples before it, and the
 /// model's answer does not depend on the limit seed (MODEL.md section 5), only its cost does. `progress` is
 /// called with the samples done by each finished chunk; an error names the earliest refused sample.
+#[cfg(feature = "parallel")]
 pub fn run_parallel(
     ac: &Aircraft,
     settings: &StepSettings,
