@@ -1,5 +1,5 @@
 //! Build script: reads `modelDescription/modelDescription.xml` (the one source of truth for the FMU's
-//! variables), checks it against the FMI 2.0 rules that importers enforce (shared/docs/FMI-NOTES.md) and
+//! variables), checks it against the FMI 2.0 rules that importers enforce (docs/FMI-NOTES.md) and
 //! generates `$OUT_DIR/fmi_model_description.rs`, which `src/fmi/variables.rs` includes: the GUID, the
 //! model identifier, the log categories and the value-reference table (value reference, name, type,
 //! causality, variability, initial, start, unit) with one named constant per variable.

@@ -2,8 +2,8 @@
 <!--
   helideck FMU interface: the one source of truth for its variables.
   build/main.rs reads this file, checks it and generates the value-reference table of src/fmi;
-  `helideck package` ships it unchanged. Names, units and signs follow shared/docs/INTERFACE.md;
-  frames and signs are those of MODEL.md section 2 (x forward, y to port, z up; deck roll positive
+  `helideck package` ships it unchanged. Names, units and signs follow docs/INTERFACE.md;
+  frames and signs are those of docs/MODEL.md section 2 (x forward, y to port, z up; deck roll positive
   starboard side down, deck pitch positive bow down). Value references are unique across all types.
 -->
 <fmiModelDescription

@@ -2,6 +2,9 @@
 //!
 //! Rooms (see README): [`model`] is the physics (pure, allocation-free per solve); [`analysis`] answers
 //! analyst questions on top of it (thresholds, calibration); `fmi` is the FMI 2.0 Co-Simulation C ABI.
+//!
+//! Citations such as "MODEL.md section 5", "INTERFACE.md", "MOTION.md" and "FMI-NOTES.md" in this crate's
+//! comments mean the repository's own `docs/` files (docs/MODEL.md and so on).
 
 pub mod analysis;
 pub mod fmi;

@@ -9,7 +9,7 @@ use helideck::model::Aircraft;
 mod common;
 
 fn reference() -> Vec<helideck::analysis::calibration::ReferenceCell> {
-    let path = common::shared_data("reference_tables_1_2.csv");
+    let path = common::data_path("reference_tables_1_2.csv");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     parse_reference(&text).expect("reference tables parse")
 }

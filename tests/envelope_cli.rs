@@ -4,16 +4,12 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn helideck(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_helideck")).args(args).output().expect("run helideck")
-}
+mod common;
+use common::helideck;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("helideck-envelope-test-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch_dir("envelope", name)
 }
 
 /// Header and rows of the CSV (comment lines skipped); empty cells are `None`.

@@ -3,15 +3,15 @@
 //! to the model's for the same inputs), the FMI semantics of INTERFACE.md, and every row of the README's
 //! misuse table (status answered, message logged, the process alive, nothing stored).
 
-mod support;
+mod common;
 
+use common::fmu::{Instance, LogBook, callbacks, file_uri};
+use common::{instance, library, resources_dir, resources_uri};
 use helideck::fmi::types::*;
 use helideck::fmi::variables::{self, VARIABLES, VarType, vr};
 use helideck::model::{Aircraft, Config, DeckState, STANDARD_GRAVITY, assess, limit_angles};
 use std::ffi::{CStr, CString, c_char};
 use std::ptr::{null, null_mut};
-use support::fmu::{Instance, LogBook, callbacks, file_uri};
-use support::{instance, library, resources_dir, resources_uri};
 
 fn real_vrs() -> Vec<u32> {
     VARIABLES.iter().filter(|v| v.ty == VarType::Real).map(|v| v.vr).collect()
@@ -73,7 +73,7 @@ fn normal_loads(inst: &Instance) -> [f64; 3] {
 #[test]
 fn binary_exports_all_34_functions_and_reports_fmi_2_0() {
     let lib = library(); // dlsym of every one of the 34 names succeeded
-    assert_eq!(support::fmu::FUNCTION_NAMES.len(), 34);
+    assert_eq!(common::fmu::FUNCTION_NAMES.len(), 34);
     let v = unsafe { CStr::from_ptr((lib.api.fmi2GetVersion)()) };
     let p = unsafe { CStr::from_ptr((lib.api.fmi2GetTypesPlatform)()) };
     assert_eq!((v.to_str().unwrap(), p.to_str().unwrap()), ("2.0", "default"));

@@ -10,8 +10,9 @@
 
 #![allow(non_upper_case_globals)]
 
-mod support;
+mod common;
 
+use common::fmu::Instance;
 use helideck::fmi::types::*;
 use helideck::fmi::variables::{self, N_VARIABLES, VARIABLES, VarType, vr};
 use proptest::prelude::*;
@@ -19,7 +20,6 @@ use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use support::fmu::Instance;
 
 /// Calls per generated sequence, at most; with the reads after each step a sequence makes about
 /// [`MEAN_CALLS`] calls.
@@ -493,7 +493,7 @@ fn random_fmi_call_sequences_never_panic_never_return_non_finite_values_and_answ
     let strategy = proptest::collection::vec(call(), CALLS_PER_CASE / 2..CALLS_PER_CASE);
     let started = std::time::Instant::now();
     let result = runner.run(&strategy, |sequence| {
-        let inst = support::instance("fuzz");
+        let inst = common::instance("fuzz");
         let mut h = Harness {
             inst,
             shadow: Shadow::Instantiated,

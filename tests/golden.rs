@@ -1,5 +1,5 @@
-//! The model against `../shared/data/golden_quasi_steady.csv`: the documented model's converged answers
-//! at 40 conditions (MODEL.md section 6). A faithful implementation agrees to about 0.1 N and 1e-6 rad.
+//! The model against `tests/data/golden_quasi_steady.csv`: the documented model's converged answers
+//! at 40 conditions (docs/MODEL.md section 6). A faithful implementation agrees to about 0.1 N and 1e-6 rad.
 
 use helideck::model::{Aircraft, Config, DeckState, assess};
 use nalgebra::Vector3;
@@ -8,7 +8,7 @@ mod common;
 
 #[test]
 fn golden_quasi_steady_conditions_match_to_a_tenth_of_a_newton() {
-    let (header, rows) = common::shared_csv("golden_quasi_steady.csv");
+    let (header, rows) = common::data_csv("golden_quasi_steady.csv");
     let col = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("column {name}"));
     let ac = Aircraft::sh2f();
     let mut worst_force: f64 = 0.0;

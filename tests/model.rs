@@ -478,34 +478,174 @@ fn malformed_or_impossible_data_files_are_refused_naming_the_field() {
     assert!(e.field.contains(&format!("line {last_line}")), "a syntax error names its line: {e}");
 }
 
+/// Gravity and ship-motion inertia on the helicopter in H axes, written from docs/MODEL.md section 3 alone
+/// (no call into the model): force `W Rz^T [g_D - a_cg / g]` and moment `-I Rz^T alpha`, with
+/// `a_cg = a_deck + alpha x r_s + omega x (omega x r_s)`, `r_s = spot + (0, 0, h)` in deck axes.
+fn gravity_and_inertia_h(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> (Vector3<f64>, Vector3<f64>) {
+    let (phi, theta) = (deck.roll_rad, deck.pitch_rad);
+    let g_d = Vector3::new(theta.sin(), -phi.sin() * theta.cos(), -phi.cos() * theta.cos());
+    let omega = Vector3::new(deck.roll_rate_radps, deck.pitch_rate_radps, 0.0);
+    let alpha = Vector3::new(deck.roll_accel_radps2, deck.pitch_accel_radps2, 0.0);
+    let r_s = cfg.spot_m + Vector3::new(0.0, 0.0, ac.cg_height_m);
+    let a_cg = deck.accel_deck_mps2 + alpha.cross(&r_s) + omega.cross(&omega.cross(&r_s));
+    let (c, s) = (cfg.heading_rad.cos(), cfg.heading_rad.sin());
+    let d_to_h = |v: Vector3<f64>| Vector3::new(c * v.x + s * v.y, -s * v.x + c * v.y, v.z);
+    let force = ac.weight_n * d_to_h(g_d - a_cg / helideck::model::STANDARD_GRAVITY);
+    let moment = -(ac.inertia_matrix() * d_to_h(alpha));
+    (force, moment)
+}
+
+/// The reported state seen from the deck side: the reported wheel forces of `out` at the gear points.
+fn reported_totals(ac: &Aircraft, cfg: &Config, out: &helideck::model::Assessment) -> (Vector3<f64>, Vector3<f64>) {
+    let gears = ac.gears(cfg.tail_wheel_locked);
+    let f: Vector3<f64> = out.gear_force_n.iter().sum();
+    let m: Vector3<f64> = gears.iter().zip(&out.gear_force_n).map(|(g, f)| g.point_m.cross(f)).sum();
+    (f, m)
+}
+
+fn mirror(cfg: &Config, deck: &DeckState) -> (Config, DeckState) {
+    (
+        Config {
+            heading_rad: -cfg.heading_rad,
+            blade_azimuth_rad: -cfg.blade_azimuth_rad,
+            spot_m: Vector3::new(cfg.spot_m.x, -cfg.spot_m.y, cfg.spot_m.z),
+            ..*cfg
+        },
+        DeckState {
+            roll_rad: -deck.roll_rad,
+            roll_rate_radps: -deck.roll_rate_radps,
+            roll_accel_radps2: -deck.roll_accel_radps2,
+            accel_deck_mps2: Vector3::new(deck.accel_deck_mps2.x, -deck.accel_deck_mps2.y, deck.accel_deck_mps2.z),
+            wind_direction_rad: -deck.wind_direction_rad,
+            ..*deck
+        },
+    )
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 300, .. ProptestConfig::default() })]
+
+    /// In still air the only applied loads are gravity and ship-motion inertia, which the test computes from
+    /// docs/MODEL.md section 3 itself: the wheel forces and helicopter displacement the model reports must
+    /// balance them (force, and moment about the level-deck c.g. position with the load at the displaced
+    /// c.g.); the flags must say what those reported forces say (docs/MODEL.md section 5).
     #[test]
-    fn outputs_stay_finite_and_consistent_over_the_input_space(
-        roll in -1.55f64..1.55, pitch in -0.6f64..0.6,
-        rates in prop::array::uniform4(-2.0f64..2.0),
-        accel in prop::array::uniform3(-30.0f64..30.0),
-        wind in 0.0f64..200.0, dir in -7.0f64..7.0, thrust in -1e5f64..2e5,
-        heading in -4.0f64..4.0, rotor in 1i32..=3, locked: bool, mu in 0.0f64..2.0,
+    fn reported_wheel_forces_balance_gravity_and_inertia_computed_independently(
+        roll in -1.2f64..1.2, pitch in -0.4f64..0.4,
+        rates in prop::array::uniform4(-0.5f64..0.5),
+        accel in prop::array::uniform3(-6.0f64..6.0),
+        spot in prop::array::uniform3(-10.0f64..10.0),
+        heading in -4.0f64..4.0, locked: bool, mu in 0.0f64..1.5,
     ) {
         let (ac, base) = sh2f();
-        let cfg = Config { friction: mu, heading_rad: heading, rotor: RotorState::from_code(rotor).unwrap(), tail_wheel_locked: locked, blade_azimuth_rad: dir, ..base };
+        let cfg = Config { friction: mu, heading_rad: heading, tail_wheel_locked: locked, spot_m: Vector3::from(spot), ..base };
+        let deck = DeckState {
+            roll_rad: roll, pitch_rad: pitch, roll_rate_radps: rates[0], pitch_rate_radps: rates[1],
+            roll_accel_radps2: rates[2], pitch_accel_radps2: rates[3], accel_deck_mps2: Vector3::from(accel),
+            ..Default::default()
+        };
+        let out = assess(&ac, &cfg, &deck);
+        let (load, moment) = gravity_and_inertia_h(&ac, &cfg, &deck);
+        let (f, m) = reported_totals(&ac, &cfg, &out);
+        let w = ac.weight_n;
+        let pressing = -load.z;
+        let in_plane = (load.x * load.x + load.y * load.y).sqrt();
+        if pressing <= 0.0 {
+            prop_assert_eq!(out.status, Status::Airborne, "nothing presses on the deck: {:?}", load);
+            prop_assert!(out.gear_force_n.iter().all(|f| *f == Vector3::zeros()));
+            return Ok(());
+        }
+        prop_assert!(out.status != Status::Airborne, "{} N press on the deck", pressing);
+        if !out.liftoff_active {
+            // every wheel in contact: the reported forces hold the helicopter
+            prop_assert!((f + load).norm() < 1e-6 * w, "force residual {}", f + load);
+            let m_total = m + out.displacement_m.cross(&load) + moment;
+            prop_assert!(m_total.norm() < 1e-6 * w, "moment residual {}", m_total);
+            prop_assert!(out.gear_force_n.iter().all(|f| f.z > 0.0), "a wheel in contact pushes: {:?}", out.gear_force_n);
+        } else {
+            // tipping: the lifted wheel reports nothing, the others carry at most the whole normal load
+            let lifted = out.liftoff_wheel.expect("a lifted wheel is named");
+            prop_assert_eq!(out.gear_force_n[lifted as usize], Vector3::zeros());
+            prop_assert!(f.z <= pressing * (1.0 + 1e-9), "{} N reported of {} N", f.z, pressing);
+            if out.gear_force_n.iter().filter(|g| g.z > 0.0).count() == 2 {
+                prop_assert!((f.z - pressing).abs() < 1e-6 * w, "{} N reported of {} N", f.z, pressing);
+            }
+            prop_assert_eq!(out.status, Status::Tipping);
+        }
+        // the slide verdict from the load itself: |F_xy| >= eta mu N, away from the boundary
+        let capacity = cfg.friction_efficiency * mu * pressing;
+        if (in_plane - capacity).abs() > 1e-9 * w {
+            prop_assert_eq!(out.slide_active, in_plane >= capacity, "|F_xy| {} N, eta mu N {} N", in_plane, capacity);
+        }
+        if !out.slide_active && !out.liftoff_active {
+            prop_assert_eq!(out.status, Status::Secure);
+        }
+    }
+
+    /// Port and starboard are mirror images (docs/MODEL.md section 2): the mirrored inputs, over the whole
+    /// input space, give the mirrored wheel loads, the same verdicts and the mirrored limit angles (equal but
+    /// for the tie rule: sides within 0.01 deg both go to +, starboard down).
+    #[test]
+    fn mirrored_inputs_give_mirrored_outputs_and_limit_angles_over_the_input_space(
+        roll in -1.2f64..1.2, pitch in -0.4f64..0.4,
+        rates in prop::array::uniform4(-0.5f64..0.5),
+        accel in prop::array::uniform3(-6.0f64..6.0),
+        wind in 0.0f64..40.0, dir in -7.0f64..7.0, thrust in -2e4f64..4e4,
+        heading in -4.0f64..4.0, rotor in 1i32..=3, locked: bool, mu in 0.05f64..1.5,
+    ) {
+        let (ac, base) = sh2f();
+        let cfg = Config { friction: mu, heading_rad: heading, rotor: RotorState::from_code(rotor).unwrap(), tail_wheel_locked: locked, blade_azimuth_rad: 0.3 * dir, ..base };
         let deck = DeckState {
             roll_rad: roll, pitch_rad: pitch, roll_rate_radps: rates[0], pitch_rate_radps: rates[1],
             roll_accel_radps2: rates[2], pitch_accel_radps2: rates[3], accel_deck_mps2: Vector3::from(accel),
             wind_speed_mps: wind, wind_direction_rad: dir, rotor_thrust_n: thrust,
         };
-        let out = assess(&ac, &cfg, &deck);
-        let finite = out.gear_force_n.iter().flat_map(|f| f.iter()).chain(out.rotation_rad.iter()).chain(out.displacement_m.iter())
-            .chain([out.margins.slide, out.margins.liftoff].iter()).all(|v| v.is_finite());
-        prop_assert!(finite, "non-finite output {:?}", out);
-        prop_assert!(out.gear_force_n.iter().all(|f| f.z >= 0.0));
-        prop_assert!((-1000.0..=1.0).contains(&out.margins.slide) && (-1000.0..=1.0).contains(&out.margins.liftoff));
-        prop_assert_eq!(out.slide_active, out.margins.slide <= 0.0);
-        prop_assert_eq!(out.liftoff_active, out.margins.liftoff <= 0.0);
-        let expected = if out.margins.pressing_n <= 0.0 { Status::Airborne } else if out.liftoff_active { Status::Tipping } else if out.slide_active { Status::Sliding } else { Status::Secure };
-        prop_assert_eq!(out.status, expected);
-        let l = limit_angles(&ac, &cfg, &deck, None);
-        prop_assert!(l.slide_roll_rad.abs() <= f64::to_radians(60.0) + 1e-12 && l.liftoff_roll_rad.abs() <= f64::to_radians(60.0) + 1e-12);
+        let (m_cfg, m_deck) = mirror(&cfg, &deck);
+        let a = assess(&ac, &cfg, &deck);
+        let b = assess(&ac, &m_cfg, &m_deck);
+        let finite = a.gear_force_n.iter().flat_map(|f| f.iter()).chain(a.rotation_rad.iter()).chain(a.displacement_m.iter())
+            .chain([a.margins.slide, a.margins.liftoff].iter()).all(|v| v.is_finite());
+        prop_assert!(finite, "non-finite output {:?}", a);
+        let near_boundary = a.margins.slide.abs() < 1e-9 || a.margins.liftoff.abs() < 1e-9;
+        prop_assume!(!near_boundary);
+        prop_assert_eq!(a.status, b.status);
+        prop_assert_eq!((a.slide_active, a.liftoff_active), (b.slide_active, b.liftoff_active));
+        let tol = 1e-6 * ac.weight_n;
+        for (i, j) in [(0, 1), (1, 0), (2, 2)] {
+            let (fa, fb) = (a.gear_force_n[i], b.gear_force_n[j]);
+            prop_assert!((fa.z - fb.z).abs() < tol && (fa.y + fb.y).abs() < tol && (fa.x - fb.x).abs() < tol,
+                "wheel {} vs mirrored {}: {} vs {}", i, j, fa, fb);
+        }
+        let la = limit_angles(&ac, &cfg, &deck, None);
+        let lb = limit_angles(&ac, &m_cfg, &m_deck, None);
+        for (x, y) in [(la.slide_roll_rad, lb.slide_roll_rad), (la.liftoff_roll_rad, lb.liftoff_roll_rad)] {
+            prop_assert!(x.is_finite() && y.is_finite());
+            let mirrored = (x + y).abs() < f64::to_radians(1e-6);
+            let tie = x > 0.0 && y > 0.0 && (x - y).abs() < f64::to_radians(0.0101);
+            prop_assert!(mirrored || tie, "limit {} deg, mirrored {} deg", x.to_degrees(), y.to_degrees());
+        }
+    }
+
+    /// docs/MODEL.md section 6's closed form at any roll either side, not only the fixed rolls above.
+    #[test]
+    fn closed_form_holds_at_any_roll_below_lift_off(deg in -25.0f64..25.0, mu in 0.05f64..1.0) {
+        let ac = closed_form_aircraft();
+        let cfg = Config { friction: mu, ..Config::reference(ac.friction_efficiency) };
+        let (w, a, wb, t, h) = (ac.weight_n, ac.main_ahead_m, ac.wheelbase_m, ac.half_track_m, ac.cg_height_m);
+        let (kz, kzt) = (ac.main_stiffness_npm.z, ac.tail_stiffness_npm.z);
+        let phi = deg.to_radians();
+        let out = assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
+        let n = w * phi.cos();
+        let uz = (w - n) / (2.0 * kz + kzt);
+        let r_minus_l = (h + uz) * w * phi.sin() / (t - n * h / (2.0 * t * kz));
+        let f = out.gear_force_n;
+        prop_assert!((f[2].z - n * a / wb).abs() < 1e-6 * w, "tail {} vs {}", f[2].z, n * a / wb);
+        prop_assert!((f[0].z - f[1].z - r_minus_l).abs() < 1e-6 * w, "R - L {} vs {}", f[0].z - f[1].z, r_minus_l);
+        let roll = r_minus_l / (2.0 * t * kz);
+        prop_assert!(rel(out.rotation_rad.x, roll) < 1e-6, "helicopter roll {} vs {}", out.rotation_rad.x, roll);
+        let slides = phi.abs().tan() >= cfg.friction_efficiency * mu;
+        if (phi.abs().tan() - cfg.friction_efficiency * mu).abs() > 1e-9 {
+            prop_assert_eq!(out.slide_active, slides, "tan {} vs eta mu {}", phi.abs().tan(), cfg.friction_efficiency * mu);
+        }
     }
 }

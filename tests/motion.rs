@@ -8,7 +8,6 @@ use helideck::analysis::motion::{
 };
 use nalgebra::Vector3;
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
 mod common;
 
@@ -191,14 +190,10 @@ fn the_ship_file_round_trips_and_drives_the_responses() {
 // ------------------------------------------------------------------------------------------------
 // The command
 
-fn helideck(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_helideck")).args(args).output().expect("run helideck")
-}
+use common::helideck;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("helideck-tests-motion-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch_file("motion", name)
 }
 
 fn interface_inputs() -> Vec<String> {

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite, from a bare Debian 12 machine with the Rust toolchain and Python 3.11:
 #   bash tests/run_all.sh
-# Phases: apt packages, Python venv (.venv, pinned), release build, FMU packaging, cargo test, valgrind
-# memcheck of the ABI tests (tests/memcheck.sh, when present), pytest over tests/python (fmpy, libcosimpy,
-# ecospy). Fails on the first failing phase; prints how long each phase took. Re-running reuses the venv
+# Phases: apt packages, Python venv (.venv, pinned), release build, lint (cargo fmt --check, clippy with
+# warnings as errors), FMU packaging, cargo test, valgrind memcheck of the ABI tests (tests/memcheck.sh,
+# when present), pytest over tests/python (fmpy, libcosimpy, ecospy), standalone (the committed HEAD cloned
+# into an empty temporary folder passes cargo test and runs `helideck report` there). Fails on the first
+# failing phase; prints how long each phase took. Re-running reuses the venv
 # (reinstalled only when tests/python/requirements.txt changes) and cargo's incremental target/.
 # CI (.ci/run) execs this same script.
 set -euo pipefail
@@ -93,6 +95,10 @@ fi
 section "build"
 cargo build --release --locked
 
+section "lint"
+cargo fmt --check
+cargo clippy --release --all-targets --locked -- -D warnings
+
 section "package"
 cargo run --release --locked -- package
 test -s target/fmu/helideck.fmu || { echo "cargo run --release -- package wrote no target/fmu/helideck.fmu"; exit 1; }
@@ -118,3 +124,24 @@ if [[ $rc -eq 5 ]]; then
     exit 1
 fi
 [[ $rc -eq 0 ]] || exit "$rc"
+
+section "standalone"
+# A clone with nothing beside it (no ../shared, no .venv, no target/) must pass the Rust part of this test
+# command and run `helideck report` with its built-in reference data. It tests the committed HEAD: commit
+# first. CARGO_TARGET_DIR reuses this checkout's compiled dependencies (the crate itself recompiles, and its
+# unhashed outputs, target/release/helideck and libhelideck.so, are then the clone's build of HEAD).
+ALONE=$(mktemp -d "${TMPDIR:-/tmp}/helideck-standalone.XXXXXX")
+git clone -q --no-local "$ROOT" "$ALONE/helideck"
+git -C "$ALONE/helideck" log -1 --format='cloned %h %s'
+[[ -z $(git -C "$ROOT" status --porcelain --untracked-files=no) ]] || echo "note: uncommitted changes here are not in the clone"
+(cd "$ALONE/helideck" && CARGO_TARGET_DIR=$ROOT/target cargo test --release --locked)
+(cd "$ALONE/helideck" && CARGO_TARGET_DIR=$ROOT/target cargo run --release --locked -- report --out-dir "$ALONE/report")
+test -s "$ALONE/report/report.md" || { echo "helideck report in the clone wrote no report.md"; exit 1; }
+figures=$(find "$ALONE/report" -name '*.png' -size +10k | wc -l)
+[[ $figures -ge 6 ]] || { echo "helideck report in the clone wrote $figures figures, not 6"; exit 1; }
+stated=$(grep -m1 'cells within every tolerance' "$ALONE/report/report.md")
+recorded=$(grep -m1 'cells within every tolerance' "$ALONE/helideck/tests/records/CALIBRATION.md")
+echo "report in the clone: $stated (calibration record: $recorded)"
+[[ $stated == "$recorded" ]] || { echo "the clone's report and the calibration record disagree"; exit 1; }
+ls -A "$ALONE"
+rm -rf "$ALONE"

@@ -7,18 +7,14 @@ use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{Sample, run, run_parallel};
 use helideck::model::{Aircraft, Config};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 mod common;
 
-fn helideck(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_helideck")).args(args).output().expect("run helideck")
-}
+use common::helideck;
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("helideck-tests-simulate-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    common::scratch_file("simulate", name)
 }
 
 fn s(p: &Path) -> &str {

@@ -1,16 +1,19 @@
 //! `helideck calibrate`: compares the model with the reference tables, re-fits the calibrated parameters
 //! and writes the calibration record.
 
-use helideck::analysis::calibration::{calibration_record, parse_reference};
+use helideck::analysis::calibration::{
+    REFERENCE_TABLES_CSV, REFERENCE_TABLES_PATH, calibration_record, parse_reference,
+};
 use std::path::PathBuf;
 
 use super::{ToolError, load_aircraft};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Reference tables (CSV).
-    #[arg(long, value_name = "FILE", default_value = "../shared/data/reference_tables_1_2.csv")]
-    pub reference: PathBuf,
+    /// Reference tables (CSV) [default: the built-in copy of the repository's
+    /// tests/data/reference_tables_1_2.csv].
+    #[arg(long, value_name = "FILE")]
+    pub reference: Option<PathBuf>,
     /// Aircraft data file [default: built-in SH-2F].
     #[arg(long, value_name = "FILE")]
     pub aircraft: Option<PathBuf>,
@@ -21,9 +24,15 @@ pub struct Args {
 
 pub fn run(args: &Args) -> Result<(), ToolError> {
     let ac = load_aircraft(args.aircraft.as_deref())?;
-    let text = std::fs::read_to_string(&args.reference)
-        .map_err(|e| ToolError::input(format!("--reference {}: {e}", args.reference.display())))?;
-    let cells = parse_reference(&text).map_err(|e| ToolError::input(format!("{}: {e}", args.reference.display())))?;
+    let cells = match &args.reference {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| ToolError::input(format!("--reference {}: {e}", path.display())))?;
+            parse_reference(&text).map_err(|e| ToolError::input(format!("--reference {}: {e}", path.display())))?
+        }
+        None => parse_reference(REFERENCE_TABLES_CSV)
+            .map_err(|e| ToolError::new(format!("built-in {REFERENCE_TABLES_PATH}: {e}")))?,
+    };
     let record = calibration_record(&ac, &cells);
     if args.out.as_os_str() == "-" {
         print!("{record}");

@@ -5,7 +5,9 @@
 //! Every curve is `helideck thresholds` (starboard-down side, the reference's) evaluated along one
 //! variable with the others held; the reference cells whose condition lies on a curve are drawn on it.
 
-use helideck::analysis::calibration::{ReferenceCell, compare, comparison_section, parse_reference};
+use helideck::analysis::calibration::{
+    REFERENCE_TABLES_CSV, REFERENCE_TABLES_PATH, ReferenceCell, compare, comparison_section, parse_reference,
+};
 use helideck::analysis::thresholds::{Thresholds, thresholds};
 use helideck::model::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
 use nalgebra::Vector3;
@@ -17,9 +19,6 @@ use super::linechart::{self, BLUE, Figure, GREEN, Line, Markers, Panel, Shape, V
 use super::thresholds::ConditionArgs;
 use super::units::{kt_to_mps, n_to_lbf};
 
-/// The reference tables' file name, looked for in `../shared/data/` beside the repository.
-const REFERENCE_NAME: &str = "reference_tables_1_2.csv";
-
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Base condition of every figure (each figure varies one quantity of it); no wind unless a figure says.
@@ -28,8 +27,8 @@ pub struct Args {
     /// Folder for report.md and the figures (created if absent).
     #[arg(long, value_name = "DIR", default_value = "report")]
     pub out_dir: PathBuf,
-    /// Reference tables (CSV) [default: ../shared/data/reference_tables_1_2.csv beside the working folder or
-    /// the repository].
+    /// Reference tables (CSV) [default: the built-in copy of the repository's
+    /// tests/data/reference_tables_1_2.csv].
     #[arg(long, value_name = "FILE")]
     pub reference: Option<PathBuf>,
     /// Wind speed of the wind-angle figure and of the dashed windy curves of the others, kt.
@@ -415,20 +414,6 @@ fn build_figure(ac: &Aircraft, base: &Config, spec: &FigureSpec, cells: &[Refere
     }
 }
 
-/// The reference file: `--reference`, else `../shared/data/` beside the working folder, else beside the
-/// repository this binary was built from.
-fn reference_path(arg: Option<&Path>) -> Option<PathBuf> {
-    if let Some(p) = arg {
-        return Some(p.to_path_buf());
-    }
-    [
-        PathBuf::from("../shared/data").join(REFERENCE_NAME),
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data").join(REFERENCE_NAME),
-    ]
-    .into_iter()
-    .find(|p| p.is_file())
-}
-
 /// Reads and parses the reference tables; errors name the file and line.
 fn read_reference(path: &Path) -> Result<Vec<ReferenceCell>, ToolError> {
     let text =
@@ -436,7 +421,7 @@ fn read_reference(path: &Path) -> Result<Vec<ReferenceCell>, ToolError> {
     parse_reference(&text).map_err(|e| ToolError::input(format!("--reference {}: {e}", path.display())))
 }
 
-fn reference_section(ac: &Aircraft, path: &Path, cells: &[ReferenceCell]) -> String {
+fn reference_section(ac: &Aircraft, source: &str, cells: &[ReferenceCell]) -> String {
     let rows = compare(ac, cells);
     let mut s = String::new();
     s.push_str("## Model versus the reference analysis\n\n");
@@ -444,7 +429,7 @@ fn reference_section(ac: &Aircraft, path: &Path, cells: &[ReferenceCell]) -> Str
         "Cells of `{}` (the reference analysis's Tables 1 and 2; starboard side down, locked tail wheel), against the \
          model with this report's aircraft; tolerances as MODEL.md section 7 states them. \"Worst tolerance use\" is \
          the largest |model - reference| / tolerance in the row.\n\n",
-        path.file_name().map_or(path.display().to_string(), |n| n.to_string_lossy().into_owned())
+        source
     ));
     s.push_str(&comparison_section(&rows));
     s.push('\n');
@@ -469,16 +454,20 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         rotor: cfg.rotor,
     };
     let name = super::envelope::short_name(&ac.name).to_string();
-    let reference = match reference_path(given) {
+    // `--reference FILE`, else the built-in copy of the repository's tables
+    let (source, cells) = match given {
         Some(p) => {
-            let cells = read_reference(&p)?;
-            Some((p, cells))
+            (p.file_name().map_or(p.display().to_string(), |n| n.to_string_lossy().into_owned()), read_reference(p)?)
         }
-        None => None,
+        None => (
+            REFERENCE_TABLES_PATH.to_string(),
+            parse_reference(REFERENCE_TABLES_CSV)
+                .map_err(|e| ToolError::new(format!("built-in {REFERENCE_TABLES_PATH}: {e}")))?,
+        ),
     };
     std::fs::create_dir_all(&args.out_dir)
         .map_err(|e| ToolError::input(format!("--out-dir {}: {e}", args.out_dir.display())))?;
-    let cells: &[ReferenceCell] = reference.as_ref().map_or(&[], |(_, c)| c.as_slice());
+    let cells: &[ReferenceCell] = &cells;
     let mut md = String::new();
     md.push_str(&format!("# {name}: slide and lift-off thresholds\n\n"));
     md.push_str(&format!(
@@ -493,17 +482,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         cfg.friction_efficiency,
         if cfg.tail_wheel_locked { "locked" } else { "castoring" }
     ));
-    match &reference {
-        Some((p, cells)) => md.push_str(&reference_section(&ac, p, cells)),
-        None => {
-            eprintln!(
-                "helideck report: {REFERENCE_NAME} not found beside the repository; pass --reference FILE for the table"
-            );
-            md.push_str(&format!(
-                "## Model versus the reference analysis\n\n`{REFERENCE_NAME}` was not found; run with `--reference FILE`.\n\n"
-            ));
-        }
-    }
+    md.push_str(&reference_section(&ac, &source, cells));
     md.push_str("## Figures\n\n");
     md.push_str(
         "Each figure: threshold ship roll; helicopter roll on its gear at the threshold; the three wheel loads at the \

@@ -3,8 +3,8 @@
 //! each iteration a new ship roll (a slow roll oscillation sampled every 1/3 s) set and stepped.
 //! Figures are recorded in tests/records/BENCHMARKS.md ("FMU step through the C ABI").
 
-#[path = "../support/mod.rs"]
-mod support;
+#[path = "../common/mod.rs"]
+mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use helideck::fmi::types::fmi2OK;
@@ -14,7 +14,7 @@ use std::hint::black_box;
 fn bench(c: &mut Criterion) {
     let h = 1.0 / 3.0;
     for (name, limits) in [("limits_off", false), ("limits_on", true)] {
-        let inst = support::instance(name);
+        let inst = common::instance(name);
         assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
         assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[15.4, std::f64::consts::FRAC_PI_2]), fmi2OK);
         assert_eq!(inst.initialize(), fmi2OK);
@@ -31,7 +31,7 @@ fn bench(c: &mut Criterion) {
         });
     }
     // a whole master step: all 12 inputs set, one step, every Real output read
-    let inst = support::instance("master");
+    let inst = common::instance("master");
     assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[false]), fmi2OK);
     assert_eq!(inst.initialize(), fmi2OK);
     let inputs: Vec<u32> =

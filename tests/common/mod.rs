@@ -1,17 +1,33 @@
-//! Helpers shared by the integration tests.
+//! The one helper module of the integration tests and the FMU bench (`mod common;`): the repository's own
+//! reference data (tests/data/) and documentation (docs/), the `helideck` binary and scratch paths, and the
+//! FMU binary cargo built, loaded with dlopen through the project's own importer (src/tools/fmu.rs). Nothing
+//! here reads outside the repository.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+#[path = "../../src/tools/fmu.rs"]
+pub mod fmu;
 
-/// `../shared/data/<name>` beside the repository (CI lays `shared/` beside the clone).
-pub fn shared_data(name: &str) -> PathBuf {
-    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    here.parent().expect("repository has a parent folder").join("shared").join("data").join(name)
+use fmu::{Instance, Library, file_uri};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::OnceLock;
+
+// ---------------------------------------------------------------------------------------------------------
+// The repository's data and documentation
+
+/// A path inside this repository.
+pub fn repo_path(relative: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(relative)
 }
 
-/// A shared CSV: header and numeric rows; `#` lines are comments. Non-numeric cells read as NaN.
-pub fn shared_csv(name: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let path = shared_data(name);
+/// `tests/data/<name>`: the reference tables and the golden conditions (docs/MODEL.md sections 6 and 7).
+pub fn data_path(name: &str) -> PathBuf {
+    repo_path("tests/data").join(name)
+}
+
+/// A CSV of tests/data: header and numeric rows; `#` lines are comments. Non-numeric cells read as NaN.
+pub fn data_csv(name: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let path = data_path(name);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut lines = text.lines().filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty());
     let header: Vec<String> = lines.next().expect("header").split(',').map(|s| s.trim().to_string()).collect();
@@ -19,10 +35,10 @@ pub fn shared_csv(name: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
-/// INTERFACE.md's FMU variable names in one table (`"Inputs ("`, `"Outputs ("`): the first column, split at
-/// commas.
+/// docs/INTERFACE.md's FMU variable names in one table (`"Inputs ("`, `"Outputs ("`): the first column, split
+/// at commas.
 pub fn interface_names(table_heading: &str) -> Vec<String> {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/docs/INTERFACE.md");
+    let path = repo_path("docs/INTERFACE.md");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut names = Vec::new();
     let mut inside = false;
@@ -42,14 +58,97 @@ pub fn interface_names(table_heading: &str) -> Vec<String> {
             }
         }
     }
+    assert!(!names.is_empty(), "{}: no table under a line starting {table_heading:?}", path.display());
     names
 }
 
 /// A numeric CSV written by the tools: header and rows.
-pub fn read_numeric_csv(path: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+pub fn read_numeric_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let mut lines = text.lines();
     let header = lines.next().expect("header").split(',').map(String::from).collect();
     let rows = lines.map(|l| l.split(',').map(|c| c.parse::<f64>().unwrap()).collect()).collect();
     (header, rows)
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The command line
+
+/// Runs this build's `helideck` binary.
+pub fn helideck(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_helideck")).args(args).output().expect("run helideck")
+}
+
+/// A fresh, empty scratch folder `helideck-tests-<group>-<pid>/<name>` in the system's temporary folder.
+pub fn scratch_dir(group: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("helideck-tests-{group}-{}", std::process::id())).join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display()));
+    d
+}
+
+/// A scratch file path `helideck-tests-<group>-<pid>/<name>` (its folder exists; the file does not).
+pub fn scratch_file(group: &str, name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("helideck-tests-{group}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap_or_else(|e| panic!("{}: {e}", d.display()));
+    let f = d.join(name);
+    let _ = std::fs::remove_file(&f);
+    f
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// The FMU binary (ABI tests, FMI fuzz test, FMU bench)
+
+/// The FMU binary of this build. `cargo test` / `cargo bench` compile the library with its cdylib
+/// crate type into `target/<profile>/deps/libhelideck.so`, beside the test executable; `cargo build`
+/// copies it up to `target/<profile>/`. The newer of the two is the current one.
+pub fn library_path() -> PathBuf {
+    let exe = std::env::current_exe().expect("test executable path");
+    let dir = exe.parent().expect("executable folder").to_path_buf();
+    let mut candidates = vec![dir.join("libhelideck.so")];
+    if let Some(up) = dir.parent() {
+        candidates.push(up.join("libhelideck.so"));
+    }
+    let newest = candidates
+        .iter()
+        .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok().map(|t| (t, p.clone())))
+        .max_by_key(|(t, _)| *t);
+    match newest {
+        Some((_, p)) => p,
+        None => panic!(
+            "libhelideck.so not found beside the test executable (looked for {:?}); cargo builds it with the library's cdylib crate type",
+            candidates
+        ),
+    }
+}
+
+/// The library, loaded once per test process (an importer loads an FMU binary once, too).
+pub fn library() -> &'static Library {
+    static LIB: OnceLock<Library> = OnceLock::new();
+    LIB.get_or_init(|| Library::load(&library_path()).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// A folder holding this build's aircraft data file as `sh2f.toml`, like an unzipped FMU's resources.
+pub fn resources_dir() -> PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu resources");
+        std::fs::create_dir_all(&dir).expect("create resources folder");
+        let file = dir.join(helideck::model::RESOURCE_FILE_NAME);
+        if std::fs::read_to_string(&file).ok().as_deref() != Some(helideck::model::SH2F_TOML) {
+            std::fs::write(&file, helideck::model::SH2F_TOML).expect("write sh2f.toml");
+        }
+        dir
+    })
+    .clone()
+}
+
+pub fn resources_uri() -> String {
+    file_uri(&resources_dir())
+}
+
+/// A Co-Simulation instance with logging on, in Instantiated state.
+pub fn instance(name: &str) -> Instance<'static> {
+    Instance::new(library(), name, helideck::fmi::GUID, &resources_uri(), true)
+        .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"))
 }

@@ -1,5 +1,5 @@
-"""The packaged FMU against ../shared/docs/INTERFACE.md and FMI-NOTES.md, as an importer reads it:
-variable names, causality, variability, units and display units, defaults, archive layout, exports."""
+"""The packaged FMU against the repository's docs/INTERFACE.md and docs/FMI-NOTES.md, as an importer reads
+it: variable names, causality, variability, units and display units, defaults, archive layout, exports."""
 
 from __future__ import annotations
 
@@ -12,7 +12,10 @@ from pathlib import Path
 
 import pytest
 
-# INTERFACE.md, transcribed: (name, type, unit or None for dimensionless)
+DOCS_INTERFACE = Path(__file__).resolve().parents[2] / "docs" / "INTERFACE.md"
+
+# docs/INTERFACE.md, transcribed (test_transcription_is_docs_interface_md keeps the two equal):
+# (name, type, unit or None for dimensionless)
 INPUTS = [
     ("ship.roll", "rad"), ("ship.pitch", "rad"), ("ship.rollRate", "rad/s"), ("ship.pitchRate", "rad/s"),
     ("ship.rollAccel", "rad/s2"), ("ship.pitchAccel", "rad/s2"),
@@ -138,3 +141,30 @@ def test_binary_exports_every_fmi2_function(unzipdir):
     missing = [f for f in FMI2_FUNCTIONS if not hasattr(lib, "fmi2" + f)]
     assert len(FMI2_FUNCTIONS) == 34 and missing == [], f"not exported: {missing}"
 
+
+
+def interface_table(heading: str) -> list[tuple[str, str]]:
+    """docs/INTERFACE.md's table under the line starting `heading`: (name, second column) per variable, the
+    first column split at commas."""
+    rows, inside = [], False
+    for line in DOCS_INTERFACE.read_text().splitlines():
+        if line.startswith(heading):
+            inside = True
+        elif inside and line.startswith("|"):
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            if cells[0] != "name" and not cells[0].startswith("---"):
+                rows += [(n.strip(), cells[1]) for n in cells[0].split(",")]
+        elif inside and rows:
+            break
+    assert rows, f"{DOCS_INTERFACE}: no table under {heading!r}"
+    return rows
+
+
+def test_transcription_is_docs_interface_md():
+    """The lists above say what docs/INTERFACE.md says: same names in the same order, same units."""
+    unit = lambda u: None if u in ("1", "-", "Boolean", "Integer") else u  # noqa: E731
+    assert [(n, unit(u)) for n, u in interface_table("Inputs (")] == INPUTS
+    assert [(n, unit(u)) for n, u in interface_table("Outputs (")] == [(n, u) for n, _, u in OUTPUTS]
+    documented = [(n, tu.split(",")[0].strip(), unit(tu.split(",")[1].strip()) if "," in tu else None)
+                  for n, tu in interface_table("Parameters (")]
+    assert documented == [(n, t, u) for n, t, u, _, _ in PARAMETERS]
