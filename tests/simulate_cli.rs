@@ -5,7 +5,8 @@
 
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{Sample, run, run_parallel};
-use helideck::model::{Aircraft, Config};
+use helideck::model::{Aircraft, Config, DeckState, assess};
+use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -101,7 +102,42 @@ fn the_output_csv_has_every_interface_output_for_every_input_row() {
         assert!(normal > 0.5 * weight_n && normal < 1.5 * weight_n, "normal loads sum {normal} N");
         assert!(r[col("limit.valid")] == 1.0 && r[col("limit.slideRoll")].abs() <= 60f64.to_radians() + 1e-9);
         assert!([0.0, 1.0, 2.0, 3.0].contains(&r[col("status")]));
-        assert_eq!(r[col("slide.active")] == 1.0, r[col("slide.margin")] <= 0.0);
+    }
+    // each row is the model's answer for that row's inputs (the motion file's columns by name, the wind of
+    // the options): the command feeds the right inputs to the right place and labels its columns right
+    let (in_header, _) = common::read_numeric_csv(&motion);
+    let icol = |n: &str| in_header.iter().position(|h| h == n).unwrap_or_else(|| panic!("motion column {n}"));
+    let ac = Aircraft::sh2f();
+    let cfg = Config::reference(ac.friction_efficiency);
+    for (r, i) in rows.iter().zip(&input) {
+        let deck = DeckState {
+            roll_rad: i[icol("ship.roll")],
+            pitch_rad: i[icol("ship.pitch")],
+            roll_rate_radps: i[icol("ship.rollRate")],
+            pitch_rate_radps: i[icol("ship.pitchRate")],
+            roll_accel_radps2: i[icol("ship.rollAccel")],
+            pitch_accel_radps2: i[icol("ship.pitchAccel")],
+            accel_deck_mps2: Vector3::new(i[icol("ship.accelX")], i[icol("ship.accelY")], i[icol("ship.accelZ")]),
+            wind_speed_mps: 25.0 / 1.9438444924406046,
+            wind_direction_rad: 90f64.to_radians(),
+            rotor_thrust_n: 0.0,
+        };
+        let want = assess(&ac, &cfg, &deck);
+        for (w, wheel) in ["right", "left", "tail"].iter().enumerate() {
+            for (c, comp) in [(2, "normalForce"), (1, "sideForce"), (0, "dragForce")] {
+                let got = r[col(&format!("gear.{wheel}.{comp}"))];
+                let d = (got - want.gear_force_n[w][c]).abs();
+                assert!(
+                    d < 1e-6 * weight_n,
+                    "t {} s: gear.{wheel}.{comp} {got} N, model {} N",
+                    r[0],
+                    want.gear_force_n[w][c]
+                );
+            }
+        }
+        assert_eq!(r[col("status")], want.status as i32 as f64, "t {} s: status", r[0]);
+        assert_eq!(r[col("slide.active")] == 1.0, want.slide_active, "t {} s: slide.active", r[0]);
+        assert!((r[col("slide.margin")] - want.margins.slide).abs() < 1e-8, "t {} s: slide.margin", r[0]);
     }
 }
 

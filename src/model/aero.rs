@@ -73,7 +73,7 @@ impl AeroTable {
             rows.pop();
         }
         for w in rows.windows(2) {
-            if !(w[1].0 > w[0].0) {
+            if w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater) {
                 return Err(format!("azimuths must increase strictly ({} then {} rad)", w[0].0, w[1].0));
             }
         }

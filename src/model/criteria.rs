@@ -182,7 +182,7 @@ fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: Wheel) ->
     let gears = ac.gears(cfg.tail_wheel_locked);
     let n_total = -eq.load_n.z;
     let mut out = [Vector3::zeros(); 3];
-    if !(n_total > 0.0) {
+    if n_total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return out;
     }
     // centre of the normal load in the deck plane; in-plane forces act in the contact plane, so it is
@@ -223,7 +223,7 @@ pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: Wheel) -> Opt
         (g, eq)
     };
     let (g0, eq0) = at(0.0);
-    if !(g0 > 0.0) {
+    if g0.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
     let (g1, eq1) = at(deck.roll_rad);
@@ -283,13 +283,8 @@ mod tests {
         };
         let eq = Prepared::new(&ac, &cfg, &deck).solve();
         let rigid = rigid_normal_loads(&ac, &eq);
-        for w in 0..3 {
-            assert!(
-                (rigid[w] - eq.gear_force_n[w].z).abs() < 1e-3 * ac.weight_n,
-                "wheel {w}: {} vs {}",
-                rigid[w],
-                eq.gear_force_n[w].z
-            );
+        for (w, (r, f)) in rigid.iter().zip(&eq.gear_force_n).enumerate() {
+            assert!((r - f.z).abs() < 1e-3 * ac.weight_n, "wheel {w}: {r} vs {}", f.z);
         }
     }
 }
