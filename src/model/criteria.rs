@@ -64,11 +64,11 @@ fn rigid_normal_loads(ac: &Aircraft, eq: &Equilibrium) -> [f64; 3] {
     [0.5 * (mains - left_minus_right), 0.5 * (mains + left_minus_right), tail]
 }
 
-/// Margins of a 3-wheel solution (MODEL.md section 5).
-pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
-    let pressing_n = -eq.load_n.z;
+/// The slide margin of a total applied load (MODEL.md section 5), clamped: it depends on the load alone.
+pub fn slide_margin(cfg: &Config, load_n: &Vector3<f64>) -> f64 {
+    let pressing_n = -load_n.z;
     // sqrt of the sum of squares, not hypot: hypot@GLIBC_2.35 would raise the FMU binary's glibc floor
-    let f_xy = (eq.load_n.x * eq.load_n.x + eq.load_n.y * eq.load_n.y).sqrt();
+    let f_xy = (load_n.x * load_n.x + load_n.y * load_n.y).sqrt();
     let capacity = cfg.friction_efficiency * cfg.friction * pressing_n;
     let slide = if capacity > 0.0 {
         1.0 - f_xy / capacity
@@ -77,6 +77,13 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
     } else {
         MARGIN_FLOOR
     };
+    clamp_margin(slide)
+}
+
+/// Margins of a 3-wheel solution (MODEL.md section 5).
+pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
+    let pressing_n = -eq.load_n.z;
+    let slide = slide_margin(cfg, &eq.load_n);
     let gears = ac.gears(cfg.tail_wheel_locked);
     let normals = if eq.converged {
         [eq.gear_force_n[0].z, eq.gear_force_n[1].z, eq.gear_force_n[2].z]
@@ -96,7 +103,7 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
         // no equilibrium exists: the helicopter is tipping whatever the rigid estimate says
         liftoff = liftoff.min(MARGIN_FLOOR);
     }
-    Margins { slide: clamp_margin(slide), liftoff: clamp_margin(liftoff), critical_wheel, pressing_n }
+    Margins { slide, liftoff: clamp_margin(liftoff), critical_wheel, pressing_n }
 }
 
 /// Slide and lift-off margins at the given deck state (one solve).

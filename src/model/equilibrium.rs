@@ -127,6 +127,24 @@ impl<'a> Prepared<'a> {
         }
     }
 
+    /// The same instant at another ship roll, equal field for field to
+    /// `Prepared::new(ac, cfg, &DeckState { roll_rad, ..*deck })`: only the roll-dependent parts (frame,
+    /// gravity and inertia, the air velocity and the vertical in H) are recomputed, by the same functions in
+    /// the same order, so a solve from either is bit-identical. Used by the limit search (MODEL.md section 5).
+    pub fn rolled(&self, ac: &'a Aircraft, cfg: &Config, deck: &DeckState, roll_rad: f64) -> Prepared<'a> {
+        let deck = DeckState { roll_rad, ..*deck };
+        let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
+        let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, &deck, &frame);
+        let (sw, cw) = deck.wind_direction_rad.sin_cos();
+        let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
+        let mut out = *self;
+        out.inertial_force_n = inertial_force_n;
+        out.inertial_moment_nm = inertial_moment_nm;
+        out.aero.air_h_mps = frame.e_to_h * air_e;
+        out.aero.up_h = frame.up_h();
+        out
+    }
+
     /// One linear solve for a given applied load: `(K + G(F)) x = [F + sum F0; M + sum p x F0]`, with
     /// `G = [[0, 0], [skew(F), 0]]` the destabilising moment of the load as the c.g. shifts. `K11` is diagonal,
     /// so `u` is eliminated and a 3x3 Schur complement gives `r`:
@@ -210,7 +228,7 @@ impl<'a> Prepared<'a> {
     }
 }
 
-fn finite_or_zero(v: Vector3<f64>) -> Vector3<f64> {
+pub(crate) fn finite_or_zero(v: Vector3<f64>) -> Vector3<f64> {
     if v.iter().all(|c| c.is_finite()) { v } else { Vector3::zeros() }
 }
 

@@ -1,17 +1,40 @@
 //! Limit angles (MODEL.md section 5): the signed ship roll of smallest magnitude within 60 deg at which
 //! sliding, or wheel lift-off, would start with every other input held.
 //!
-//! The search works on a fixed grid of 0.01-deg cells, `roll_k = sign * k * 0.01 deg`. A cell holds the first
-//! root when its lower end has a positive margin and its upper end does not, and every coarse point
-//! (each 5 deg) below it is positive. Unseeded, the coarse points are scanned outward from a level deck and
-//! the bracketing 5-deg interval is narrowed to one cell by regula falsi on the grid. A seed (the cells found on the previous step)
-//! is only tried first: it is accepted by exactly that test, so it changes the work, not the answer, for a
-//! margin with one crossing per 5-deg interval. Inside the cell a fixed number of bisections and a final
-//! linear interpolation give the angle, from the same grid values whatever the history.
+//! Fast path (every call). Without aerodynamics the applied load is affine in `(sin phi, cos phi)` and the
+//! wheel loads nearly so (the destabilising `G` term depends on the load), so each margin is close to a
+//! sinusoid `a + b sin phi + c cos phi` per wheel (lift-off) or a ratio of such loads (slide). Three solves,
+//! at a level deck and at +-20 deg, fit that model (the loads and each wheel's load ratio); the model's first
+//! root on each side is the first guess, and a secant iteration on the exact margin (each step one solve;
+//! without aerodynamics the slide margin needs no solve, it depends on the load alone) converges (two last solves within
+//! 1e-7 rad, then one more secant step). With wind the aerodynamics perturb the model and the secant takes a few more
+//! steps. Every step is a function of the current inputs only: no seed is used, so the answer is the same
+//! bits from a fresh instance, a restored one, any thread.
+//!
+//! Certification. The fast root is kept only when (a) the secant converged, (b) it lies within 2 deg of the
+//! model's root, and (c) the model's margin at every coarse point (each 5 deg) below the root exceeds
+//! 0.02 plus four times the largest model error seen at the secant's own solves, which is where a second
+//! crossing could hide; a side without a root needs the model positive by the same cushion at every coarse
+//! point and the exact margin positive at 60 deg. Otherwise that criterion and side fall back to the grid
+//! search below (counted in [`LimitAngles::fallbacks`]).
+//!
+//! Fallback grid search: a fixed grid of 0.01-deg cells, `roll_k = sign * k * 0.01 deg`. A cell holds the
+//! first root when its lower end has a positive margin and its upper end does not, and every coarse point
+//! (each 5 deg) below it is positive. The coarse points are scanned outward from a level deck and the
+//! bracketing 5-deg interval is narrowed to one cell by regula falsi on the grid (a seed, the cell found on
+//! the previous step, is tried first and changes only the work). Inside the cell a fixed number of
+//! bisections and a final linear interpolation give the angle.
+//!
+//! Tie rule (both sides): port (negative roll) wins iff `|port| < |starboard| - 0.01 deg`, comparing the
+//! final angles; otherwise starboard. A mirrored condition therefore gives the negated angle except where
+//! the two sides are within 0.01 deg, where both answers are on the starboard side.
+
+use nalgebra::Vector3;
 
 use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
-use super::criteria::{Margins, margins_at};
+use super::criteria::{MARGIN_FLOOR, Margins, margins, margins_at, slide_margin};
+use super::equilibrium::{Prepared, finite_or_zero};
 
 /// Grid cell, rad (0.01 deg).
 pub const CELL_RAD: f64 = 0.01 * std::f64::consts::PI / 180.0;
@@ -19,11 +42,40 @@ pub const CELL_RAD: f64 = 0.01 * std::f64::consts::PI / 180.0;
 pub const MAX_CELLS: u32 = 6000;
 /// Cells per coarse interval (5 deg).
 pub const COARSE_CELLS: u32 = 500;
-/// Bisections inside the final cell before the linear interpolation.
+/// Bisections inside the final cell before the linear interpolation (grid fallback).
 pub const FINAL_BISECTIONS: u32 = 1;
 /// The search bound, rad (60 deg).
 pub const SEARCH_BOUND_RAD: f64 = MAX_CELLS as f64 * CELL_RAD;
-
+/// Roll of the two model-fitting solves either side of a level deck, rad (20 deg: near the SH-2F's calm
+/// slide and lift-off angles, where the model must be best).
+const FIT_RAD: f64 = 20.0 * std::f64::consts::PI / 180.0;
+/// Secant convergence: the last two solves this close, rad (6e-6 deg); the answer is one more secant
+/// step from them, whose error is of the order of the product of the last two steps.
+const ROOT_TOLERANCE_RAD: f64 = 1e-7;
+/// Secant steps before the fast path gives up.
+const MAX_SECANT_STEPS: u32 = 16;
+/// The fast root must lie this close to the model's root, rad (3 deg).
+const MODEL_TRUST_RAD: f64 = 3.0 * std::f64::consts::PI / 180.0;
+/// Least model margin at a coarse point below the root, on top of four times the model error seen, for the
+/// point to count as clear without a solve.
+const MODEL_CUSHION: f64 = 1e-3;
+/// `(sin, cos)` of the coarse points 5, 10, ..., 60 deg.
+const COARSE: [(f64, f64); 12] = [
+    (0.08715574274765817, 0.9961946980917455),
+    (0.17364817766693033, 0.984807753012208),
+    (0.25881904510252074, 0.9659258262890683),
+    (0.3420201433256687, 0.9396926207859084),
+    (0.42261826174069944, 0.9063077870366499),
+    (0.49999999999999994, 0.8660254037844387),
+    (0.573576436351046, 0.8191520442889918),
+    (0.6427876096865393, 0.766044443118978),
+    (0.7071067811865475, 0.7071067811865476),
+    (0.766044443118978, 0.6427876096865394),
+    (0.8191520442889918, 0.5735764363510462),
+    (0.8660254037844386, 0.5000000000000001),
+];
+/// Coarse interval, rad (5 deg).
+const COARSE_RAD: f64 = COARSE_CELLS as f64 * CELL_RAD;
 /// Which criterion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Criterion {
@@ -47,7 +99,7 @@ pub enum Side {
     Starboard,
     /// Negative roll, port side down.
     Port,
-    /// The signed angle of smaller magnitude (ties within a cell to starboard).
+    /// The signed angle of smaller magnitude (ties within 0.01 deg to starboard).
     Both,
 }
 
@@ -73,6 +125,11 @@ pub struct LimitAngles {
     pub slide_roll_rad: f64,
     pub liftoff_roll_rad: f64,
     pub seed: LimitSeed,
+    /// Criterion-sides (of 4) that the fast path could not certify and the grid search answered.
+    pub fallbacks: u8,
+    /// Solves of the 3-wheel system the fast path made (the level deck's included; the slide margin's
+    /// load-only evaluations and the grid fallback's solves not counted).
+    pub solves: u32,
 }
 
 /// Margin evaluations along one side's grid, cached so that both criteria share each solve.
@@ -209,75 +266,354 @@ impl<'a> SideGrid<'a> {
     }
 }
 
-/// The first root of one criterion on one side (or both), seeded or not.
+/// `a + b sin phi + c cos phi`, fitted through the values at 0 and +-[`FIT_RAD`].
+#[derive(Debug, Clone, Copy)]
+struct Wave {
+    a: f64,
+    b: f64,
+    c: f64,
+}
+
+impl Wave {
+    fn fit(v0: f64, vp: f64, vm: f64) -> Wave {
+        let (s, c) = FIT_RAD.sin_cos();
+        let b = (vp - vm) / (2.0 * s);
+        let c = (v0 - 0.5 * (vp + vm)) / (1.0 - c);
+        Wave { a: v0 - c, b, c }
+    }
+
+    /// Value and derivative with respect to phi, at `(sin phi, cos phi)`.
+    fn at(&self, s: f64, c: f64) -> (f64, f64) {
+        (self.a + self.b * s + self.c * c, self.b * c - self.c * s)
+    }
+}
+
+/// One exact solve at a roll: the margins, each wheel's load over its level-deck share, the applied load.
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    margins: Margins,
+    wheels: [f64; 3],
+    load_n: Vector3<f64>,
+    converged: bool,
+}
+
+/// The margins' model on both sides of a level deck (module doc).
+#[derive(Debug, Clone, Copy)]
+struct Model {
+    load: [Wave; 3],
+    wheels: [Wave; 3],
+    eta_mu: f64,
+}
+
+impl Model {
+    /// The modelled margin of `c` and its derivative with respect to phi, clamped as the margins are.
+    fn at(&self, c: Criterion, s: f64, co: f64) -> (f64, f64) {
+        let (v, d) = match c {
+            Criterion::Liftoff => {
+                let mut best = (f64::INFINITY, 0.0);
+                for w in &self.wheels {
+                    let vd = w.at(s, co);
+                    if vd.0 < best.0 {
+                        best = vd;
+                    }
+                }
+                best
+            }
+            Criterion::Slide => {
+                let [(fx, dfx), (fy, dfy), (fz, dfz)] = self.load.map(|w| w.at(s, co));
+                let fxy = (fx * fx + fy * fy).sqrt();
+                let cap = -self.eta_mu * fz;
+                if cap > 0.0 {
+                    let dfxy = if fxy > 0.0 { (fx * dfx + fy * dfy) / fxy } else { 0.0 };
+                    let dcap = -self.eta_mu * dfz;
+                    (1.0 - fxy / cap, -(dfxy * cap - fxy * dcap) / (cap * cap))
+                } else {
+                    (if fxy == 0.0 { 1.0 } else { MARGIN_FLOOR }, 0.0)
+                }
+            }
+        };
+        if v > 1.0 {
+            (1.0, 0.0)
+        } else if v < MARGIN_FLOOR {
+            (MARGIN_FLOOR, 0.0)
+        } else {
+            (v, d)
+        }
+    }
+
+    /// The model's first root of `c` on the side `sign` as a magnitude, from the coarse values `vals`
+    /// (`vals[0]` at a level deck): the first coarse interval where it is not positive, then Newton on the
+    /// model inside it. `None` when the model stays positive to 60 deg.
+    fn first_root(&self, c: Criterion, sign: f64, vals: &[f64; 13]) -> Option<f64> {
+        let k = (1..13).find(|&k| vals[k] <= 0.0)?;
+        let (lo, hi) = ((k - 1) as f64 * COARSE_RAD, k as f64 * COARSE_RAD);
+        let (fl, fh) = (vals[k - 1], vals[k]);
+        let mut x = if fl - fh > 0.0 { lo + fl / (fl - fh) * COARSE_RAD } else { hi };
+        for _ in 0..4 {
+            let (s, co) = x.sin_cos();
+            let (v, d) = self.at(c, sign * s, co);
+            let step = v / (sign * d);
+            let next = x - step;
+            if !next.is_finite() || next < lo || next > hi {
+                break;
+            }
+            x = next;
+            if step.abs() < 1e-9 {
+                break;
+            }
+        }
+        Some(x)
+    }
+}
+
+/// Everything one limit search needs: the roll-independent parts of the solve, the level-deck solve, the
+/// model, the exact margins at +-60 deg once needed, and the fallback grids once needed.
+struct Search<'a> {
+    ac: &'a Aircraft,
+    cfg: &'a Config,
+    deck: DeckState,
+    base: Prepared<'a>,
+    level: Sample,
+    model: Option<Model>,
+    bound: [Option<Margins>; 2],
+    grids: Option<(SideGrid<'a>, SideGrid<'a>)>,
+    fallbacks: u8,
+    solves: std::cell::Cell<u32>,
+}
+
+fn side_sign(side: usize) -> f64 {
+    if side == 0 { 1.0 } else { -1.0 }
+}
+
+impl<'a> Search<'a> {
+    fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Search<'a> {
+        let deck = DeckState { roll_rad: 0.0, ..*deck };
+        let base = Prepared::new(ac, cfg, &deck);
+        let mut s = Search {
+            ac,
+            cfg,
+            deck,
+            base,
+            level: sample_of(ac, cfg, &base),
+            model: None,
+            bound: [None; 2],
+            grids: None,
+            fallbacks: 0,
+            solves: std::cell::Cell::new(1),
+        };
+        let (p, m) = (s.sample(FIT_RAD), s.sample(-FIT_RAD));
+        let fits =
+            [s.level, p, m].iter().all(|x| x.converged && x.load_n.iter().chain(&x.wheels).all(|v| v.is_finite()));
+        if fits {
+            let wave = |f: &dyn Fn(&Sample) -> f64| Wave::fit(f(&s.level), f(&p), f(&m));
+            s.model = Some(Model {
+                load: [wave(&|x| x.load_n.x), wave(&|x| x.load_n.y), wave(&|x| x.load_n.z)],
+                wheels: [wave(&|x| x.wheels[0]), wave(&|x| x.wheels[1]), wave(&|x| x.wheels[2])],
+                eta_mu: cfg.friction_efficiency * cfg.friction,
+            });
+        }
+        s
+    }
+
+    fn sample(&self, roll: f64) -> Sample {
+        self.solves.set(self.solves.get() + 1);
+        sample_of(self.ac, self.cfg, &self.base.rolled(self.ac, self.cfg, &self.deck, roll))
+    }
+
+    /// The exact margin of `c` at `roll` (bit-identical to [`margins_at`] there). Without aerodynamics the
+    /// slide margin is that of the applied load, which needs no solve.
+    fn exact(&self, c: Criterion, roll: f64) -> f64 {
+        match c {
+            Criterion::Slide if !self.base.has_air => {
+                let p = self.base.rolled(self.ac, self.cfg, &self.deck, roll);
+                slide_margin(self.cfg, &finite_or_zero(p.inertial_force_n))
+            }
+            _ => c.of(&self.sample(roll).margins),
+        }
+    }
+
+    fn bound_margins(&mut self, side: usize) -> Margins {
+        if let Some(m) = self.bound[side] {
+            return m;
+        }
+        let m = self.sample(side_sign(side) * SEARCH_BOUND_RAD).margins;
+        self.bound[side] = Some(m);
+        m
+    }
+
+    /// The fast path for one criterion and side: `Ok(root)` when certified (module doc), `Err` otherwise.
+    fn fast(&mut self, c: Criterion, side: usize) -> Result<Option<f64>, ()> {
+        let sign = side_sign(side);
+        let model = self.model.ok_or(())?;
+        let mut vals = [0.0; 13];
+        vals[0] = c.of(&self.level.margins);
+        for (k, (s, co)) in COARSE.iter().enumerate() {
+            vals[k + 1] = model.at(c, sign * s, *co).0;
+        }
+        let Some(guess) = model.first_root(c, sign, &vals) else {
+            // no root in the model: the exact margin at 60 deg must agree, and every coarse point be clear
+            let exact = c.of(&self.bound_margins(side));
+            let err = (exact - vals[12]).abs();
+            return if exact > 0.0 && self.clear(c, sign, &vals, 11, err) { Ok(None) } else { Err(()) };
+        };
+        // secant on the exact margin from the model's root and slope
+        let mut err: f64 = 0.0;
+        let mut f = |x: f64| {
+            let v = self.exact(c, sign * x);
+            let (s, co) = x.sin_cos();
+            err = err.max((v - model.at(c, sign * s, co).0).abs());
+            v
+        };
+        let (s, co) = guess.sin_cos();
+        let slope = sign * model.at(c, sign * s, co).1;
+        let (mut x0, mut f0) = (guess, f(guess));
+        let mut x1 = (x0 - f0 / slope).clamp(0.0, SEARCH_BOUND_RAD);
+        let mut root = None;
+        if f0 == 0.0 {
+            root = Some(x0);
+        } else if x1.is_finite() {
+            for _ in 0..MAX_SECANT_STEPS {
+                let f1 = f(x1);
+                if f1 == 0.0 {
+                    root = Some(x1);
+                    break;
+                }
+                let x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+                if !x2.is_finite() {
+                    break;
+                }
+                if (x1 - x0).abs() <= ROOT_TOLERANCE_RAD {
+                    // the last secant step from two points this close is far below the tolerance
+                    root = Some(x2);
+                    break;
+                }
+                (x0, f0) = (x1, f1);
+                x1 = x2.clamp(0.0, SEARCH_BOUND_RAD);
+            }
+        }
+        let root = root.ok_or(())?;
+        if !(root > 0.0) || (root - guess).abs() > MODEL_TRUST_RAD {
+            return Err(());
+        }
+        let below = (1..13).take_while(|&k| (k as f64) * COARSE_RAD < root).count();
+        if self.clear(c, sign, &vals, below, err) { Ok(Some(sign * root)) } else { Err(()) }
+    }
+
+    /// The first `n` coarse points (5, 10, ... deg) on the side `sign` hold a positive margin: the model's
+    /// value exceeds four times the model error seen (`err`) plus [`MODEL_CUSHION`], or else the exact
+    /// margin there (one solve) is positive, as the grid search requires of its coarse points.
+    fn clear(&self, c: Criterion, sign: f64, vals: &[f64; 13], n: usize, err: f64) -> bool {
+        let cushion = MODEL_CUSHION + 4.0 * err;
+        (1..=n).all(|k| vals[k] > cushion || self.exact(c, sign * k as f64 * COARSE_RAD) > 0.0)
+    }
+
+    /// The first root of `c` on one side, as a signed roll, and its grid cell (the seed for the next step).
+    fn side(&mut self, c: Criterion, side: usize, seed: Option<u32>) -> (Option<f64>, Option<u32>) {
+        if !(c.of(&self.level.margins) > 0.0) {
+            return (Some(0.0), Some(0));
+        }
+        match self.fast(c, side) {
+            Ok(root) => (root, root.map(|r| ((r.abs() / CELL_RAD) as u32).min(MAX_CELLS - 1))),
+            Err(()) => {
+                self.fallbacks += 1;
+                let (ac, cfg, deck) = (self.ac, self.cfg, self.deck);
+                let (stbd, port) = self.grids.get_or_insert_with(|| SideGrid::pair(ac, cfg, &deck));
+                let grid = if side == 0 { stbd } else { port };
+                let k = grid.first_cell(c, MAX_CELLS, seed);
+                (k.map(|k| grid.refine(c, k)), k)
+            }
+        }
+    }
+
+    /// Both sides of `c` with the tie rule (module doc).
+    fn both(&mut self, c: Criterion, seed: [Option<u32>; 2]) -> (Option<f64>, [Option<u32>; 2]) {
+        let (p, kp) = self.side(c, 0, seed[0]);
+        let (m, km) = self.side(c, 1, seed[1]);
+        let roll = tie(p, m);
+        (roll, [kp, km])
+    }
+
+    fn pick(&mut self, c: Criterion, side: Side) -> Option<f64> {
+        match side {
+            Side::Starboard => self.side(c, 0, None).0,
+            Side::Port => self.side(c, 1, None).0,
+            Side::Both => self.both(c, [None, None]).0,
+        }
+    }
+
+    /// 60 deg with the sign of the side whose margin is lower there.
+    fn no_root(&mut self, c: Criterion) -> f64 {
+        let ms = c.of(&self.bound_margins(0));
+        let mp = c.of(&self.bound_margins(1));
+        if mp < ms { -SEARCH_BOUND_RAD } else { SEARCH_BOUND_RAD }
+    }
+}
+
+/// The tie rule (module doc): port wins iff `|port| < |starboard| - 0.01 deg`.
+fn tie(starboard: Option<f64>, port: Option<f64>) -> Option<f64> {
+    match (starboard, port) {
+        (Some(p), Some(m)) => Some(if m.abs() < p.abs() - CELL_RAD { m } else { p }),
+        (p, None) => p,
+        (None, m) => m,
+    }
+}
+
+fn sample_of(ac: &Aircraft, cfg: &Config, p: &Prepared) -> Sample {
+    let eq = p.solve();
+    let margins = margins(ac, cfg, &eq);
+    let wheels = [0, 1, 2].map(|i| eq.gear_force_n[i].z / p.gears[i].preload_n);
+    Sample { margins, wheels, load_n: eq.load_n, converged: eq.converged }
+}
+
+/// The first root of one criterion on one side (or both, with the tie rule).
 pub fn first_root(ac: &Aircraft, cfg: &Config, deck: &DeckState, c: Criterion, side: Side) -> Option<f64> {
-    let (roll, _) = search(ac, cfg, deck, c, side, [None, None], &mut None);
-    roll
+    Search::new(ac, cfg, deck).pick(c, side)
 }
 
 /// The first roots of both criteria (slide, lift-off) on one side, sharing every solve between them; each
 /// equals [`first_root`] for that criterion and side.
 pub fn first_roots(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> [Option<f64>; 2] {
-    let mut grids = Some(SideGrid::pair(ac, cfg, deck));
-    let (slide, _) = search(ac, cfg, deck, Criterion::Slide, side, [None, None], &mut grids);
-    let (liftoff, _) = search(ac, cfg, deck, Criterion::Liftoff, side, [None, None], &mut grids);
-    [slide, liftoff]
-}
-
-/// Searches one criterion; returns the signed roll (None when neither side reaches it within 60 deg) and the
-/// cells found per side.
-fn search<'a>(
-    ac: &'a Aircraft,
-    cfg: &'a Config,
-    deck: &DeckState,
-    c: Criterion,
-    side: Side,
-    seed: [Option<u32>; 2],
-    grids: &mut Option<(SideGrid<'a>, SideGrid<'a>)>,
-) -> (Option<f64>, [Option<u32>; 2]) {
-    let mut local = None;
-    let grids = match grids {
-        Some(g) => g,
-        None => local.insert(SideGrid::pair(ac, cfg, deck)),
-    };
-    let (stbd, port) = grids;
-    match side {
-        Side::Starboard => {
-            let k = stbd.first_cell(c, MAX_CELLS, seed[0]);
-            (k.map(|k| stbd.refine(c, k)), [k, None])
-        }
-        Side::Port => {
-            let k = port.first_cell(c, MAX_CELLS, seed[1]);
-            (k.map(|k| port.refine(c, k)), [None, k])
-        }
-        Side::Both => {
-            let kp = stbd.first_cell(c, MAX_CELLS, seed[0]);
-            // port wins only by more than a cell: search it no further than that
-            let port_limit = kp.map_or(MAX_CELLS, |k| k.saturating_sub(1));
-            let km = port.first_cell(c, port_limit, seed[1]);
-            match (kp, km) {
-                (_, Some(m)) if kp.is_none_or(|p| m + 2 <= p) => (Some(port.refine(c, m)), [kp, km]),
-                (Some(p), _) => (Some(stbd.refine(c, p)), [kp, km]),
-                (None, _) => (None, [kp, km]),
-            }
-        }
-    }
+    let mut s = Search::new(ac, cfg, deck);
+    [s.pick(Criterion::Slide, side), s.pick(Criterion::Liftoff, side)]
 }
 
 /// Both limit angles over both sides, as the FMU reports them: where a side has no root within 60 deg,
-/// 60 deg with the sign of the side whose margin is lower there.
+/// 60 deg with the sign of the side whose margin is lower there. The seed (cells of the previous step) is
+/// used only by the grid fallback, where it changes the work, not the answer.
 pub fn limit_angles(ac: &Aircraft, cfg: &Config, deck: &DeckState, seed: Option<&LimitSeed>) -> LimitAngles {
     let seed = seed.copied().unwrap_or_default();
-    let mut grids = Some(SideGrid::pair(ac, cfg, deck));
-    let (slide, slide_cells) = search(ac, cfg, deck, Criterion::Slide, Side::Both, seed.slide, &mut grids);
-    let (liftoff, liftoff_cells) = search(ac, cfg, deck, Criterion::Liftoff, Side::Both, seed.liftoff, &mut grids);
-    let (stbd, port) = grids.as_mut().expect("grids set above");
-    let mut no_root = |c: Criterion| {
-        let ms = c.of(&stbd.at(MAX_CELLS));
-        let mp = c.of(&port.at(MAX_CELLS));
-        if mp < ms { -SEARCH_BOUND_RAD } else { SEARCH_BOUND_RAD }
+    let mut s = Search::new(ac, cfg, deck);
+    let (slide, slide_cells) = s.both(Criterion::Slide, seed.slide);
+    let (liftoff, liftoff_cells) = s.both(Criterion::Liftoff, seed.liftoff);
+    let slide_roll_rad = slide.unwrap_or_else(|| s.no_root(Criterion::Slide));
+    let liftoff_roll_rad = liftoff.unwrap_or_else(|| s.no_root(Criterion::Liftoff));
+    LimitAngles {
+        slide_roll_rad,
+        liftoff_roll_rad,
+        seed: LimitSeed { slide: slide_cells, liftoff: liftoff_cells },
+        fallbacks: s.fallbacks,
+        solves: s.solves.get(),
+    }
+}
+
+/// The grid search alone (the fallback for every criterion and side), with the same tie rule: the
+/// reference the fast path is tested against.
+#[doc(hidden)]
+pub fn limit_angles_by_grid(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> LimitAngles {
+    let (mut stbd, mut port) = SideGrid::pair(ac, cfg, deck);
+    let mut one = |c: Criterion| {
+        let kp = stbd.first_cell(c, MAX_CELLS, None);
+        let km = port.first_cell(c, MAX_CELLS, None);
+        let p = kp.map(|k| stbd.refine(c, k));
+        let m = km.map(|k| port.refine(c, k));
+        let roll = tie(p, m);
+        let roll = roll.unwrap_or_else(|| {
+            let (ms, mp) = (c.of(&stbd.at(MAX_CELLS)), c.of(&port.at(MAX_CELLS)));
+            if mp < ms { -SEARCH_BOUND_RAD } else { SEARCH_BOUND_RAD }
+        });
+        (roll, [kp, km])
     };
-    let slide_roll_rad = slide.unwrap_or_else(|| no_root(Criterion::Slide));
-    let liftoff_roll_rad = liftoff.unwrap_or_else(|| no_root(Criterion::Liftoff));
-    LimitAngles { slide_roll_rad, liftoff_roll_rad, seed: LimitSeed { slide: slide_cells, liftoff: liftoff_cells } }
+    let (slide_roll_rad, slide) = one(Criterion::Slide);
+    let (liftoff_roll_rad, liftoff) = one(Criterion::Liftoff);
+    LimitAngles { slide_roll_rad, liftoff_roll_rad, seed: LimitSeed { slide, liftoff }, fallbacks: 4, solves: 0 }
 }

@@ -24,4 +24,7 @@ pub use conditions::{Config, DeckState, InputError};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
 pub use equilibrium::{Equilibrium, Prepared, solve};
 pub use frames::STANDARD_GRAVITY;
-pub use limits::{Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles};
+pub use limits::{
+    Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
+    limit_angles_by_grid,
+};
