@@ -234,3 +234,32 @@ fn the_answer_is_the_same_bits_from_any_thread_and_any_seed() {
         assert_eq!(a.liftoff_roll_rad.to_bits(), b.liftoff_roll_rad.to_bits());
     }
 }
+
+#[test]
+fn explore_cost() {
+    let ac = Aircraft::sh2f();
+    let cfg = Config::reference(ac.friction_efficiency);
+    let windy = DeckState {
+        roll_rad: 12f64.to_radians(),
+        pitch_rad: 2f64.to_radians(),
+        roll_rate_radps: 0.05,
+        accel_deck_mps2: Vector3::new(0.1, 0.8, -0.5),
+        wind_speed_mps: 40.0 * KT,
+        wind_direction_rad: 90f64.to_radians(),
+        ..Default::default()
+    };
+    let fmu = DeckState { wind_speed_mps: 15.4, wind_direction_rad: std::f64::consts::FRAC_PI_2, ..Default::default() };
+    for d in [DeckState::default(), windy, fmu] {
+        let l = limit_angles(&ac, &cfg, &d, None);
+        let g = limit_angles_by_grid(&ac, &cfg, &d);
+        println!(
+            "{} {} solves {} fb {} grid {} {}",
+            l.slide_roll_rad.to_degrees(),
+            l.liftoff_roll_rad.to_degrees(),
+            l.solves,
+            l.fallbacks,
+            g.slide_roll_rad.to_degrees(),
+            g.liftoff_roll_rad.to_degrees()
+        );
+    }
+}

@@ -175,7 +175,13 @@ impl<'a> Prepared<'a> {
     /// passes: same fixed point, about half the passes at 40 kt). The reported loads are those of the last
     /// linear solve, so force and moment balance hold to round-off.
     pub fn solve(&self) -> Equilibrium {
-        let mut r = Vector3::zeros();
+        self.solve_from(Vector3::zeros(), ROTATION_TOLERANCE_RAD)
+    }
+
+    /// [`Prepared::solve`] with the fixed point started from `r0` instead of `r = 0` and stopped at
+    /// `|delta r| < tolerance` (the limit search starts it near the answer and needs less than 1e-12 rad).
+    pub fn solve_from(&self, r0: Vector3<f64>, tolerance_rad: f64) -> Equilibrium {
+        let mut r = r0;
         let (mut force, mut moment) = self.loads(&r);
         let mut previous: Option<(Vector3<f64>, Vector3<f64>)> = None;
         let mut x = Vector6::zeros();
@@ -187,7 +193,7 @@ impl<'a> Prepared<'a> {
             x = next;
             let g = x.fixed_rows::<3>(3).into_owned();
             let f = g - r;
-            if !self.has_air || f.amax() < ROTATION_TOLERANCE_RAD {
+            if !self.has_air || f.amax() < tolerance_rad {
                 converged = true;
                 break;
             }
@@ -235,4 +241,69 @@ pub(crate) fn finite_or_zero(v: Vector3<f64>) -> Vector3<f64> {
 /// The 3-wheel equilibrium for one instant; allocates nothing.
 pub fn solve(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Equilibrium {
     Prepared::new(ac, cfg, deck).solve()
+}
+
+/// Without aerodynamics, the system of one instant as a function of the ship roll `phi` alone (MODEL.md
+/// sections 3-4): the applied force is `F = A + sin(phi) B + cos(phi) C` in H axes (gravity and inertia, the
+/// moment does not depend on the roll), so the Schur system `S r = d` of [`Prepared`] has `S` and `d` affine
+/// in `F`. Evaluating it needs neither the frame nor the gear stiffness again; it equals a solve of
+/// [`Prepared::new`] at that roll to round-off (not bit for bit: `F` is summed in another order).
+#[derive(Debug, Clone, Copy)]
+pub struct RollSystem {
+    /// `A`, `B`, `C`, N.
+    pub force: [Vector3<f64>; 3],
+    moment: Vector3<f64>,
+    k11_inv: Vector3<f64>,
+    k12: Matrix3<f64>,
+    k22: Matrix3<f64>,
+    preload: Vector6<f64>,
+    gears: [Gear; 3],
+}
+
+impl RollSystem {
+    /// `None` when the instant has aerodynamics (wind or thrust): they depend on the roll otherwise.
+    pub fn new(ac: &Aircraft, cfg: &Config, deck: &DeckState, prepared: &Prepared) -> Option<RollSystem> {
+        if prepared.has_air {
+            return None;
+        }
+        let frame = DeckFrame::new(0.0, deck.pitch_rad, cfg.heading_rad);
+        let omega = Vector3::new(deck.roll_rate_radps, deck.pitch_rate_radps, 0.0);
+        let alpha = Vector3::new(deck.roll_accel_radps2, deck.pitch_accel_radps2, 0.0);
+        let r_s = cfg.spot_m + Vector3::new(0.0, 0.0, ac.cg_height_m);
+        let a_cg = deck.accel_deck_mps2 + alpha.cross(&r_s) + omega.cross(&omega.cross(&r_s));
+        let (st, ct) = deck.pitch_rad.sin_cos();
+        let w = ac.weight_n;
+        // gravity in H: Rz^T (sin theta, -sin phi cos theta, -cos phi cos theta)
+        let a = w * (frame.d_to_h * Vector3::new(st, 0.0, 0.0) - frame.d_to_h * a_cg / STANDARD_GRAVITY);
+        let b = w * (frame.d_to_h * Vector3::new(0.0, -ct, 0.0));
+        let c = w * (frame.d_to_h * Vector3::new(0.0, 0.0, -ct));
+        Some(RollSystem {
+            force: [a, b, c],
+            moment: -(ac.inertia_matrix() * (frame.d_to_h * alpha)),
+            k11_inv: prepared.k11_inv,
+            k12: prepared.k12,
+            k22: prepared.k22,
+            preload: prepared.preload,
+            gears: prepared.gears,
+        })
+    }
+
+    /// The applied force at `(sin phi, cos phi)`.
+    pub fn load(&self, s: f64, c: f64) -> Vector3<f64> {
+        self.force[0] + s * self.force[1] + c * self.force[2]
+    }
+
+    /// Each wheel's 3-wheel normal load at `(sin phi, cos phi)`, N; `None` when the system is singular.
+    pub fn normal_loads(&self, s: f64, c: f64) -> Option<[f64; 3]> {
+        let force = self.load(s, c);
+        let b1 = self.preload.fixed_rows::<3>(0) + force;
+        let b2 = self.preload.fixed_rows::<3>(3) + self.moment;
+        let a21 = self.k12.transpose() + skew(&force);
+        let a21_k11_inv = Matrix3::from_fn(|i, j| a21[(i, j)] * self.k11_inv[j]);
+        let schur = self.k22 - a21_k11_inv * self.k12;
+        let r = schur.try_inverse()? * (b2 - a21_k11_inv * b1);
+        let u = (b1 - self.k12 * r).component_mul(&self.k11_inv);
+        let n = self.gears.map(|g| g.preload_n - g.stiffness_npm.z * (u + r.cross(&g.point_m)).z);
+        if n.iter().all(|v| v.is_finite()) { Some(n) } else { None }
+    }
 }

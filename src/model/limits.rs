@@ -6,8 +6,8 @@
 //! sinusoid `a + b sin phi + c cos phi` per wheel (lift-off) or a ratio of such loads (slide). Three solves,
 //! at a level deck and at +-20 deg, fit that model (the loads and each wheel's load ratio); the model's first
 //! root on each side is the first guess, and a secant iteration on the exact margin (each step one solve;
-//! without aerodynamics the slide margin needs no solve, it depends on the load alone) converges (two last solves within
-//! 1e-7 rad, then one more secant step). With wind the aerodynamics perturb the model and the secant takes a few more
+//! without aerodynamics the slide margin needs no solve, it depends on the load alone) converges (until its next
+//! correction is under 1e-7 rad, which is then applied). With wind the aerodynamics perturb the model and the secant takes a few more
 //! steps. Every step is a function of the current inputs only: no seed is used, so the answer is the same
 //! bits from a fresh instance, a restored one, any thread.
 //!
@@ -34,7 +34,7 @@ use nalgebra::Vector3;
 use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
 use super::criteria::{MARGIN_FLOOR, Margins, margins, margins_at, slide_margin};
-use super::equilibrium::{Prepared, finite_or_zero};
+use super::equilibrium::{Prepared, ROTATION_TOLERANCE_RAD, RollSystem};
 
 /// Grid cell, rad (0.01 deg).
 pub const CELL_RAD: f64 = 0.01 * std::f64::consts::PI / 180.0;
@@ -49,9 +49,13 @@ pub const SEARCH_BOUND_RAD: f64 = MAX_CELLS as f64 * CELL_RAD;
 /// Roll of the two model-fitting solves either side of a level deck, rad (20 deg: near the SH-2F's calm
 /// slide and lift-off angles, where the model must be best).
 const FIT_RAD: f64 = 20.0 * std::f64::consts::PI / 180.0;
-/// Secant convergence: the last two solves this close, rad (6e-6 deg); the answer is one more secant
-/// step from them, whose error is of the order of the product of the last two steps.
+/// Secant convergence: the secant's next correction this small, rad (6e-6 deg); the answer is that
+/// corrected point (not solved again), whose error is of the order of the product of the last two
+/// corrections.
 const ROOT_TOLERANCE_RAD: f64 = 1e-7;
+/// Convergence of the aerodynamic fixed point inside the search (started near the answer), rad: the
+/// margins then carry errors of order 1e-10, far below what moves a root by 1e-8 deg.
+const SEARCH_TOLERANCE_RAD: f64 = 1e-10;
 /// Secant steps before the fast path gives up.
 const MAX_SECANT_STEPS: u32 = 16;
 /// The fast root must lie this close to the model's root, rad (3 deg).
@@ -294,6 +298,7 @@ struct Sample {
     margins: Margins,
     wheels: [f64; 3],
     load_n: Vector3<f64>,
+    rotation: Vector3<f64>,
     converged: bool,
 }
 
@@ -341,28 +346,24 @@ impl Model {
         }
     }
 
-    /// The model's first root of `c` on the side `sign` as a magnitude, from the coarse values `vals`
-    /// (`vals[0]` at a level deck): the first coarse interval where it is not positive, then Newton on the
-    /// model inside it. `None` when the model stays positive to 60 deg.
-    fn first_root(&self, c: Criterion, sign: f64, vals: &[f64; 13]) -> Option<f64> {
-        let k = (1..13).find(|&k| vals[k] <= 0.0)?;
+    /// The model's first root of `c` on the side `sign` as a magnitude, and the model's slope there, in the
+    /// coarse interval `k` (the first whose end is not positive in `vals`, `vals[0]` at a level deck): two
+    /// Newton steps on the model from the interval's chord.
+    fn first_root(&self, c: Criterion, sign: f64, vals: &[f64; 13], k: usize) -> (f64, f64) {
         let (lo, hi) = ((k - 1) as f64 * COARSE_RAD, k as f64 * COARSE_RAD);
         let (fl, fh) = (vals[k - 1], vals[k]);
         let mut x = if fl - fh > 0.0 { lo + fl / (fl - fh) * COARSE_RAD } else { hi };
-        for _ in 0..4 {
+        let mut slope = (fh - fl) / COARSE_RAD;
+        for _ in 0..2 {
             let (s, co) = x.sin_cos();
             let (v, d) = self.at(c, sign * s, co);
-            let step = v / (sign * d);
-            let next = x - step;
+            let next = x - v / (sign * d);
             if !next.is_finite() || next < lo || next > hi {
                 break;
             }
-            x = next;
-            if step.abs() < 1e-9 {
-                break;
-            }
+            (x, slope) = (next, sign * d);
         }
-        Some(x)
+        (x, slope)
     }
 }
 
@@ -373,7 +374,9 @@ struct Search<'a> {
     cfg: &'a Config,
     deck: DeckState,
     base: Prepared<'a>,
+    sys: Option<RollSystem>,
     level: Sample,
+    fit: [Sample; 2],
     model: Option<Model>,
     bound: [Option<Margins>; 2],
     grids: Option<(SideGrid<'a>, SideGrid<'a>)>,
@@ -389,23 +392,28 @@ impl<'a> Search<'a> {
     fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Search<'a> {
         let deck = DeckState { roll_rad: 0.0, ..*deck };
         let base = Prepared::new(ac, cfg, &deck);
+        let sys = RollSystem::new(ac, cfg, &deck, &base);
+        let level = sample_of(ac, cfg, &base, Vector3::zeros());
         let mut s = Search {
             ac,
             cfg,
             deck,
             base,
-            level: sample_of(ac, cfg, &base),
+            sys,
+            level,
+            fit: [level; 2],
             model: None,
             bound: [None; 2],
             grids: None,
             fallbacks: 0,
             solves: std::cell::Cell::new(1),
         };
-        let (p, m) = (s.sample(FIT_RAD), s.sample(-FIT_RAD));
-        let fits =
-            [s.level, p, m].iter().all(|x| x.converged && x.load_n.iter().chain(&x.wheels).all(|v| v.is_finite()));
+        let (fs, fc) = FIT_RAD.sin_cos();
+        s.fit = [s.sample(FIT_RAD, fs, fc, false), s.sample(-FIT_RAD, -fs, fc, false)];
+        let [p, m] = s.fit;
+        let fits = [level, p, m].iter().all(|x| x.converged && x.load_n.iter().chain(&x.wheels).all(|v| v.is_finite()));
         if fits {
-            let wave = |f: &dyn Fn(&Sample) -> f64| Wave::fit(f(&s.level), f(&p), f(&m));
+            let wave = |f: &dyn Fn(&Sample) -> f64| Wave::fit(f(&level), f(&p), f(&m));
             s.model = Some(Model {
                 load: [wave(&|x| x.load_n.x), wave(&|x| x.load_n.y), wave(&|x| x.load_n.z)],
                 wheels: [wave(&|x| x.wheels[0]), wave(&|x| x.wheels[1]), wave(&|x| x.wheels[2])],
@@ -415,20 +423,43 @@ impl<'a> Search<'a> {
         s
     }
 
-    fn sample(&self, roll: f64) -> Sample {
+    /// One exact evaluation at `roll` (`s`, `c` its sine and cosine). Without aerodynamics, the
+    /// [`RollSystem`]; with them, a solve whose fixed point starts from the rotation interpolated (in
+    /// `sin phi`) between the level deck and the fit solve on that side: a function of the roll alone, so
+    /// the answer does not depend on the order of the evaluations.
+    fn sample(&self, roll: f64, s: f64, c: f64, warm: bool) -> Sample {
         self.solves.set(self.solves.get() + 1);
-        sample_of(self.ac, self.cfg, &self.base.rolled(self.ac, self.cfg, &self.deck, roll))
+        if let Some(sys) = &self.sys {
+            let load_n = sys.load(s, c);
+            let Some(n) = sys.normal_loads(s, c) else {
+                return Sample { converged: false, ..self.level };
+            };
+            let wheels = [0, 1, 2].map(|i| n[i] / self.base.gears[i].preload_n);
+            let liftoff = wheels.iter().copied().fold(f64::INFINITY, f64::min);
+            let margins = Margins {
+                slide: slide_margin(self.cfg, &load_n),
+                liftoff: liftoff.clamp(MARGIN_FLOOR, 1.0),
+                critical_wheel: super::Wheel::Right,
+                pressing_n: -load_n.z,
+            };
+            return Sample { margins, wheels, load_n, rotation: Vector3::zeros(), converged: true };
+        }
+        let r0 = if warm {
+            let side = if s >= 0.0 { 0 } else { 1 };
+            let t = s.abs() / FIT_RAD.sin();
+            self.level.rotation + t * (self.fit[side].rotation - self.level.rotation)
+        } else {
+            Vector3::zeros()
+        };
+        sample_of(self.ac, self.cfg, &self.base.rolled(self.ac, self.cfg, &self.deck, roll), r0)
     }
 
-    /// The exact margin of `c` at `roll` (bit-identical to [`margins_at`] there). Without aerodynamics the
-    /// slide margin is that of the applied load, which needs no solve.
-    fn exact(&self, c: Criterion, roll: f64) -> f64 {
-        match c {
-            Criterion::Slide if !self.base.has_air => {
-                let p = self.base.rolled(self.ac, self.cfg, &self.deck, roll);
-                slide_margin(self.cfg, &finite_or_zero(p.inertial_force_n))
-            }
-            _ => c.of(&self.sample(roll).margins),
+    /// The exact margin of `c` at `roll`. Without aerodynamics the slide margin is that of the applied load
+    /// alone.
+    fn exact_sc(&self, c: Criterion, roll: f64, s: f64, co: f64) -> f64 {
+        match (c, &self.sys) {
+            (Criterion::Slide, Some(sys)) => slide_margin(self.cfg, &sys.load(s, co)),
+            _ => c.of(&self.sample(roll, s, co, true).margins),
         }
     }
 
@@ -436,7 +467,9 @@ impl<'a> Search<'a> {
         if let Some(m) = self.bound[side] {
             return m;
         }
-        let m = self.sample(side_sign(side) * SEARCH_BOUND_RAD).margins;
+        let roll = side_sign(side) * SEARCH_BOUND_RAD;
+        let (s, c) = roll.sin_cos();
+        let m = self.sample(roll, s, c, true).margins;
         self.bound[side] = Some(m);
         m
     }
@@ -447,26 +480,31 @@ impl<'a> Search<'a> {
         let model = self.model.ok_or(())?;
         let mut vals = [0.0; 13];
         vals[0] = c.of(&self.level.margins);
+        let mut first = None;
         for (k, (s, co)) in COARSE.iter().enumerate() {
             vals[k + 1] = model.at(c, sign * s, *co).0;
+            if vals[k + 1] <= 0.0 {
+                first = Some(k + 1);
+                break;
+            }
         }
-        let Some(guess) = model.first_root(c, sign, &vals) else {
+        let Some(k) = first else {
             // no root in the model: the exact margin at 60 deg must agree, and every coarse point be clear
             let exact = c.of(&self.bound_margins(side));
             let err = (exact - vals[12]).abs();
             return if exact > 0.0 && self.clear(c, sign, &vals, 11, err) { Ok(None) } else { Err(()) };
         };
+        let guess = model.first_root(c, sign, &vals, k);
         // secant on the exact margin from the model's root and slope
         let mut err: f64 = 0.0;
         let mut f = |x: f64| {
-            let v = self.exact(c, sign * x);
             let (s, co) = x.sin_cos();
+            let v = self.exact_sc(c, sign * x, sign * s, co);
             err = err.max((v - model.at(c, sign * s, co).0).abs());
             v
         };
-        let (s, co) = guess.sin_cos();
-        let slope = sign * model.at(c, sign * s, co).1;
-        let (mut x0, mut f0) = (guess, f(guess));
+        let (x0, slope) = guess;
+        let (mut x0, mut f0) = (x0, f(x0));
         let mut x1 = (x0 - f0 / slope).clamp(0.0, SEARCH_BOUND_RAD);
         let mut root = None;
         if f0 == 0.0 {
@@ -482,8 +520,9 @@ impl<'a> Search<'a> {
                 if !x2.is_finite() {
                     break;
                 }
-                if (x1 - x0).abs() <= ROOT_TOLERANCE_RAD {
-                    // the last secant step from two points this close is far below the tolerance
+                if (x2 - x1).abs() <= ROOT_TOLERANCE_RAD {
+                    // a secant correction this small is the error of x1; x2's is of the order of the
+                    // product of the last two corrections
                     root = Some(x2);
                     break;
                 }
@@ -492,7 +531,7 @@ impl<'a> Search<'a> {
             }
         }
         let root = root.ok_or(())?;
-        if !(root > 0.0) || (root - guess).abs() > MODEL_TRUST_RAD {
+        if !(root > 0.0) || (root - guess.0).abs() > MODEL_TRUST_RAD {
             return Err(());
         }
         let below = (1..13).take_while(|&k| (k as f64) * COARSE_RAD < root).count();
@@ -504,7 +543,10 @@ impl<'a> Search<'a> {
     /// margin there (one solve) is positive, as the grid search requires of its coarse points.
     fn clear(&self, c: Criterion, sign: f64, vals: &[f64; 13], n: usize, err: f64) -> bool {
         let cushion = MODEL_CUSHION + 4.0 * err;
-        (1..=n).all(|k| vals[k] > cushion || self.exact(c, sign * k as f64 * COARSE_RAD) > 0.0)
+        (1..=n).all(|k| {
+            let (s, co) = COARSE[k - 1];
+            vals[k] > cushion || self.exact_sc(c, sign * k as f64 * COARSE_RAD, sign * s, co) > 0.0
+        })
     }
 
     /// The first root of `c` on one side, as a signed roll, and its grid cell (the seed for the next step).
@@ -558,11 +600,11 @@ fn tie(starboard: Option<f64>, port: Option<f64>) -> Option<f64> {
     }
 }
 
-fn sample_of(ac: &Aircraft, cfg: &Config, p: &Prepared) -> Sample {
-    let eq = p.solve();
+fn sample_of(ac: &Aircraft, cfg: &Config, p: &Prepared, r0: Vector3<f64>) -> Sample {
+    let eq = p.solve_from(r0, if r0 == Vector3::zeros() { ROTATION_TOLERANCE_RAD } else { SEARCH_TOLERANCE_RAD });
     let margins = margins(ac, cfg, &eq);
     let wheels = [0, 1, 2].map(|i| eq.gear_force_n[i].z / p.gears[i].preload_n);
-    Sample { margins, wheels, load_n: eq.load_n, converged: eq.converged }
+    Sample { margins, wheels, load_n: eq.load_n, rotation: eq.rotation_rad, converged: eq.converged }
 }
 
 /// The first root of one criterion on one side (or both, with the tie rule).
