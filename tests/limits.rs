@@ -236,30 +236,29 @@ fn the_answer_is_the_same_bits_from_any_thread_and_any_seed() {
 }
 
 #[test]
-fn explore_cost() {
+fn the_fallback_answers_where_the_fast_path_cannot_certify_and_agrees_with_the_grid() {
+    // strong wind, thrust or a large offset from the motion point bend the margins away from the model fitted
+    // at 0 and +-20 deg; where the fast root then lies too far from the model's, the grid search answers
     let ac = Aircraft::sh2f();
-    let cfg = Config::reference(ac.friction_efficiency);
-    let windy = DeckState {
-        roll_rad: 12f64.to_radians(),
-        pitch_rad: 2f64.to_radians(),
-        roll_rate_radps: 0.05,
-        accel_deck_mps2: Vector3::new(0.1, 0.8, -0.5),
-        wind_speed_mps: 40.0 * KT,
-        wind_direction_rad: 90f64.to_radians(),
-        ..Default::default()
-    };
-    let fmu = DeckState { wind_speed_mps: 15.4, wind_direction_rad: std::f64::consts::FRAC_PI_2, ..Default::default() };
-    for d in [DeckState::default(), windy, fmu] {
-        let l = limit_angles(&ac, &cfg, &d, None);
-        let g = limit_angles_by_grid(&ac, &cfg, &d);
-        println!(
-            "{} {} solves {} fb {} grid {} {}",
-            l.slide_roll_rad.to_degrees(),
-            l.liftoff_roll_rad.to_degrees(),
-            l.solves,
-            l.fallbacks,
-            g.slide_roll_rad.to_degrees(),
-            g.liftoff_roll_rad.to_degrees()
-        );
+    let mut rng = Rng(0x9E3779B97F4A7C15);
+    let mut seen = 0;
+    for _ in 0..3000 {
+        let (cfg, deck) = random_condition(&mut rng, &ac);
+        let fast = limit_angles(&ac, &cfg, &deck, None);
+        if fast.fallbacks == 0 {
+            continue;
+        }
+        seen += 1;
+        let grid = limit_angles_by_grid(&ac, &cfg, &deck);
+        for (f, g) in [(fast.slide_roll_rad, grid.slide_roll_rad), (fast.liftoff_roll_rad, grid.liftoff_roll_rad)] {
+            assert!(
+                (f - g).abs() < 1e-5f64.to_radians() || (f * g < 0.0 && (f.abs() - g.abs()).abs() < CELL + 1e-7),
+                "fast {} deg, grid {} deg ({cfg:?}, {deck:?})",
+                f.to_degrees(),
+                g.to_degrees()
+            );
+        }
     }
+    println!("{seen} of 3000 conditions used the fallback");
+    assert!(seen > 0, "the sample must exercise the fallback");
 }

@@ -30,6 +30,21 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // level deck, calm air (the limit search's cheapest case, MODEL.md section 8's aim for limits on)
+    for (name, limits) in [("limits_off", false), ("limits_on", true)] {
+        let inst = support::instance(name);
+        assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
+        assert_eq!(inst.initialize(), fmi2OK);
+        let mut k = 0u64;
+        c.bench_function(&format!("fmu_step/{name}/level_calm/set_roll+doStep"), |b| {
+            b.iter(|| {
+                let s1 = inst.set_real(&[vr::SHIP_ROLL], &[0.0]);
+                let s2 = inst.do_step(black_box(k as f64 * h), h);
+                k += 1;
+                black_box((s1, s2))
+            })
+        });
+    }
     // a whole master step: all 12 inputs set, one step, every Real output read
     let inst = support::instance("master");
     assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[false]), fmi2OK);
