@@ -11,12 +11,14 @@
 //! steps. Every step is a function of the current inputs only: no seed is used, so the answer is the same
 //! bits from a fresh instance, a restored one, any thread.
 //!
-//! Certification. The fast root is kept only when (a) the secant converged, (b) it lies within 2 deg of the
-//! model's root, and (c) the model's margin at every coarse point (each 5 deg) below the root exceeds
-//! 0.02 plus four times the largest model error seen at the secant's own solves, which is where a second
-//! crossing could hide; a side without a root needs the model positive by the same cushion at every coarse
-//! point and the exact margin positive at 60 deg. Otherwise that criterion and side fall back to the grid
-//! search below (counted in [`LimitAngles::fallbacks`]).
+//! Certification. The fast root is kept only when (a) the secant converged, (b) it lies within 3 deg of the
+//! model's root, and (c) every coarse point (each 5 deg) below it is clear: the model's margin there exceeds
+//! 1e-3 plus four times the largest model error seen at the secant's own evaluations, or else the exact
+//! margin there is positive (the grid search's own test of its coarse points). A side without a model root
+//! needs every coarse point clear and the exact margin positive at 60 deg. Otherwise that criterion and side
+//! fall back to the grid search below (counted in [`LimitAngles::fallbacks`]; about 1.5 % of criterion-sides
+//! over tests/limits.rs's random conditions). This certifies as much as the grid does (a sign change
+//! between two coarse points that the model does not see is missed by both), not more.
 //!
 //! Fallback grid search: a fixed grid of 0.01-deg cells, `roll_k = sign * k * 0.01 deg`. A cell holds the
 //! first root when its lower end has a positive margin and its upper end does not, and every coarse point
@@ -73,7 +75,7 @@ const COARSE: [(f64, f64); 12] = [
     (0.49999999999999994, 0.8660254037844387),
     (0.573576436351046, 0.8191520442889918),
     (0.6427876096865393, 0.766044443118978),
-    (0.7071067811865475, 0.7071067811865476),
+    (std::f64::consts::FRAC_1_SQRT_2, std::f64::consts::FRAC_1_SQRT_2),
     (0.766044443118978, 0.6427876096865394),
     (0.8191520442889918, 0.5735764363510462),
     (0.8660254037844386, 0.5000000000000001),
@@ -531,7 +533,7 @@ impl<'a> Search<'a> {
             }
         }
         let root = root.ok_or(())?;
-        if !(root > 0.0) || (root - guess.0).abs() > MODEL_TRUST_RAD {
+        if root.is_nan() || root <= 0.0 || (root - guess.0).abs() > MODEL_TRUST_RAD {
             return Err(());
         }
         let below = (1..13).take_while(|&k| (k as f64) * COARSE_RAD < root).count();
@@ -551,7 +553,8 @@ impl<'a> Search<'a> {
 
     /// The first root of `c` on one side, as a signed roll, and its grid cell (the seed for the next step).
     fn side(&mut self, c: Criterion, side: usize, seed: Option<u32>) -> (Option<f64>, Option<u32>) {
-        if !(c.of(&self.level.margins) > 0.0) {
+        let level = c.of(&self.level.margins);
+        if level.is_nan() || level <= 0.0 {
             return (Some(0.0), Some(0));
         }
         match self.fast(c, side) {
