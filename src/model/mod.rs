@@ -25,5 +25,8 @@ pub use conditions::{Config, DeckState, Field, InputError};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
 pub use equilibrium::{Equilibrium, Prepared, solve};
 pub use frames::STANDARD_GRAVITY;
-pub use limits::{Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles};
+pub use limits::{
+    Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
+    limit_angles_by_grid,
+};
 pub use stepper::{AngleHistory, StepError, StepMemory, StepResult, StepSettings, Stepper};
