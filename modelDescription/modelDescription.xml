@@ -75,73 +75,73 @@
   <ModelVariables>
     <!-- Inputs: held over each communication step (ship motion at the motion-measurement point, wind, collective) -->
     <!-- index 1 --><ScalarVariable name="ship.roll" valueReference="0" causality="input" variability="continuous"
-      description="Deck roll angle phi; positive = starboard side down">
-      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+      description="Deck roll angle phi; positive = starboard side down. Declared range +-90 deg: beyond it the deck is on its side; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/></ScalarVariable>
     <!-- index 2 --><ScalarVariable name="ship.pitch" valueReference="1" causality="input" variability="continuous"
-      description="Deck pitch angle theta (applied before roll); positive = bow down">
-      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+      description="Deck pitch angle theta (applied before roll); positive = bow down. Declared range +-90 deg: beyond it the deck is on end; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad" displayUnit="deg" start="0" min="-1.5707963267948966" max="1.5707963267948966"/></ScalarVariable>
     <!-- index 3 --><ScalarVariable name="ship.rollRate" valueReference="2" causality="input" variability="continuous"
-      description="Deck roll rate; positive = rolling toward starboard side down (ignored when ship.differentiateAngles)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+      description="Deck roll rate; positive = rolling toward starboard side down (ignored when ship.differentiateAngles). Declared range +-2 rad/s (115 deg/s), ten times a frigate's largest; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-2.0" max="2.0"/></ScalarVariable>
     <!-- index 4 --><ScalarVariable name="ship.pitchRate" valueReference="3" causality="input" variability="continuous"
-      description="Deck pitch rate; positive = pitching bow down (ignored when ship.differentiateAngles)">
-      <Real unit="rad/s" displayUnit="deg/s" start="0"/></ScalarVariable>
+      description="Deck pitch rate; positive = pitching bow down (ignored when ship.differentiateAngles). Declared range +-2 rad/s (115 deg/s), ten times a frigate's largest; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad/s" displayUnit="deg/s" start="0" min="-2.0" max="2.0"/></ScalarVariable>
     <!-- index 5 --><ScalarVariable name="ship.rollAccel" valueReference="4" causality="input" variability="continuous"
-      description="Deck roll acceleration; positive = toward starboard side down (ignored when ship.differentiateAngles)">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/></ScalarVariable>
+      description="Deck roll acceleration; positive = toward starboard side down (ignored when ship.differentiateAngles). Declared range +-20 rad/s2, far past a ship's; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0" min="-20.0" max="20.0"/></ScalarVariable>
     <!-- index 6 --><ScalarVariable name="ship.pitchAccel" valueReference="5" causality="input" variability="continuous"
-      description="Deck pitch acceleration; positive = toward bow down (ignored when ship.differentiateAngles)">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0"/></ScalarVariable>
+      description="Deck pitch acceleration; positive = toward bow down (ignored when ship.differentiateAngles). Declared range +-20 rad/s2, far past a ship's; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0" min="-20.0" max="20.0"/></ScalarVariable>
     <!-- index 7 --><ScalarVariable name="ship.accelX" valueReference="6" causality="input" variability="continuous"
-      description="Deck linear acceleration along deck x at the motion-measurement point, gravity excluded; positive = forward">
-      <Real unit="m/s2" displayUnit="gn" start="0"/></ScalarVariable>
+      description="Deck linear acceleration along deck x at the motion-measurement point, gravity excluded; positive = forward. Declared range +-5 g; a deck sees below 1 g in any sea; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m/s2" displayUnit="gn" start="0" min="-49.033249999999995" max="49.033249999999995"/></ScalarVariable>
     <!-- index 8 --><ScalarVariable name="ship.accelY" valueReference="7" causality="input" variability="continuous"
-      description="Deck linear acceleration along deck y at the motion-measurement point, gravity excluded; positive = to port (throws the helicopter toward starboard)">
-      <Real unit="m/s2" displayUnit="gn" start="0"/></ScalarVariable>
+      description="Deck linear acceleration along deck y at the motion-measurement point, gravity excluded; positive = to port (throws the helicopter toward starboard). Declared range +-5 g; a deck sees below 1 g in any sea; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m/s2" displayUnit="gn" start="0" min="-49.033249999999995" max="49.033249999999995"/></ScalarVariable>
     <!-- index 9 --><ScalarVariable name="ship.accelZ" valueReference="8" causality="input" variability="continuous"
-      description="Deck linear acceleration along deck z at the motion-measurement point, gravity excluded; positive = up (presses the helicopter onto the deck)">
-      <Real unit="m/s2" displayUnit="gn" start="0"/></ScalarVariable>
+      description="Deck linear acceleration along deck z at the motion-measurement point, gravity excluded; positive = up (presses the helicopter onto the deck). Declared range +-5 g; a deck sees below 1 g in any sea (at -1 g the helicopter is weightless: status 3); a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m/s2" displayUnit="gn" start="0" min="-49.033249999999995" max="49.033249999999995"/></ScalarVariable>
     <!-- index 10 --><ScalarVariable name="wind.speed" valueReference="9" causality="input" variability="continuous"
-      description="Relative wind speed over the deck; must be finite and >= 0">
-      <Real unit="m/s" displayUnit="kn" start="0" min="0"/></ScalarVariable>
+      description="Relative wind speed over the deck. Declared range [0, 200] m/s (389 kt), past any hurricane gust; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m/s" displayUnit="kn" start="0" min="0.0" max="200.0"/></ScalarVariable>
     <!-- index 11 --><ScalarVariable name="wind.direction" valueReference="10" causality="input" variability="continuous"
-      description="Direction the relative wind comes from, measured from the bow; positive toward port (pi/2 = from the port beam)">
-      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+      description="Direction the relative wind comes from, measured from the bow; positive toward port (pi/2 = from the port beam). Declared range +-720 deg: angles wrap, a larger one is a unit mistake; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/></ScalarVariable>
     <!-- index 12 --><ScalarVariable name="rotor.thrust" valueReference="11" causality="input" variability="continuous"
-      description="Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only">
-      <Real unit="N" displayUnit="lbf" start="0"/></ScalarVariable>
+      description="Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only. Declared range +-1e6 N, 17 times the SH-2F's weight; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="N" displayUnit="lbf" start="0" min="-1000000.0" max="1000000.0"/></ScalarVariable>
 
     <!-- Parameters -->
     <!-- index 13 --><ScalarVariable name="deck.friction" valueReference="12" causality="parameter" variability="tunable" initial="exact"
-      description="Tyre-deck friction coefficient mu; >= 0 (0.5: worn deck, the reference analysis's case)">
-      <Real unit="1" start="0.5" min="0"/></ScalarVariable>
+      description="Tyre-deck friction coefficient mu (0.5: worn deck, the reference analysis's case). Declared range [0, 2]; no tyre on a deck reaches 1.5; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="1" start="0.5" min="0.0" max="2.0"/></ScalarVariable>
     <!-- index 14 --><ScalarVariable name="deck.frictionEfficiency" valueReference="13" causality="parameter" variability="tunable" initial="exact"
       description="Friction-utilisation factor eta in (0, 1]: sliding starts at |F_xy| = eta mu N (0.6998216: fitted to the reference Table 1, the data file's value; 1 = plain Coulomb)">
       <Real unit="1" start="0.6998216" min="0" max="1"/></ScalarVariable>
     <!-- index 15 --><ScalarVariable name="aircraft.heading" valueReference="14" causality="parameter" variability="tunable" initial="exact"
-      description="Helicopter longitudinal axis from the ship's; positive = nose to port">
-      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+      description="Helicopter longitudinal axis from the ship's; positive = nose to port. Declared range +-720 deg: angles wrap, a larger one is a unit mistake; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/></ScalarVariable>
     <!-- index 16 --><ScalarVariable name="aircraft.mass" valueReference="15" causality="parameter" variability="fixed" initial="exact"
-      description="Gross mass, > 0; overrides the aircraft data file's (default 12,800 lbf / g = 5805.98 kg, the reference analysis's mission gross weight)">
+      description="Gross mass, > 0; overrides the aircraft data file's (default 12,800 lbf / g = 5805.98 kg, the reference analysis's mission gross weight). Must lie below the gear static stability limit, the weight at which W h reaches the gear roll or pitch stiffness (SH-2F data: 35,364 kg, 77,966 lbf): refused at the set with fmi2Error naming the limit; from 25 % of it the FMU logs a warning (the small-rotation model loses accuracy)">
       <Real unit="kg" start="5805.982675021542" min="0"/></ScalarVariable>
     <!-- index 17 --><ScalarVariable name="rotor.state" valueReference="16" causality="parameter" variability="tunable" initial="exact"
       description="Rotor state: 1 turning, 2 stopped (blades extended), 3 folded">
       <Integer start="1" min="1" max="3"/></ScalarVariable>
     <!-- index 18 --><ScalarVariable name="rotor.bladeAzimuth" valueReference="17" causality="parameter" variability="tunable" initial="exact"
-      description="Azimuth of stopped blade no. 1 from the helicopter's nose; positive toward port (rotor.state = 2 only)">
-      <Real unit="rad" displayUnit="deg" start="0"/></ScalarVariable>
+      description="Azimuth of stopped blade no. 1 from the helicopter's nose; positive toward port (rotor.state = 2 only). Declared range +-720 deg: angles wrap, a larger one is a unit mistake; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/></ScalarVariable>
     <!-- index 19 --><ScalarVariable name="tailWheel.locked" valueReference="18" causality="parameter" variability="tunable" initial="exact"
       description="true: tail wheel locked fore-aft (carries side force, the reference case); false: castoring (carries no side force)">
       <Boolean start="true"/></ScalarVariable>
     <!-- index 20 --><ScalarVariable name="spot.x" valueReference="19" causality="parameter" variability="fixed" initial="exact"
-      description="Landing spot relative to the motion-measurement point along deck x; positive = forward">
-      <Real unit="m" start="0"/></ScalarVariable>
+      description="Landing spot relative to the motion-measurement point along deck x; positive = forward. Declared range +-500 m, longer than any ship; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m" start="0" min="-500.0" max="500.0"/></ScalarVariable>
     <!-- index 21 --><ScalarVariable name="spot.y" valueReference="20" causality="parameter" variability="fixed" initial="exact"
-      description="Landing spot relative to the motion-measurement point along deck y; positive = to port">
-      <Real unit="m" start="0"/></ScalarVariable>
+      description="Landing spot relative to the motion-measurement point along deck y; positive = to port. Declared range +-500 m, longer than any ship; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m" start="0" min="-500.0" max="500.0"/></ScalarVariable>
     <!-- index 22 --><ScalarVariable name="spot.z" valueReference="21" causality="parameter" variability="fixed" initial="exact"
-      description="Landing spot (deck surface) relative to the motion-measurement point along deck z; positive = up">
-      <Real unit="m" start="0"/></ScalarVariable>
+      description="Landing spot (deck surface) relative to the motion-measurement point along deck z; positive = up. Declared range +-500 m, longer than any ship; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      <Real unit="m" start="0" min="-500.0" max="500.0"/></ScalarVariable>
     <!-- index 23 --><ScalarVariable name="ship.differentiateAngles" valueReference="22" causality="parameter" variability="fixed" initial="exact"
       description="true: derive rates and accelerations from ship.roll and ship.pitch by backward differences over the previous communication step (rates 0 on the first step, accelerations 0 on the first two) instead of reading the rate and acceleration inputs">
       <Boolean start="false"/></ScalarVariable>

@@ -4,6 +4,7 @@
 mod tools;
 
 use clap::{Parser, Subcommand};
+use std::io::Write as _;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -40,10 +41,7 @@ fn main() -> ExitCode {
         Some(Command::Calibrate(a)) => tools::calibrate::run(&a),
         Some(Command::Envelope(a)) => tools::envelope::run(&a),
         Some(Command::Report(a)) => tools::report::run(&a),
-        Some(Command::EstimateTables) => {
-            print!("{}", helideck::analysis::estimates::sh2f_tables_toml());
-            Ok(())
-        }
+        Some(Command::EstimateTables) => tools::output::print(&helideck::analysis::estimates::sh2f_tables_toml()),
         Some(Command::Motion(a)) => tools::motion::run(&a),
         Some(Command::Simulate(a)) => tools::simulate::run(&a),
         Some(Command::Package(a)) => tools::package::run(&a),
@@ -53,7 +51,10 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("helideck: {e}");
+            // An empty message: already explained (standard output closed). Standard error may be closed too.
+            if !e.message.is_empty() {
+                let _ = writeln!(std::io::stderr(), "helideck: {e}");
+            }
             ExitCode::from(e.code)
         }
     }

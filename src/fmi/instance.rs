@@ -463,7 +463,31 @@ impl Instance {
                 };
                 return Err(format!("{}: {why}; value {} refused", describe(*vr, var), value.show()));
             }
+            // The declared min/max of modelDescription.xml (where the model stops meaning anything).
             value.store(&mut candidate, var.slot);
+            let x = match T::TYPE {
+                VarType::Real => Some(candidate.real[var.slot]),
+                VarType::Integer => Some(f64::from(candidate.integer[var.slot])),
+                _ => None,
+            };
+            if let Some(x) = x {
+                if var.min.is_some_and(|lo| x < lo) || var.max.is_some_and(|hi| x > hi) {
+                    let bound = match (var.min, var.max) {
+                        (Some(lo), Some(hi)) => format!("[{lo}, {hi}]"),
+                        (Some(lo), None) => format!(">= {lo}"),
+                        (None, Some(hi)) => format!("<= {hi}"),
+                        (None, None) => String::new(),
+                    };
+                    let unit = var.unit.map_or(String::new(), |u| format!(" {u}"));
+                    return Err(format!(
+                        "{} = {}{unit} is refused: outside its declared range {bound}{unit} (modelDescription.xml); \
+                         the previous value {} is kept",
+                        var.name,
+                        value.show(),
+                        T::load(&self.core.values, var.slot).show()
+                    ));
+                }
+            }
             mass_changed |= var.slot == variables::slot::AIRCRAFT_MASS && T::TYPE == VarType::Real;
         }
         if let Err(e) = binding::validate(&self.base, &candidate) {
@@ -476,7 +500,17 @@ impl Instance {
             return Err(format!("{e}; the previous value {} is kept", kept.unwrap_or_default()));
         }
         if mass_changed {
-            self.aircraft = binding::aircraft_at_mass(&self.base, &candidate).map_err(|e| e.to_string())?;
+            // The gear's static stability limit (INTERFACE.md "Physical validity"), and the warning before it.
+            self.aircraft = self.base.with_mass_kg(binding::mass_kg(&candidate)).map_err(|e| {
+                format!(
+                    "aircraft.mass: {}; the previous value {} kg is kept",
+                    e.message,
+                    binding::mass_kg(&self.core.values)
+                )
+            })?;
+            if let Some(w) = self.aircraft.stability_warning() {
+                self.log.warning(&format!("aircraft.mass: {w}"));
+            }
         }
         self.core.values = candidate;
         if matches!(phase, SetPhase::Instantiated | SetPhase::Initialization) && !vrs.is_empty() {

@@ -2,9 +2,73 @@
 //! (the FMU's inputs). SI units, MODEL.md section 2 signs.
 
 use nalgebra::Vector3;
+use std::f64::consts::{FRAC_PI_2, TAU};
 use std::fmt;
 
 use super::aero::RotorState;
+
+use super::frames::STANDARD_GRAVITY as G;
+
+/// A declared range: where the model stops meaning anything. modelDescription.xml declares the same
+/// `min`/`max` (tests/bounds.rs holds them equal), the FMU refuses a value outside at fmi2Set* and the
+/// command line refuses the options that feed it (exit 2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    pub variable: &'static str,
+    pub min: f64,
+    pub max: f64,
+    /// The range in words, for the refusal (`expected ...`).
+    pub expected: &'static str,
+}
+
+/// Every bounded input and parameter (SI). Origins:
+/// - ship.roll, ship.pitch: +-90 deg; beyond it the deck is on its side or upside down.
+/// - rates +-2 rad/s (115 deg/s) and angular accelerations +-20 rad/s2: ten or more times a frigate's
+///   largest in sea state 8 (MOTION.md: about 10 deg/s and 15 deg/s2); past them the centripetal and
+///   tangential loads of a spot tens of metres off the axis exceed the linear-acceleration bound.
+/// - linear accelerations +-5 g: a ship's deck sees below 1 g in any sea (MOTION.md); at -1 g vertical the
+///   helicopter is already weightless (status airborne), 5 g is far past anything a deck carries.
+/// - wind.speed [0, 200] m/s (389 kt): past any hurricane gust; the earlier robustness work promised
+///   finite answers with the right status up to 200 m/s.
+/// - directions and heading +-720 deg: two turns either way (angles wrap; a larger angle is a unit mistake
+///   and loses digits in sin and cos).
+/// - rotor.thrust [-1e6, 1e6] N: 17 times the SH-2F's weight either way.
+/// - deck.friction [0, 2]: no tyre on a deck reaches 1.5 (reference analysis: 0.15 oily to 0.7 dry).
+/// - spot.x, y, z +-500 m: longer than any ship.
+pub const BOUNDS: [Bound; 19] = [
+    Bound { variable: "ship.roll", min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
+    Bound { variable: "ship.pitch", min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
+    Bound { variable: "ship.rollRate", min: -2.0, max: 2.0, expected: "within +-2 rad/s" },
+    Bound { variable: "ship.pitchRate", min: -2.0, max: 2.0, expected: "within +-2 rad/s" },
+    Bound { variable: "ship.rollAccel", min: -20.0, max: 20.0, expected: "within +-20 rad/s2" },
+    Bound { variable: "ship.pitchAccel", min: -20.0, max: 20.0, expected: "within +-20 rad/s2" },
+    Bound { variable: "ship.accelX", min: -5.0 * G, max: 5.0 * G, expected: "within +-5 g (49.03325 m/s2)" },
+    Bound { variable: "ship.accelY", min: -5.0 * G, max: 5.0 * G, expected: "within +-5 g (49.03325 m/s2)" },
+    Bound { variable: "ship.accelZ", min: -5.0 * G, max: 5.0 * G, expected: "within +-5 g (49.03325 m/s2)" },
+    Bound { variable: "wind.speed", min: 0.0, max: 200.0, expected: "in [0, 200] m/s" },
+    Bound { variable: "wind.direction", min: -2.0 * TAU, max: 2.0 * TAU, expected: "within +-4 pi rad (720 deg)" },
+    Bound { variable: "rotor.thrust", min: -1e6, max: 1e6, expected: "within +-1e6 N" },
+    Bound { variable: "deck.friction", min: 0.0, max: 2.0, expected: "in [0, 2]" },
+    Bound { variable: "deck.frictionEfficiency", min: 0.0, max: 1.0, expected: "in (0, 1]" },
+    Bound { variable: "aircraft.heading", min: -2.0 * TAU, max: 2.0 * TAU, expected: "within +-4 pi rad (720 deg)" },
+    Bound { variable: "rotor.bladeAzimuth", min: -2.0 * TAU, max: 2.0 * TAU, expected: "within +-4 pi rad (720 deg)" },
+    Bound { variable: "spot.x", min: -500.0, max: 500.0, expected: "within +-500 m" },
+    Bound { variable: "spot.y", min: -500.0, max: 500.0, expected: "within +-500 m" },
+    Bound { variable: "spot.z", min: -500.0, max: 500.0, expected: "within +-500 m" },
+];
+
+/// The declared range of `variable`, if it has one.
+pub fn bound(variable: &str) -> Option<&'static Bound> {
+    BOUNDS.iter().find(|b| b.variable == variable)
+}
+
+/// Refuses a value outside its declared range, NaN included.
+fn in_bounds(variable: &'static str, value: f64) -> Result<(), InputError> {
+    match bound(variable) {
+        Some(b) => check(variable, value, value >= b.min && value <= b.max, b.expected),
+        None => check(variable, value, true, "finite"),
+    }
+}
 
 /// Parameters that change rarely (FMU parameters).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,19 +103,19 @@ impl Config {
         }
     }
 
-    /// Refuses values outside their physical range, naming the parameter.
+    /// Refuses values outside their declared range ([`BOUNDS`]), naming the parameter.
     pub fn validate(&self) -> Result<(), InputError> {
-        check("deck.friction", self.friction, self.friction.is_finite() && self.friction >= 0.0, ">= 0")?;
+        in_bounds("deck.friction", self.friction)?;
         check(
             "deck.frictionEfficiency",
             self.friction_efficiency,
             self.friction_efficiency > 0.0 && self.friction_efficiency <= 1.0,
             "in (0, 1]",
         )?;
-        check("aircraft.heading", self.heading_rad, self.heading_rad.is_finite(), "finite")?;
-        check("rotor.bladeAzimuth", self.blade_azimuth_rad, self.blade_azimuth_rad.is_finite(), "finite")?;
-        for (name, v) in ["spot.x", "spot.y", "spot.z"].iter().zip(self.spot_m.iter()) {
-            check(name, *v, v.is_finite(), "finite")?;
+        in_bounds("aircraft.heading", self.heading_rad)?;
+        in_bounds("rotor.bladeAzimuth", self.blade_azimuth_rad)?;
+        for (name, v) in ["spot.x", "spot.y", "spot.z"].into_iter().zip(self.spot_m.iter()) {
+            in_bounds(name, *v)?;
         }
         Ok(())
     }
@@ -79,7 +143,8 @@ pub struct DeckState {
 }
 
 impl DeckState {
-    /// Refuses non-finite inputs (and a negative wind speed), naming the FMU input.
+    /// Refuses inputs outside their declared range ([`BOUNDS`]; NaN and infinities included), naming the
+    /// FMU input.
     pub fn validate(&self) -> Result<(), InputError> {
         let v = [
             ("ship.roll", self.roll_rad),
@@ -91,18 +156,14 @@ impl DeckState {
             ("ship.accelX", self.accel_deck_mps2.x),
             ("ship.accelY", self.accel_deck_mps2.y),
             ("ship.accelZ", self.accel_deck_mps2.z),
+            ("wind.speed", self.wind_speed_mps),
             ("wind.direction", self.wind_direction_rad),
             ("rotor.thrust", self.rotor_thrust_n),
         ];
         for (name, x) in v {
-            check(name, x, x.is_finite(), "finite")?;
+            in_bounds(name, x)?;
         }
-        check(
-            "wind.speed",
-            self.wind_speed_mps,
-            self.wind_speed_mps.is_finite() && self.wind_speed_mps >= 0.0,
-            "finite and >= 0",
-        )
+        Ok(())
     }
 }
 

@@ -70,7 +70,7 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
     // sqrt of the sum of squares, not hypot: hypot@GLIBC_2.35 would raise the FMU binary's glibc floor
     let f_xy = (eq.load_n.x * eq.load_n.x + eq.load_n.y * eq.load_n.y).sqrt();
     let capacity = cfg.friction_efficiency * cfg.friction * pressing_n;
-    let slide = if capacity > 0.0 {
+    let mut slide = if capacity > 0.0 {
         1.0 - f_xy / capacity
     } else if f_xy == 0.0 {
         1.0
@@ -95,6 +95,13 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
     if !eq.converged {
         // no equilibrium exists: the helicopter is tipping whatever the rigid estimate says
         liftoff = liftoff.min(MARGIN_FLOOR);
+    }
+    if !(pressing_n > 0.0) {
+        // Airborne: nothing presses the helicopter onto the deck, so no friction holds it and no wheel
+        // carries load, whatever the in-plane load (which reads 0 when the loads were out of range). The
+        // margins say so: an airborne status never reads secure margins, nor a "never" limit angle.
+        slide = slide.min(0.0);
+        liftoff = liftoff.min(0.0);
     }
     Margins { slide: clamp_margin(slide), liftoff: clamp_margin(liftoff), critical_wheel, pressing_n }
 }
@@ -135,9 +142,9 @@ pub fn assess(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Assessment {
 /// The criteria applied to a 3-wheel solution already computed for `deck`.
 pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equilibrium) -> Assessment {
     let margins = margins(ac, cfg, &eq);
+    let airborne = margins.pressing_n <= 0.0;
     let slide_active = margins.slide <= 0.0;
     let liftoff_active = margins.liftoff <= 0.0;
-    let airborne = margins.pressing_n <= 0.0;
     let mut out = Assessment {
         equilibrium: eq,
         margins,

@@ -19,8 +19,11 @@ pub mod frames;
 pub mod limits;
 
 pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
-pub use aircraft::{Aircraft, DataError, Gear, RESOURCE_FILE_NAME, SH2F_TOML, Wheel};
-pub use conditions::{Config, DeckState, InputError};
+pub use aircraft::{
+    Aircraft, DataError, Gear, RESOURCE_FILE_NAME, SH2F_TOML, STABILITY_WARNING_FRACTION, StabilityAxis,
+    StabilityLimit, Wheel,
+};
+pub use conditions::{BOUNDS, Bound, Config, DeckState, InputError, bound};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
 pub use equilibrium::{Equilibrium, Prepared, solve};
 pub use frames::STANDARD_GRAVITY;

@@ -51,7 +51,7 @@ pub struct Args {
     #[arg(long, default_value_t = 13)]
     pub speeds: usize,
     /// Highest relative wind speed over the deck, kt.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 60.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 60.0)]
     pub max_speed_kt: f64,
     /// Side the allowable roll is read on (the CSV always holds both sides).
     #[arg(long, value_enum, default_value_t = EnvelopeSide::Both)]

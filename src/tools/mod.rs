@@ -8,6 +8,7 @@ pub mod fmu_docs;
 pub mod history_plot;
 pub mod linechart;
 pub mod motion;
+pub mod output;
 pub mod package;
 pub mod png;
 pub mod polar;
@@ -29,6 +30,11 @@ pub struct ToolError {
 impl ToolError {
     pub fn new(message: impl Into<String>) -> ToolError {
         ToolError { message: message.into(), code: 1 }
+    }
+
+    /// A failure already explained (standard output closed by its reader): no message, exit code 1.
+    pub fn quiet() -> ToolError {
+        ToolError { message: String::new(), code: 1 }
     }
 
     /// Bad input from the user (option, file, line): exit code 2.

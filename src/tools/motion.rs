@@ -33,10 +33,10 @@ pub struct Args {
     #[arg(long)]
     pub sea_state: Option<u32>,
     /// Record length, s (sampled every 1/3 s).
-    #[arg(long, required_unless_present = "print_ship", allow_negative_numbers = true)]
+    #[arg(long, required_unless_present = "print_ship", allow_hyphen_values = true)]
     pub duration: Option<f64>,
     /// Wave heading relative to the bow, deg: 180 head seas, 90 beam seas from port, 0 following.
-    #[arg(long, default_value_t = 90.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 90.0, allow_hyphen_values = true)]
     pub heading_to_waves: f64,
     /// Random seed: the same seed gives the same file.
     #[arg(long, default_value_t = 1)]
@@ -45,13 +45,13 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Significant wave height, m (overrides the sea state's).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub hs: Option<f64>,
     /// Spectral peak period, s (overrides the sea state's).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub tp: Option<f64>,
     /// Ship speed, kt [default: the ship data's, 15 kt].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub speed_kt: Option<f64>,
     /// Directional spreading.
     #[arg(long, value_enum, default_value_t = SpreadingArg::None)]

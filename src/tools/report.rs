@@ -33,7 +33,7 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub reference: Option<PathBuf>,
     /// Wind speed of the wind-angle figure and of the dashed windy curves of the others, kt.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 30.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 30.0)]
     pub wind_speed_kt: f64,
 }
 

@@ -46,10 +46,10 @@ pub struct Args {
     #[command(flatten)]
     pub condition: ConditionArgs,
     /// Relative wind speed over the deck, kt, held over the run [default: the file's wind.speed, else 0].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub wind_speed_kt: Option<f64>,
     /// Where the wind comes from, deg from the bow, + toward port [default: the file's wind.direction, else 90].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub wind_dir_deg: Option<f64>,
     /// Write every FMU output to this CSV (time, INTERFACE.md output names, SI; plus the input ship.roll).
     #[arg(long, value_name = "FILE")]

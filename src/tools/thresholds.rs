@@ -43,31 +43,31 @@ pub enum TailWheelArg {
 #[derive(clap::Args, Debug, Clone)]
 pub struct ConditionArgs {
     /// Tyre-deck friction coefficient (0.7 dry, 0.5 worn, 0.3 wet, 0.15 oily).
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
     pub friction: f64,
     /// Friction-utilisation factor eta in (0, 1] [default: the aircraft file's].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub friction_efficiency: Option<f64>,
     /// Helicopter axis from the ship's axis, deg, + nose to port.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub heading_deg: f64,
     /// Deck lateral acceleration (ship.accelY) in g, + deck accelerating to port.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub lat_accel_g: f64,
     /// Deck vertical acceleration (ship.accelZ) in g, + up, gravity excluded.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub vert_accel_g: f64,
     /// Rotor state.
     #[arg(long, value_enum, default_value_t = RotorArg::Turning)]
     pub rotor: RotorArg,
     /// Stopped blade no. 1 from the nose, deg, + toward port.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub blade_azimuth_deg: f64,
     /// Tail wheel locked (carries side force) or castoring.
     #[arg(long, value_enum, default_value_t = TailWheelArg::Locked)]
     pub tail_wheel: TailWheelArg,
     /// Gross weight, lbf [default: the aircraft file's].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub weight_lbf: Option<f64>,
     /// Aircraft data file (TOML) [default: built-in SH-2F].
     #[arg(long, value_name = "FILE")]
@@ -126,10 +126,10 @@ pub struct Args {
     #[command(flatten)]
     pub condition: ConditionArgs,
     /// Relative wind speed over the deck, kt.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub wind_speed_kt: f64,
     /// Where the wind comes from, deg from the bow, + toward port (90 = port beam).
-    #[arg(long, default_value_t = 90.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 90.0, allow_hyphen_values = true)]
     pub wind_dir_deg: f64,
     /// Which side: starboard (+ roll, starboard down), port (- roll), or both (smaller magnitude).
     #[arg(long, value_enum, default_value_t = SideArg::Starboard)]
