@@ -4,6 +4,7 @@
 use helideck::analysis::calibration::{calibration_record, parse_reference};
 use std::path::PathBuf;
 
+use super::output::{self, Format, Target};
 use super::{ToolError, load_aircraft};
 
 #[derive(clap::Args, Debug)]
@@ -24,15 +25,16 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let text = std::fs::read_to_string(&args.reference)
         .map_err(|e| ToolError::input(format!("--reference {}: {e}", args.reference.display())))?;
     let cells = parse_reference(&text).map_err(|e| ToolError::input(format!("{}: {e}", args.reference.display())))?;
-    let record = calibration_record(&ac, &cells);
     if args.out.as_os_str() == "-" {
-        print!("{record}");
-    } else {
-        if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
-        }
-        std::fs::write(&args.out, &record).map_err(|e| ToolError::new(format!("{}: {e}", args.out.display())))?;
-        eprintln!("wrote {}", args.out.display());
+        return output::print(&calibration_record(&ac, &cells));
     }
+    if let Some(dir) = args.out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| ToolError::input(format!("--out {}: {e}", dir.display())))?;
+    }
+    // The output checked and staged before the fit; renamed into place once written.
+    let mut target = Target::new("--out", &args.out, Format::Text)?;
+    target.write_all(calibration_record(&ac, &cells).as_bytes())?;
+    output::commit(vec![target])?;
+    eprintln!("wrote {}", args.out.display());
     Ok(())
 }

@@ -15,6 +15,7 @@ use helideck::fmi::variables::{Causality, DEFAULT_STEP_SIZE, GUID, MODEL_IDENTIF
 
 use super::ToolError;
 use super::fmu::{Instance, Library, file_uri};
+use super::output::{self, Format, Target, outln};
 use super::package;
 use super::units;
 
@@ -54,10 +55,10 @@ pub fn run() -> Result<(), ToolError> {
     let dir = package::fmu_dir();
     let fmu = dir.join(format!("{MODEL_IDENTIFIER}.fmu"));
     package::package(&library, &fmu)?;
-    println!("Packaged the FMU: {}", fmu.display());
-    println!(
+    outln!("Packaged the FMU: {}", fmu.display())?;
+    outln!(
         "  (modelDescription.xml, binaries/linux64/{MODEL_IDENTIFIER}.so, resources/sh2f.toml, documentation/index.html)"
-    );
+    )?;
 
     let unzipped = dir.join(MODEL_IDENTIFIER);
     package::extract(&fmu, &unzipped)?;
@@ -126,20 +127,22 @@ pub fn run() -> Result<(), ToolError> {
     check(inst.terminate(), "fmi2Terminate", &inst)?;
     drop(inst);
     let csv_path = dir.join("default_run.csv");
-    std::fs::write(&csv_path, csv).map_err(|e| ToolError::new(format!("{}: {e}", csv_path.display())))?;
+    let mut target = Target::new("results", &csv_path, Format::Text)?;
+    target.write_all(csv.as_bytes())?;
+    output::commit(vec![target])?;
 
-    println!();
-    println!(
+    outln!("")?;
+    outln!(
         "Default scenario through the FMU's C ABI: deck roll ramping from 0 to {RAMP_END_DEG} deg (starboard side down) over {RAMP_TIME_S} s,"
-    );
-    println!(
+    )?;
+    outln!(
         "{WIND_KT} kt wind from the port beam, worn deck (friction {FRICTION}), rotor turning, step {h:.4} s ({steps} steps)."
-    );
-    println!(
+    )?;
+    outln!(
         "  At t = 0 the FMU predicts sliding at ship roll {:+.2} deg and wheel lift-off at {:+.2} deg (limit.slideRoll, limit.liftoffRoll).",
         deg(predicted.0),
         deg(predicted.1)
-    );
+    )?;
     let wheel_name = |w: i32| match w {
         1 => "right main wheel",
         2 => "left main wheel",
@@ -147,19 +150,24 @@ pub fn run() -> Result<(), ToolError> {
         _ => "no wheel",
     };
     let report = |what: &str, o: &Option<Onset>, with_wheel: bool| match o {
-        None => println!("  {what}: not within the {RAMP_END_DEG}-deg ramp."),
+        None => outln!("  {what}: not within the {RAMP_END_DEG}-deg ramp."),
         Some(o) => {
             let wheel = if with_wheel { format!(": the {} lifts", wheel_name(o.wheel)) } else { String::new() };
-            println!(
+            outln!(
                 "  {what} at t = {:.2} s, ship roll {:+.2} deg{wheel} (helicopter roll on its gear {:+.2} deg; wheel loads right/left/tail {:.0} / {:.0} / {:.0} lbf)",
-                o.t, o.roll_deg, o.helo_roll_deg, o.loads_lbf[0], o.loads_lbf[1], o.loads_lbf[2]
-            );
+                o.t,
+                o.roll_deg,
+                o.helo_roll_deg,
+                o.loads_lbf[0],
+                o.loads_lbf[1],
+                o.loads_lbf[2]
+            )
         }
     };
-    report("Starts to slide", &slide, false);
-    report("A wheel lifts off", &liftoff, true);
-    println!("Results, every step (SI units, FMU variable names as columns): {}", display(&csv_path));
-    println!("FMU: {} (load it in fmpy, libcosim or ecos; see the README)", display(&fmu));
+    report("Starts to slide", &slide, false)?;
+    report("A wheel lifts off", &liftoff, true)?;
+    outln!("Results, every step (SI units, FMU variable names as columns): {}", display(&csv_path))?;
+    outln!("FMU: {} (load it in fmpy, libcosim or ecos; see the README)", display(&fmu))?;
     Ok(())
 }
 

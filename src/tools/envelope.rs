@@ -5,10 +5,11 @@ use clap::ValueEnum;
 use helideck::analysis::envelope::{Envelope, Grid, Limiter, SideChoice, envelope};
 use helideck::model::Side;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use super::ToolError;
+use super::output::{self, Format, Target};
 use super::polar::{self, Labels, Show};
 use super::thresholds::ConditionArgs;
 use super::units::{KN_PER_MPS, kt_to_mps};
@@ -111,7 +112,7 @@ pub fn condition_line(c: &ConditionArgs, ac: &helideck::model::Aircraft, cfg: &h
 }
 
 /// CSV: one row per grid point. Rolls are signed deg (+ starboard down); empty = not reached within 60 deg.
-fn write_csv(path: &PathBuf, env: &Envelope, choice: SideChoice, condition: &str) -> Result<(), ToolError> {
+fn csv_text(env: &Envelope, choice: SideChoice, condition: &str) -> String {
     let mut out = String::new();
     out.push_str(&format!("# helideck envelope: {condition}\n"));
     out.push_str("# direction_deg: relative wind FROM, deg off the bow, + toward port (90 = port beam); speed_kt: relative wind over the deck\n");
@@ -145,7 +146,7 @@ fn write_csv(path: &PathBuf, env: &Envelope, choice: SideChoice, condition: &str
             lim.name()
         ));
     }
-    std::fs::write(path, out).map_err(|e| ToolError::new(format!("{}: {e}", path.display())))
+    out
 }
 
 fn side_name(s: Side) -> &'static str {
@@ -182,20 +183,15 @@ fn print_table(env: &Envelope, choice: SideChoice) -> Result<(), ToolError> {
         }
         s.push('\n');
     }
-    std::io::stdout().write_all(s.as_bytes())?;
-    Ok(())
+    output::print(&s)
 }
 
 pub fn run(args: &Args) -> Result<(), ToolError> {
     let grid = grid_of(args)?;
     let (ac, cfg, deck) = args.condition.resolve()?;
-    for (flag, p) in [("--out", Some(&args.out)), ("--csv", args.csv.as_ref())] {
-        if let Some(p) = p {
-            if p.is_dir() {
-                return Err(ToolError::input(format!("{flag} {}: is a directory", p.display())));
-            }
-        }
-    }
+    // Every output checked and staged before any work; renamed into place together at the end.
+    let mut chart = Target::new("--out", &args.out, Format::Png)?;
+    let mut csv = args.csv.as_deref().map(|p| Target::new("--csv", p, Format::Text)).transpose()?;
     let bar = ProgressBar::new(grid.len() as u64);
     if std::io::stderr().is_terminal() {
         bar.set_style(
@@ -210,8 +206,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
 
     let choice: SideChoice = args.side.into();
     let condition = condition_line(&args.condition, &ac, &cfg);
-    if let Some(csv) = &args.csv {
-        write_csv(csv, &env, choice, &condition)?;
+    if let Some(t) = csv.as_mut() {
+        t.write_all(csv_text(&env, choice, &condition).as_bytes())?;
     }
     let what = match args.show {
         Show::Allowable => "allowable ship roll",
@@ -224,7 +220,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         condition,
         heading_rad: cfg.heading_rad,
     };
-    polar::draw(&args.out, &env, choice, args.show, &labels)?;
+    polar::draw(&mut chart, &env, choice, args.show, &labels)?;
+    output::commit(std::iter::once(chart).chain(csv).collect())?;
     if !args.quiet {
         print_table(&env, choice)?;
     }

@@ -4,7 +4,10 @@
 use helideck::analysis::simulate::{StepOutput, Summary, intervals};
 use plotters::prelude::*;
 use std::error::Error;
-use std::path::Path;
+
+use super::ToolError;
+use super::output::Target;
+use super::png::Area;
 
 use super::units::n_to_lbf;
 
@@ -31,9 +34,15 @@ fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
     (lo - pad * span, hi + pad * span)
 }
 
-/// Draws the three-panel figure (1400 x 1050 px) to `path`.
-pub fn draw(path: &Path, outputs: &[StepOutput], summary: &Summary, label: &str) -> Result<(), Box<dyn Error>> {
-    let root = BitMapBackend::new(path, (1400, 1050)).into_drawing_area();
+/// Draws the three-panel figure (1400 x 1050 px) to `target` (PNG).
+pub fn draw(target: &mut Target, outputs: &[StepOutput], summary: &Summary, label: &str) -> Result<(), ToolError> {
+    let path = target.path().display().to_string();
+    super::png::write(target, (1400, 1050), |root| {
+        panels(root, outputs, summary, label).map_err(|e| ToolError::new(format!("{path}: drawing failed: {e}")))
+    })
+}
+
+fn panels(root: &Area<'_>, outputs: &[StepOutput], summary: &Summary, label: &str) -> Result<(), Box<dyn Error>> {
     root.fill(&WHITE)?;
     let (title, body) = root.split_vertically(60);
     title.draw(&Text::new(

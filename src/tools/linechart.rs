@@ -6,6 +6,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
+use super::output::Target;
+
 use super::ToolError;
 use super::png::{Area, draw_err};
 
@@ -235,10 +237,12 @@ fn panel(area: &Area<'_>, fig: &Figure, p: &Panel, last: bool, path: &Path) -> R
 }
 
 /// Writes `fig` to `path` (PNG), `width` px wide, `panel_h` px per panel.
-pub fn write(path: &Path, fig: &Figure, width: u32, panel_h: u32) -> Result<(), ToolError> {
+pub fn write(target: &mut Target, fig: &Figure, width: u32, panel_h: u32) -> Result<(), ToolError> {
+    let path_buf = target.path().to_path_buf();
+    let path = path_buf.as_path();
     let head = 44 + 24 * fig.subtitle.len() as u32;
     let h = head + panel_h * fig.panels.len() as u32 + 30;
-    super::png::write(path, (width, h), |root| {
+    super::png::write(target, (width, h), |root| {
         let err = draw_err(path);
         let ink = BLACK_INK.to_backend_color();
         let bold = TextStyle {

@@ -9,6 +9,7 @@ use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
 use super::ToolError;
+use super::output::{self, Format, Target};
 use super::timeseries::write_motion;
 use super::units::{KN_PER_MPS, kt_to_mps};
 
@@ -172,29 +173,26 @@ fn heading_words(beta_deg: f64) -> &'static str {
 
 pub fn run(args: &Args) -> Result<(), ToolError> {
     if args.print_ship {
-        print!("{}", helideck::analysis::motion::FRIGATE_TOML);
-        return Ok(());
+        return output::print(helideck::analysis::motion::FRIGATE_TOML);
     }
     let r = args.resolve()?;
+    // The output checked and staged before any work; renamed into place once written.
+    let mut target = args.out.as_deref().map(|p| Target::new("--out", p, Format::Text)).transpose()?;
     let generator = MotionGenerator::new(&r.ship, &r.sea, &r.synthesis).map_err(|e| ToolError::input(e.to_string()))?;
     let record = generator.series(r.duration_s, STEP_S);
 
-    let to_file = args.out.is_some();
-    match &args.out {
-        Some(path) => {
-            let file =
-                std::fs::File::create(path).map_err(|e| ToolError::input(format!("--out {}: {e}", path.display())))?;
-            let mut w = BufWriter::new(file);
-            write_motion(&mut w, &record)
-                .and_then(|_| w.flush())
-                .map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
+    let to_file = target.is_some();
+    match target.as_mut() {
+        Some(t) => {
+            t.write_with(|w| write_motion(w, &record))?;
         }
         None => {
             let stdout = std::io::stdout();
             let mut w = BufWriter::new(stdout.lock());
-            write_motion(&mut w, &record).and_then(|_| w.flush())?;
+            write_motion(&mut w, &record).and_then(|_| w.flush()).map_err(output::stdout_error)?;
         }
     }
+    output::commit(target.into_iter().collect())?;
 
     // The summary goes to standard output when the CSV went to a file, else to standard error.
     let p = predict(&r.ship, &r.sea);
@@ -239,9 +237,9 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         text += "(a record shorter than 30 min scatters about the spectral values)\n";
     }
     if to_file {
-        print!("{text}");
+        output::print(&text)
     } else {
-        eprint!("{text}");
+        let _ = std::io::stderr().write_all(text.as_bytes());
+        Ok(())
     }
-    Ok(())
 }

@@ -24,6 +24,11 @@ pub fn print(text: &str) -> Result<(), ToolError> {
     out.write_all(text.as_bytes()).and_then(|_| out.flush()).map_err(stdout_error)
 }
 
+/// A warning on standard error (`helideck: warning: ...`); a closed standard error is ignored.
+pub fn warn(text: &str) {
+    let _ = writeln!(std::io::stderr(), "helideck: warning: {text}");
+}
+
 /// `println!` through [`print`]: `outln!("{x}")?;`.
 macro_rules! outln {
     ($($arg:tt)*) => {
@@ -134,8 +139,8 @@ impl Target {
         Ok(())
     }
 
-    /// Writes through a buffered writer (`write` streams the content).
-    pub fn write_with(&mut self, write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> Result<(), ToolError> {
+    /// Writes the content `write` produces (formatted in memory, then written at once).
+    pub fn write_with(&mut self, write: impl FnOnce(&mut Vec<u8>) -> std::io::Result<()>) -> Result<(), ToolError> {
         let mut buf = Vec::new();
         write(&mut buf).map_err(|e| ToolError::new(format!("{} {}: {e}", self.option, self.path.display())))?;
         self.write_all(&buf)

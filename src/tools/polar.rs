@@ -9,6 +9,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
 
+use super::output::Target;
+
 use super::ToolError;
 use super::png::{Area, draw_err};
 use super::units::KN_PER_MPS;
@@ -484,7 +486,15 @@ fn colour_bar(
 }
 
 /// Writes the chart to `path` (PNG).
-pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels: &Labels) -> Result<(), ToolError> {
+pub fn draw(
+    target: &mut Target,
+    env: &Envelope,
+    choice: SideChoice,
+    show: Show,
+    labels: &Labels,
+) -> Result<(), ToolError> {
+    let path_buf = target.path().to_path_buf();
+    let path = path_buf.as_path();
     let err = draw_err(path);
     let fields: Vec<Field> = match show {
         Show::Allowable => vec![Field::Allowable],
@@ -514,7 +524,7 @@ pub fn draw(path: &Path, env: &Envelope, choice: SideChoice, show: Show, labels:
     let centre_x = |n: usize| 75 + radius + 40 + n as i32 * disc_w;
     let bar_x = centre_x(fields.len() - 1) + radius + 150;
     let (w, h) = (bar_x as u32 + 110, (cy + radius) as u32 + 190);
-    super::png::write(path, (w, h), |root| {
+    super::png::write(target, (w, h), |root| {
         root.draw(&Text::new(labels.title.clone(), (24, 28), bold(24.0, INK, HPos::Left, VPos::Center)))
             .map_err(&err)?;
         root.draw(&Text::new(labels.condition.clone(), (24, 60), text(17.0, INK, HPos::Left, VPos::Center)))

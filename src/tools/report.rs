@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 
 use super::ToolError;
 use super::linechart::{self, BLUE, Figure, GREEN, Line, Markers, Panel, Shape, VERMILION};
+use super::output::{self, Format, Target};
 use super::thresholds::ConditionArgs;
 use super::units::{kt_to_mps, n_to_lbf};
 
@@ -478,6 +479,14 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     };
     std::fs::create_dir_all(&args.out_dir)
         .map_err(|e| ToolError::input(format!("--out-dir {}: {e}", args.out_dir.display())))?;
+    // Every output (six figures and report.md) staged before any work; renamed into place together.
+    let specs = specs(&base, args.wind_speed_kt);
+    let mut figures = specs
+        .iter()
+        .map(|spec| Target::new("--out-dir", &args.out_dir.join(spec.file), Format::Png))
+        .collect::<Result<Vec<_>, _>>()?;
+    let md_path = args.out_dir.join("report.md");
+    let mut md_target = Target::new("--out-dir", &md_path, Format::Text)?;
     let cells: &[ReferenceCell] = reference.as_ref().map_or(&[], |(_, c)| c.as_slice());
     let mut md = String::new();
     md.push_str(&format!("# {name}: slide and lift-off thresholds\n\n"));
@@ -511,10 +520,9 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
          the legend; markers: reference cells whose condition lies on the solid curve. A gap means the criterion is not \
          reached within 60 deg of roll.\n\n",
     );
-    for (k, spec) in specs(&base, args.wind_speed_kt).iter().enumerate() {
+    for (k, (spec, target)) in specs.iter().zip(figures.iter_mut()).enumerate() {
         let fig = build_figure(&ac, &cfg, spec, cells, &name);
-        let path = args.out_dir.join(spec.file);
-        linechart::write(&path, &fig, 1300, 300)?;
+        linechart::write(target, &fig, 1300, 300)?;
         md.push_str(&format!(
             "### {}. {}\n\n![{}]({})\n\n{}\n\n",
             k + 1,
@@ -524,8 +532,10 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
             spec.caption
         ));
     }
-    let md_path = args.out_dir.join("report.md");
-    std::fs::write(&md_path, md).map_err(|e| ToolError::new(format!("{}: {e}", md_path.display())))?;
-    eprintln!("helideck report: wrote {} and 6 figures", md_path.display());
+    md_target.write_all(md.as_bytes())?;
+    let n = figures.len();
+    figures.push(md_target);
+    output::commit(figures)?;
+    eprintln!("helideck report: wrote {} and {n} figures", md_path.display());
     Ok(())
 }

@@ -4,10 +4,11 @@
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, StepOutput, Summary, run_parallel, summarize};
 use indicatif::{ProgressBar, ProgressStyle};
-use std::io::{BufWriter, IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use super::ToolError;
+use super::output::{self, Format, Target, outln};
 use super::thresholds::ConditionArgs;
 use super::timeseries::{read_motion, write_outputs};
 use super::units::{kt_to_mps, n_to_lbf};
@@ -58,10 +59,10 @@ pub struct Args {
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
     /// Compute limit.slideRoll and limit.liftoffRoll every step (the default).
-    #[arg(long, overrides_with = "no_limits")]
+    #[arg(long, conflicts_with = "no_limits")]
     pub limits: bool,
     /// Skip the limit-angle search (limit.* read 0, limit.valid 0).
-    #[arg(long, overrides_with = "limits")]
+    #[arg(long)]
     pub no_limits: bool,
     /// Print the summary as JSON.
     #[arg(long)]
@@ -91,9 +92,9 @@ fn input(args: &Args) -> Result<Input, ToolError> {
             }
             let file_wind = rec.has("wind.speed") || rec.has("wind.direction");
             let label = format!(
-                "{} ({} samples{})",
+                "{} ({}{})",
                 path.display(),
-                rec.samples.len(),
+                plural(rec.samples.len(), "sample"),
                 if file_wind { ", wind from the file" } else { "" }
             );
             let default_wind = if file_wind { None } else { Some((0.0, 90.0)) };
@@ -123,18 +124,17 @@ fn input(args: &Args) -> Result<Input, ToolError> {
     }
 }
 
+/// `1 sample`, `2 samples`.
+fn plural(n: usize, what: &str) -> String {
+    if n == 1 { format!("1 {what}") } else { format!("{n} {what}s") }
+}
+
 pub fn run(args: &Args) -> Result<(), ToolError> {
     let (ac, cfg, offsets) = args.condition.resolve()?;
-    for (name, v) in [("--wind-speed-kt", args.wind_speed_kt), ("--wind-dir-deg", args.wind_dir_deg)] {
-        if let Some(v) = v {
-            if !v.is_finite() || (name == "--wind-speed-kt" && v < 0.0) {
-                return Err(ToolError::input(format!(
-                    "{name} {v}: must be finite{}",
-                    if name == "--wind-speed-kt" { " and >= 0" } else { "" }
-                )));
-            }
-        }
-    }
+    super::thresholds::check_wind(args.wind_speed_kt, args.wind_dir_deg)?;
+    // Every output checked and staged before any work; renamed into place together at the end.
+    let mut out = args.out.as_deref().map(|p| Target::new("--out", p, Format::Text)).transpose()?;
+    let mut plot = args.plot.as_deref().map(|p| Target::new("--plot", p, Format::Png)).transpose()?;
     let Input { mut samples, lines, label, default_wind } = input(args)?;
     // Wind: an option overrides the file's column; without either, the default (calm, or the embedded case's).
     let wind_speed_kt = args.wind_speed_kt.or(default_wind.map(|w| w.0));
@@ -168,13 +168,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         })?;
     bar.finish_and_clear();
 
-    if let Some(path) = &args.out {
-        let file =
-            std::fs::File::create(path).map_err(|e| ToolError::input(format!("--out {}: {e}", path.display())))?;
-        let mut w = BufWriter::new(file);
-        write_outputs(&mut w, &outputs)
-            .and_then(|_| w.flush())
-            .map_err(|e| ToolError::new(format!("{}: {e}", path.display())))?;
+    if let Some(t) = out.as_mut() {
+        t.write_with(|w| write_outputs(w, &outputs))?;
     }
     let summary = summarize(&outputs);
     let wind = match (wind_speed_kt, wind_dir_deg) {
@@ -183,17 +178,16 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         (None, Some(d)) => format!("wind speed from the file, from {d} deg"),
         (None, None) => "wind from the file".into(),
     };
-    if let Some(path) = &args.plot {
+    if let Some(t) = plot.as_mut() {
         let title = format!("{label}; {wind}, friction {}, rotor {}", cfg.friction, cfg.rotor.name());
-        super::history_plot::draw(path, &outputs, &summary, &title)
-            .map_err(|e| ToolError::new(format!("--plot {}: {e}", path.display())))?;
+        super::history_plot::draw(t, &outputs, &summary, &title)?;
     }
+    output::commit(out.into_iter().chain(plot).collect())?;
     if args.json {
-        println!("{}", summary_json(&summary, with_limits));
-        return Ok(());
+        return outln!("{}", summary_json(&summary, with_limits));
     }
-    println!("{label}");
-    println!(
+    outln!("{label}")?;
+    outln!(
         "{}; friction {}, eta {:.4}, heading {} deg, rotor {}, tail wheel {}; limit angles {}",
         wind,
         cfg.friction,
@@ -202,11 +196,11 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         cfg.rotor.name(),
         if cfg.tail_wheel_locked { "locked" } else { "castoring" },
         if with_limits { "on" } else { "off" }
-    );
-    print_summary(&summary, &outputs);
+    )?;
+    print_summary(&summary, &outputs)?;
     for (flag, path) in [("--out", &args.out), ("--plot", &args.plot)] {
         if let Some(p) = path {
-            println!("{flag}: wrote {}", p.display());
+            outln!("{flag}: wrote {}", p.display())?;
         }
     }
     Ok(())
@@ -216,22 +210,22 @@ fn roll_at(outputs: &[StepOutput], t: f64) -> f64 {
     outputs.iter().find(|o| o.time_s == t).map_or(f64::NAN, |o| o.ship_roll_rad.to_degrees())
 }
 
-fn print_summary(s: &Summary, outputs: &[StepOutput]) {
+fn print_summary(s: &Summary, outputs: &[StepOutput]) -> Result<(), ToolError> {
     let first = |t: Option<f64>| match t {
         Some(t) => format!("{t:.2} s (ship roll {:+.2} deg)", roll_at(outputs, t)),
         None => "none".into(),
     };
-    println!("{:<22} {:.1} s, {} samples", "record", s.duration_s, s.samples);
-    println!("{:<22} {}", "first slide", first(s.first_slide_s));
-    println!("{:<22} {}", "first lift-off", first(s.first_liftoff_s));
-    println!("{:<22} {:.1} s ({:.2} %)", "time at risk", s.time_at_risk_s, 100.0 * s.risk_fraction);
-    println!("{:<22} {:.4} at {:.2} s", "min slide margin", s.min_slide_margin, s.min_slide_margin_time_s);
-    println!("{:<22} {:.4} at {:.2} s", "min lift-off margin", s.min_liftoff_margin, s.min_liftoff_margin_time_s);
-    println!("{:<22} {} ({:.1} per hour)", "slide events", s.slide_events, s.slide_events_per_hour);
-    println!("{:<22} {} ({:.1} per hour)", "lift-off events", s.liftoff_events, s.liftoff_events_per_hour);
-    println!("{:<22} {:.2} deg", "largest |ship roll|", s.max_abs_roll_rad.to_degrees());
+    outln!("{:<22} {:.1} s, {}", "record", s.duration_s, plural(s.samples, "sample"))?;
+    outln!("{:<22} {}", "first slide", first(s.first_slide_s))?;
+    outln!("{:<22} {}", "first lift-off", first(s.first_liftoff_s))?;
+    outln!("{:<22} {:.1} s ({:.2} %)", "time at risk", s.time_at_risk_s, 100.0 * s.risk_fraction)?;
+    outln!("{:<22} {:.4} at {:.2} s", "min slide margin", s.min_slide_margin, s.min_slide_margin_time_s)?;
+    outln!("{:<22} {:.4} at {:.2} s", "min lift-off margin", s.min_liftoff_margin, s.min_liftoff_margin_time_s)?;
+    outln!("{:<22} {} ({:.1} per hour)", "slide events", s.slide_events, s.slide_events_per_hour)?;
+    outln!("{:<22} {} ({:.1} per hour)", "lift-off events", s.liftoff_events, s.liftoff_events_per_hour)?;
+    outln!("{:<22} {:.2} deg", "largest |ship roll|", s.max_abs_roll_rad.to_degrees())?;
     let peak = outputs.iter().map(|o| o.gear_force_n[0].z.max(o.gear_force_n[1].z)).fold(0.0, f64::max);
-    println!("{:<22} {:.0} lbf", "largest main-wheel load", n_to_lbf(peak));
+    outln!("{:<22} {:.0} lbf", "largest main-wheel load", n_to_lbf(peak))
 }
 
 fn summary_json(s: &Summary, with_limits: bool) -> serde_json::Value {

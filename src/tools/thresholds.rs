@@ -6,6 +6,7 @@ use helideck::model::{Config, DeckState, RotorState, STANDARD_GRAVITY, Side};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
+use super::output::outln;
 use super::units::{kt_to_mps, lbf_to_n, n_to_lbf};
 use super::{ToolError, load_aircraft};
 
@@ -74,17 +75,80 @@ pub struct ConditionArgs {
     pub aircraft: Option<PathBuf>,
 }
 
+/// A number as typed: plain, or with an exponent when very large or small (1e300, not 300 digits).
+pub fn show_value(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") }
+}
+
+/// Refuses an option value outside the declared range of the FMU variable it feeds (modelDescription.xml
+/// min/max, [`helideck::model::BOUNDS`]), stated in the option's unit: `si_per_unit` converts the option's
+/// value to the variable's SI value. Exit 2, naming the option, the value and the range.
+pub fn check_option(option: &str, value: f64, variable: &str, si_per_unit: f64, unit: &str) -> Result<(), ToolError> {
+    let b = helideck::model::bound(variable).expect("a bounded FMU variable");
+    let si = value * si_per_unit;
+    if !(value.is_finite() && si >= b.min && si <= b.max) {
+        let show = |x: f64| format!("{}", (x / si_per_unit * 1e6).round() / 1e6);
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        return Err(ToolError::input(format!(
+            "{option} {}: must be in [{}, {}]{unit} (the FMU's {variable} range: {})",
+            show_value(value),
+            show(b.min),
+            show(b.max),
+            b.expected
+        )));
+    }
+    Ok(())
+}
+
 impl ConditionArgs {
-    /// The aircraft, configuration and (level, calm) deck state the options describe.
+    /// The aircraft, configuration and (level, calm) deck state the options describe. Every option is
+    /// checked against the range of the FMU variable it feeds; a weight at or above the gear's stability
+    /// limit is refused and one past [`helideck::model::STABILITY_WARNING_FRACTION`] of it warned about.
     pub fn resolve(&self) -> Result<(helideck::model::Aircraft, Config, DeckState), ToolError> {
+        let deg = 1f64.to_radians();
+        check_option("--friction", self.friction, "deck.friction", 1.0, "")?;
+        check_option("--heading-deg", self.heading_deg, "aircraft.heading", deg, "deg")?;
+        check_option("--blade-azimuth-deg", self.blade_azimuth_deg, "rotor.bladeAzimuth", deg, "deg")?;
+        check_option("--lat-accel-g", self.lat_accel_g, "ship.accelY", STANDARD_GRAVITY, "g")?;
+        check_option("--vert-accel-g", self.vert_accel_g, "ship.accelZ", STANDARD_GRAVITY, "g")?;
+        if let Some(eta) = self.friction_efficiency {
+            if !(eta > 0.0 && eta <= 1.0) {
+                return Err(ToolError::input(format!("--friction-efficiency {eta}: must be in (0, 1]")));
+            }
+        }
         let mut ac = load_aircraft(self.aircraft.as_deref())?;
         if let Some(w) = self.weight_lbf {
             if !(w.is_finite() && w > 0.0) {
                 return Err(ToolError::input(format!("--weight-lbf {w}: must be a positive weight")));
             }
+            let limit = ac.stability_limit();
+            let limit_lbf = n_to_lbf(limit.weight_n);
+            if lbf_to_n(w) >= limit.weight_n {
+                return Err(ToolError::input(format!(
+                    "--weight-lbf {w}: at or above the gear's static {} stability limit {limit_lbf:.0} lbf for this \
+                     aircraft (W h reaches the gear's {} stiffness; no equilibrium exists)",
+                    limit.axis.name(),
+                    limit.axis.name()
+                )));
+            }
             ac = ac
                 .with_mass_kg(lbf_to_n(w) / STANDARD_GRAVITY)
                 .map_err(|e| ToolError::input(format!("--weight-lbf {w}: {e}")))?;
+        }
+        let limit = ac.stability_limit();
+        let ratio = ac.weight_n / limit.weight_n;
+        if ac.stability_warning().is_some() {
+            super::output::warn(&format!(
+                "{:.0} lbf is {:.0} % of the gear's static {} stability limit {:.0} lbf: rotations on the gear are \
+                 amplified {:.1} times by the weight's overturning moment and the small-rotation model loses accuracy \
+                 (helideck warns from {:.0} %)",
+                n_to_lbf(ac.weight_n),
+                100.0 * ratio,
+                limit.axis.name(),
+                n_to_lbf(limit.weight_n),
+                1.0 / (1.0 - ratio),
+                100.0 * helideck::model::STABILITY_WARNING_FRACTION
+            ));
         }
         let cfg = Config {
             friction: self.friction,
@@ -104,21 +168,24 @@ impl ConditionArgs {
             ),
             ..Default::default()
         };
-        for (name, v) in [("--lat-accel-g", self.lat_accel_g), ("--vert-accel-g", self.vert_accel_g)] {
-            if !v.is_finite() {
-                return Err(ToolError::input(format!("{name} {v}: must be finite")));
-            }
-        }
         Ok((ac, cfg, deck))
+    }
+
+    /// The condition's accelerations and weight in words (the table headers).
+    pub fn describe_loads(&self, ac: &helideck::model::Aircraft) -> String {
+        format!(
+            "{:.0} lbf, lateral accel {} g, vertical accel {} g",
+            n_to_lbf(ac.weight_n),
+            self.lat_accel_g,
+            self.vert_accel_g
+        )
     }
 }
 
-/// Renames an FMU variable in a validation message to the command-line option that sets it.
+/// Renames an FMU variable in a validation message to the command-line option that sets it (the
+/// options in degrees are range-checked in degrees before, so none reaches here).
 fn option_of(msg: &str) -> String {
-    msg.replace("deck.frictionEfficiency", "--friction-efficiency")
-        .replace("deck.friction", "--friction")
-        .replace("aircraft.heading", "--heading-deg (in rad)")
-        .replace("rotor.bladeAzimuth", "--blade-azimuth-deg (in rad)")
+    msg.replace("deck.frictionEfficiency", "--friction-efficiency").replace("deck.friction", "--friction")
 }
 
 #[derive(clap::Args, Debug)]
@@ -158,14 +225,25 @@ fn json_point(p: &Option<ThresholdPoint>, slide: bool) -> serde_json::Value {
     }
 }
 
+/// Wind options against the FMU's wind.speed and wind.direction ranges (shared with simulate and report).
+pub fn check_wind(speed_kt: Option<f64>, dir_deg: Option<f64>) -> Result<(), ToolError> {
+    if let Some(kt) = speed_kt {
+        check_option("--wind-speed-kt", kt, "wind.speed", kt_to_mps(1.0), "kt")?;
+    }
+    if let Some(d) = dir_deg {
+        check_option("--wind-dir-deg", d, "wind.direction", 1f64.to_radians(), "deg")?;
+    }
+    Ok(())
+}
+
+/// A threshold at 0.00 deg: the criterion is met on a level deck already.
+fn at_level(p: &ThresholdPoint) -> bool {
+    p.ship_roll_rad.to_degrees().abs() < 0.005
+}
+
 pub fn run(args: &Args) -> Result<(), ToolError> {
     let (ac, cfg, mut deck) = args.condition.resolve()?;
-    if !(args.wind_speed_kt.is_finite() && args.wind_speed_kt >= 0.0) {
-        return Err(ToolError::input(format!("--wind-speed-kt {}: must be finite and >= 0", args.wind_speed_kt)));
-    }
-    if !args.wind_dir_deg.is_finite() {
-        return Err(ToolError::input(format!("--wind-dir-deg {}: must be finite", args.wind_dir_deg)));
-    }
+    check_wind(Some(args.wind_speed_kt), Some(args.wind_dir_deg))?;
     deck.wind_speed_mps = kt_to_mps(args.wind_speed_kt);
     deck.wind_direction_rad = args.wind_dir_deg.to_radians();
     let side = match args.side {
@@ -176,34 +254,62 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let t = thresholds(&ac, &cfg, &deck, side);
     if args.json {
         let v = serde_json::json!({ "slide": json_point(&t.slide, true), "liftoff": json_point(&t.liftoff, false) });
-        println!("{v}");
-        return Ok(());
+        return outln!("{v}");
     }
-    println!(
-        "{}: friction {}, eta {:.4}, wind {} kt from {} deg, heading {} deg, rotor {}, tail wheel {}",
-        ac.name,
+    outln!(
+        "{}: {}; friction {}, eta {:.4}, wind {} kt from {} deg, heading {} deg, rotor {}, tail wheel {}; {} side",
+        super::envelope::short_name(&ac.name),
+        args.condition.describe_loads(&ac),
         cfg.friction,
         cfg.friction_efficiency,
         args.wind_speed_kt,
         args.wind_dir_deg,
         args.condition.heading_deg,
         cfg.rotor.name(),
-        if cfg.tail_wheel_locked { "locked" } else { "castoring" }
-    );
-    println!("{:<9} {:>10} {:>10} {:>10} {:>10} {:>10}", "event", "ship roll", "helo roll", "right", "left", "tail");
-    println!("{:<9} {:>10} {:>10} {:>10} {:>10} {:>10}", "", "deg", "deg", "lbf", "lbf", "lbf");
-    for (name, p) in [("slide", &t.slide), ("lift-off", &t.liftoff)] {
+        if cfg.tail_wheel_locked { "locked" } else { "castoring" },
+        match args.side {
+            SideArg::Starboard => "starboard-down (+ roll)",
+            SideArg::Port => "port-down (- roll)",
+            SideArg::Both => "either (smaller magnitude)",
+        }
+    )?;
+    outln!("{:<9} {:>10} {:>10} {:>10} {:>10} {:>10}", "event", "ship roll", "helo roll", "right", "left", "tail")?;
+    outln!("{:<9} {:>10} {:>10} {:>10} {:>10} {:>10}", "", "deg", "deg", "lbf", "lbf", "lbf")?;
+    for (name, p, already) in [
+        ("slide", &t.slide, "already sliding on a level deck"),
+        ("lift-off", &t.liftoff, "a wheel already off on a level deck"),
+    ] {
         match p {
-            None => println!("{name:<9} {:>10}", "none within 60 deg"),
-            Some(p) => println!(
-                "{name:<9} {:>10.2} {:>10.2} {:>10.0} {:>10.0} {:>10.0}{}",
+            None => outln!("{name:<9} {:>10}", "none within 60 deg")?,
+            Some(p) => outln!(
+                "{name:<9} {:>10.2} {:>10.2} {:>10.0} {:>10.0} {:>10.0}{}{}",
                 p.ship_roll_rad.to_degrees(),
                 p.helo_roll_rad.to_degrees(),
                 n_to_lbf(p.wheel_normal_n[0]),
                 n_to_lbf(p.wheel_normal_n[1]),
                 n_to_lbf(p.wheel_normal_n[2]),
-                if p.beyond_liftoff { "  (beyond lift-off)" } else { "" }
-            ),
+                if p.beyond_liftoff { "  (beyond lift-off)" } else { "" },
+                if at_level(p) { format!("  ({already})") } else { String::new() }
+            )?,
+        }
+    }
+    // One side read: say so when the other side is reached at a smaller roll.
+    let other = match args.side {
+        SideArg::Starboard => Some((Side::Port, "port", "port")),
+        SideArg::Port => Some((Side::Starboard, "starboard", "starboard")),
+        SideArg::Both => None,
+    };
+    if let Some((other_side, name, flag)) = other {
+        let o = thresholds(&ac, &cfg, &deck, other_side);
+        let mag = |p: &Option<ThresholdPoint>| p.map_or(f64::INFINITY, |p| p.ship_roll_rad.abs());
+        let worse: Vec<String> = [("slide", &t.slide, &o.slide), ("lift-off", &t.liftoff, &o.liftoff)]
+            .iter()
+            // worse by more than MODEL.md's 0.01-deg tie (a symmetric condition reads the same both sides)
+            .filter(|(_, this, that)| mag(that) < mag(this) - 0.01f64.to_radians())
+            .map(|(what, _, that)| format!("{what} at {:+.2} deg", that.map_or(0.0, |p| p.ship_roll_rad.to_degrees())))
+            .collect();
+        if !worse.is_empty() {
+            outln!("note: the {name}-down side is worse: {} (--side {flag} or --side both)", worse.join(", "))?;
         }
     }
     Ok(())

@@ -175,13 +175,14 @@ pub fn output_columns() -> Vec<&'static str> {
     v
 }
 
-/// Writes a run: [`output_columns`], SI (N, rad, m; margins 1; booleans and integers as 0/1/2/3).
+/// Writes a run: [`output_columns`], time exact (shortest round-trip), SI (N, rad, m; margins 1; booleans and integers as 0/1/2/3).
 pub fn write_outputs(w: &mut impl Write, outputs: &[StepOutput]) -> std::io::Result<()> {
     writeln!(w, "{}", output_columns().join(","))?;
     let integral =
         |name: &str| name.ends_with(".active") || name == "liftoff.wheel" || name == "limit.valid" || name == "status";
     for o in outputs {
-        write!(w, "{}", fixed(o.time_s, 6))?;
+        // time: shortest round-trip text (1e-300 and 0 stay apart)
+        write!(w, "{}", o.time_s)?;
         for (name, v) in OUTPUT_NAMES.iter().zip(o.values()) {
             if integral(name) {
                 write!(w, ",{}", v as i64)?;
