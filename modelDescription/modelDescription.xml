@@ -116,7 +116,7 @@
       description="Tyre-deck friction coefficient mu (0.5: worn deck, the reference analysis's case). Declared range [0, 2]; no tyre on a deck reaches 1.5; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
       <Real unit="1" start="0.5" min="0.0" max="2.0"/></ScalarVariable>
     <!-- index 14 --><ScalarVariable name="deck.frictionEfficiency" valueReference="13" causality="parameter" variability="tunable" initial="exact"
-      description="Friction-utilisation factor eta in (0, 1]: sliding starts at |F_xy| = eta mu N (0.6998216: fitted to the reference Table 1, the data file's value; 1 = plain Coulomb)">
+      description="Friction-utilisation factor eta, declared range (0, 1]: sliding starts at |F_xy| = eta mu N (0.6998216: fitted to the reference Table 1, the data file's value; 1 = plain Coulomb)">
       <Real unit="1" start="0.6998216" min="0" max="1"/></ScalarVariable>
     <!-- index 15 --><ScalarVariable name="aircraft.heading" valueReference="14" causality="parameter" variability="tunable" initial="exact"
       description="Helicopter longitudinal axis from the ship's; positive = nose to port. Declared range +-720 deg: angles wrap, a larger one is a unit mistake; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
