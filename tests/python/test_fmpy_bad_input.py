@@ -73,7 +73,12 @@ ABSURD = [
 def test_value_outside_declared_range_refused_like_nan(slave, variables, name, value):
     lo, hi = declared(variables, name)
     assert not (lo <= value <= hi), "the test value must lie outside the declared range"
-    s = slave()
+    if variables[name].variability == "fixed":  # settable up to fmi2ExitInitializationMode only
+        s = slave(init=False)
+        s.fmu.setupExperiment(startTime=0.0)
+        s.fmu.enterInitializationMode()
+    else:
+        s = slave()
     before = s.get(name)
     msgs = refused(s, lambda: s.set(name, value), name, "declared range")
     shown = repr(hi)[:-2] if repr(hi).endswith(".0") else repr(hi)  # Rust's shortest round-trip text
@@ -94,10 +99,15 @@ def test_mass_typed_in_newtons_refused_naming_the_limit(slave):
     """56,937 "kg" (the SH-2F's weight in N) is past the gear's stability limit: refused at the set."""
     s = slave(init=False)
     s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
     before = s.get("aircraft.mass")
-    msgs = refused(s, lambda: s.set("aircraft.mass", h.WEIGHT_N), "aircraft.mass", "stability limit")
+    msgs = refused(s, lambda: s.set("aircraft.mass", h.WEIGHT_N), "aircraft.mass", "stability limit", "56937")
     assert any("35364" in m for m in msgs), f"the limit (35,364 kg for the SH-2F) is not named: {msgs}"
     assert s.get("aircraft.mass") == before
+    s.fmu.reset()  # FMI 2.0 after fmi2Error
+    s.initialize()
+    s.step(H)
+    assert abs(sum(s.get(n) for n in h.NORMALS) - h.WEIGHT_N) <= 1e-6 * h.WEIGHT_N, "runs at the kept mass"
 
 
 def test_heavy_but_stable_mass_accepted_with_a_logged_warning(slave):
