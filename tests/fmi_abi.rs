@@ -280,7 +280,7 @@ fn differentiate_angles_derives_the_rates_from_successive_rolls() {
     let h = 0.5;
     for k in 0..4 {
         let roll = rate * h * k as f64;
-        assert_eq!(derived.set_real(&[vr::SHIP_ROLL, vr::SHIP_ROLL_RATE], &[roll, 99.0]), fmi2OK, "rate input ignored");
+        assert_eq!(derived.set_real(&[vr::SHIP_ROLL, vr::SHIP_ROLL_RATE], &[roll, 1.9]), fmi2OK, "rate input ignored");
         let told_rate = if k == 0 { 0.0 } else { rate };
         assert_eq!(told.set_real(&[vr::SHIP_ROLL, vr::SHIP_ROLL_RATE], &[roll, told_rate]), fmi2OK);
         assert_eq!(derived.do_step(k as f64 * h, h), fmi2OK);
@@ -911,10 +911,9 @@ fn physically_extreme_valid_conditions_give_finite_outputs_and_the_right_status(
     let tiny = 1e-300;
     assert_eq!(inst.do_step(0.0, tiny), fmi2OK);
     assert_eq!(inst.set_real(&[vr::SHIP_ROLL], &[1.0]), fmi2OK);
-    assert_eq!(inst.do_step(tiny, tiny), fmi2OK, "rate 1e300 rad/s is finite: {}", inst.last_message());
+    // a derived rate of 1e300 rad/s lies outside ship.rollRate's declared range (+-2 rad/s): refused
     let before = snapshot(&inst);
-    assert_eq!(inst.set_real(&[vr::SHIP_ROLL], &[-1.0]), fmi2OK);
-    assert_refused(&inst, inst.do_step(2.0 * tiny, tiny), &["ship.differentiateAngles", "ship.rollAccel"]);
+    assert_refused(&inst, inst.do_step(tiny, tiny), &["ship.differentiateAngles", "ship.rollRate"]);
     let after = snapshot(&inst);
     assert_eq!(
         (&after.0[variables::slot::GEAR_RIGHT_NORMAL_FORCE], &after.1),

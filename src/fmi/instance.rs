@@ -171,8 +171,13 @@ impl Scalar for f64 {
     fn load(v: &Values, slot: usize) -> f64 {
         v.real[slot]
     }
+    /// As typed: plain, or with an exponent when very large or small (1e300, not 301 digits).
     fn show(self) -> String {
-        format!("{self}")
+        if self != 0.0 && self.is_finite() && !(1e-4..1e9).contains(&self.abs()) {
+            format!("{self:e}")
+        } else {
+            format!("{self}")
+        }
     }
 }
 
