@@ -108,7 +108,13 @@ pub struct Variable {
 /// A unit's display units: (name, factor, offset), display value = factor * SI value + offset.
 pub type DisplayUnits = &'static [(&'static str, f64, f64)];
 
-include!(concat!(env!("OUT_DIR"), "/fmi_model_description.rs"));
+// The generated table holds the XML's literals, +-pi/2 bounds of ship.roll and ship.pitch among them.
+#[allow(clippy::approx_constant)]
+mod generated {
+    use super::*;
+    include!(concat!(env!("OUT_DIR"), "/fmi_model_description.rs"));
+}
+pub use generated::*;
 
 /// The model description shipped in the FMU, byte for byte the file the table was generated from.
 pub const MODEL_DESCRIPTION_XML: &str =

@@ -96,7 +96,7 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
         // no equilibrium exists: the helicopter is tipping whatever the rigid estimate says
         liftoff = liftoff.min(MARGIN_FLOOR);
     }
-    if !(pressing_n > 0.0) {
+    if pressing_n.is_nan() || pressing_n <= 0.0 {
         // Airborne: nothing presses the helicopter onto the deck, so no friction holds it and no wheel
         // carries load, whatever the in-plane load (which reads 0 when the loads were out of range). The
         // margins say so: an airborne status never reads secure margins, nor a "never" limit angle.
@@ -189,7 +189,7 @@ fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: Wheel) ->
     let gears = ac.gears(cfg.tail_wheel_locked);
     let n_total = -eq.load_n.z;
     let mut out = [Vector3::zeros(); 3];
-    if !(n_total > 0.0) {
+    if n_total.is_nan() || n_total <= 0.0 {
         return out;
     }
     // centre of the normal load in the deck plane; in-plane forces act in the contact plane, so it is
@@ -230,7 +230,7 @@ pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: Wheel) -> Opt
         (g, eq)
     };
     let (g0, eq0) = at(0.0);
-    if !(g0 > 0.0) {
+    if g0.is_nan() || g0 <= 0.0 {
         return None;
     }
     let (g1, eq1) = at(deck.roll_rad);
@@ -290,9 +290,9 @@ mod tests {
         };
         let eq = Prepared::new(&ac, &cfg, &deck).solve();
         let rigid = rigid_normal_loads(&ac, &eq);
-        for w in 0..3 {
+        for (w, r) in rigid.iter().enumerate() {
             assert!(
-                (rigid[w] - eq.gear_force_n[w].z).abs() < 1e-3 * ac.weight_n,
+                (r - eq.gear_force_n[w].z).abs() < 1e-3 * ac.weight_n,
                 "wheel {w}: {} vs {}",
                 rigid[w],
                 eq.gear_force_n[w].z
