@@ -124,8 +124,13 @@ impl Scalar for f64 {
     fn load(v: &Values, slot: usize) -> f64 {
         v.real[slot]
     }
+    /// As typed: plain, or with an exponent when very large or small (1e300, not 301 digits).
     fn show(self) -> String {
-        format!("{self}")
+        if self != 0.0 && self.is_finite() && !(1e-4..1e9).contains(&self.abs()) {
+            format!("{self:e}")
+        } else {
+            format!("{self}")
+        }
     }
 }
 
@@ -180,7 +185,7 @@ impl Instance {
         let mut stepper = Stepper::new(base);
         stepper
             .set_mass_kg(binding::mass_kg(&values))
-            .map_err(|e| format!("start value refused: {}", binding::describe_input(&e)))?;
+            .map_err(|e| format!("start value refused: aircraft.mass: {}", e.message))?;
         Ok(Instance {
             magic: INSTANCE_MAGIC,
             log,
@@ -262,7 +267,9 @@ impl Instance {
     /// fmi2Reset: as if freshly instantiated (same resources, logging as at instantiation).
     pub fn reset(&mut self) -> Answer {
         let start = Core::start();
-        self.stepper.set_mass_kg(binding::mass_kg(&start.values)).map_err(|e| binding::describe_input(&e))?;
+        self.stepper
+            .set_mass_kg(binding::mass_kg(&start.values))
+            .map_err(|e| format!("aircraft.mass: {}", e.message))?;
         self.stepper.reset();
         self.core = start;
         self.log.reset(self.logging_on_at_start);
@@ -402,7 +409,31 @@ impl Instance {
                 };
                 return Err(format!("{}: {why}; value {} refused", describe(*vr, var), value.show()));
             }
+            // The declared min/max of modelDescription.xml (where the model stops meaning anything).
             value.store(&mut candidate, var.slot);
+            let x = match T::TYPE {
+                VarType::Real => Some(candidate.real[var.slot]),
+                VarType::Integer => Some(f64::from(candidate.integer[var.slot])),
+                _ => None,
+            };
+            if let Some(x) = x {
+                if var.min.is_some_and(|lo| x < lo) || var.max.is_some_and(|hi| x > hi) {
+                    let bound = match (var.min, var.max) {
+                        (Some(lo), Some(hi)) => format!("[{lo}, {hi}]"),
+                        (Some(lo), None) => format!(">= {lo}"),
+                        (None, Some(hi)) => format!("<= {hi}"),
+                        (None, None) => String::new(),
+                    };
+                    let unit = var.unit.map_or(String::new(), |u| format!(" {u}"));
+                    return Err(format!(
+                        "{} = {}{unit} is refused: outside its declared range {bound}{unit} (modelDescription.xml); \
+                         the previous value {} is kept",
+                        var.name,
+                        value.show(),
+                        T::load(&self.core.values, var.slot).show()
+                    ));
+                }
+            }
             mass_changed |= var.slot == variables::slot::AIRCRAFT_MASS && T::TYPE == VarType::Real;
         }
         if let Err(e) = binding::validate(&candidate) {
@@ -416,7 +447,17 @@ impl Instance {
             return Err(format!("{}; the previous value {kept} is kept", binding::describe_input(&e)));
         }
         if mass_changed {
-            self.stepper.set_mass_kg(binding::mass_kg(&candidate)).map_err(|e| binding::describe_input(&e))?;
+            // The gear's static stability limit (INTERFACE.md "Physical validity"), and the warning before it.
+            self.stepper.set_mass_kg(binding::mass_kg(&candidate)).map_err(|e| {
+                format!(
+                    "aircraft.mass: {}; the previous value {} kg is kept",
+                    e.message,
+                    binding::mass_kg(&self.core.values)
+                )
+            })?;
+            if let Some(w) = self.stepper.aircraft().stability_warning() {
+                self.log.warning(&format!("aircraft.mass: {w}"));
+            }
         }
         self.core.values = candidate;
         if matches!(phase, SetPhase::Instantiated | SetPhase::Initialization) && !vrs.is_empty() {
@@ -431,7 +472,9 @@ impl Instance {
     /// Replaces the whole core and the stepper's memory (fmi2SetFMUstate); the snapshot was validated
     /// when it was made.
     pub fn restore(&mut self, core: &Core, memory: &StepMemory) -> Answer {
-        self.stepper.set_mass_kg(binding::mass_kg(&core.values)).map_err(|e| binding::describe_input(&e))?;
+        self.stepper
+            .set_mass_kg(binding::mass_kg(&core.values))
+            .map_err(|e| format!("aircraft.mass: {}", e.message))?;
         self.stepper.set_memory(*memory);
         self.core = *core;
         if self.log.enabled(variables::category::LOG_EVENTS) {

@@ -2,9 +2,73 @@
 //! (the FMU's inputs). SI units, MODEL.md section 2 signs.
 
 use nalgebra::Vector3;
+use std::f64::consts::{FRAC_PI_2, TAU};
 use std::fmt;
 
 use super::aero::RotorState;
+
+use super::frames::STANDARD_GRAVITY as G;
+
+/// A declared range: where the model stops meaning anything. modelDescription.xml declares the same
+/// `min`/`max` (tests/bounds.rs holds them equal), the FMU refuses a value outside at fmi2Set* and the
+/// command line refuses the options that feed it (exit 2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    pub field: Field,
+    pub min: f64,
+    pub max: f64,
+    /// The range in words, for the refusal (`expected ...`).
+    pub expected: &'static str,
+}
+
+/// Every bounded input and parameter (SI). Origins:
+/// - ship.roll, ship.pitch: +-90 deg; beyond it the deck is on its side or upside down.
+/// - rates +-2 rad/s (115 deg/s) and angular accelerations +-20 rad/s2: ten or more times a frigate's
+///   largest in sea state 8 (MOTION.md: about 10 deg/s and 15 deg/s2); past them the centripetal and
+///   tangential loads of a spot tens of metres off the axis exceed the linear-acceleration bound.
+/// - linear accelerations +-5 g: a ship's deck sees below 1 g in any sea (MOTION.md); at -1 g vertical the
+///   helicopter is already weightless (status airborne), 5 g is far past anything a deck carries.
+/// - wind.speed [0, 200] m/s (389 kt): past any hurricane gust; the earlier robustness work promised
+///   finite answers with the right status up to 200 m/s.
+/// - directions and heading +-720 deg: two turns either way (angles wrap; a larger angle is a unit mistake
+///   and loses digits in sin and cos).
+/// - rotor.thrust [-1e6, 1e6] N: 17 times the SH-2F's weight either way.
+/// - deck.friction [0, 2]: no tyre on a deck reaches 1.5 (reference analysis: 0.15 oily to 0.7 dry).
+/// - spot.x, y, z +-500 m: longer than any ship.
+pub const BOUNDS: [Bound; 19] = [
+    Bound { field: Field::ShipRoll, min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
+    Bound { field: Field::ShipPitch, min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
+    Bound { field: Field::ShipRollRate, min: -2.0, max: 2.0, expected: "within +-2 rad/s" },
+    Bound { field: Field::ShipPitchRate, min: -2.0, max: 2.0, expected: "within +-2 rad/s" },
+    Bound { field: Field::ShipRollAccel, min: -20.0, max: 20.0, expected: "within +-20 rad/s2" },
+    Bound { field: Field::ShipPitchAccel, min: -20.0, max: 20.0, expected: "within +-20 rad/s2" },
+    Bound { field: Field::ShipAccelX, min: -5.0 * G, max: 5.0 * G, expected: "within +-5 g (49.03325 m/s2)" },
+    Bound { field: Field::ShipAccelY, min: -5.0 * G, max: 5.0 * G, expected: "within +-5 g (49.03325 m/s2)" },
+    Bound { field: Field::ShipAccelZ, min: -5.0 * G, max: 5.0 * G, expected: "within +-5 g (49.03325 m/s2)" },
+    Bound { field: Field::WindSpeed, min: 0.0, max: 200.0, expected: "in [0, 200] m/s" },
+    Bound { field: Field::WindDirection, min: -2.0 * TAU, max: 2.0 * TAU, expected: "within +-4 pi rad (720 deg)" },
+    Bound { field: Field::RotorThrust, min: -1e6, max: 1e6, expected: "within +-1e6 N" },
+    Bound { field: Field::Friction, min: 0.0, max: 2.0, expected: "in [0, 2]" },
+    Bound { field: Field::FrictionEfficiency, min: 0.0, max: 1.0, expected: "in (0, 1]" },
+    Bound { field: Field::Heading, min: -2.0 * TAU, max: 2.0 * TAU, expected: "within +-4 pi rad (720 deg)" },
+    Bound { field: Field::BladeAzimuth, min: -2.0 * TAU, max: 2.0 * TAU, expected: "within +-4 pi rad (720 deg)" },
+    Bound { field: Field::SpotX, min: -500.0, max: 500.0, expected: "within +-500 m" },
+    Bound { field: Field::SpotY, min: -500.0, max: 500.0, expected: "within +-500 m" },
+    Bound { field: Field::SpotZ, min: -500.0, max: 500.0, expected: "within +-500 m" },
+];
+
+/// The declared range of `field`, if it has one.
+pub fn bound(field: Field) -> Option<&'static Bound> {
+    BOUNDS.iter().find(|b| b.field == field)
+}
+
+/// Refuses a value outside its declared range, NaN included.
+fn in_bounds(field: Field, value: f64) -> Result<(), InputError> {
+    match bound(field) {
+        Some(b) => check(field, value, value >= b.min && value <= b.max, b.expected),
+        None => check(field, value, true, "finite"),
+    }
+}
 
 /// Parameters that change rarely (FMU parameters).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,19 +103,19 @@ impl Config {
         }
     }
 
-    /// Refuses values outside their physical range, naming the field.
+    /// Refuses values outside their declared range ([`BOUNDS`]), naming the field.
     pub fn validate(&self) -> Result<(), InputError> {
-        check(Field::Friction, self.friction, self.friction.is_finite() && self.friction >= 0.0, ">= 0")?;
+        in_bounds(Field::Friction, self.friction)?;
         check(
             Field::FrictionEfficiency,
             self.friction_efficiency,
             self.friction_efficiency > 0.0 && self.friction_efficiency <= 1.0,
             "in (0, 1]",
         )?;
-        check(Field::Heading, self.heading_rad, self.heading_rad.is_finite(), "finite")?;
-        check(Field::BladeAzimuth, self.blade_azimuth_rad, self.blade_azimuth_rad.is_finite(), "finite")?;
+        in_bounds(Field::Heading, self.heading_rad)?;
+        in_bounds(Field::BladeAzimuth, self.blade_azimuth_rad)?;
         for (field, v) in [Field::SpotX, Field::SpotY, Field::SpotZ].into_iter().zip(self.spot_m.iter()) {
-            check(field, *v, v.is_finite(), "finite")?;
+            in_bounds(field, *v)?;
         }
         Ok(())
     }
@@ -79,7 +143,8 @@ pub struct DeckState {
 }
 
 impl DeckState {
-    /// Refuses non-finite inputs (and a negative wind speed), naming the field.
+    /// Refuses inputs outside their declared range ([`BOUNDS`]; NaN and infinities included), naming the
+    /// field.
     pub fn validate(&self) -> Result<(), InputError> {
         let v = [
             (Field::ShipRoll, self.roll_rad),
@@ -91,18 +156,14 @@ impl DeckState {
             (Field::ShipAccelX, self.accel_deck_mps2.x),
             (Field::ShipAccelY, self.accel_deck_mps2.y),
             (Field::ShipAccelZ, self.accel_deck_mps2.z),
+            (Field::WindSpeed, self.wind_speed_mps),
             (Field::WindDirection, self.wind_direction_rad),
             (Field::RotorThrust, self.rotor_thrust_n),
         ];
-        for (name, x) in v {
-            check(name, x, x.is_finite(), "finite")?;
+        for (field, x) in v {
+            in_bounds(field, x)?;
         }
-        check(
-            Field::WindSpeed,
-            self.wind_speed_mps,
-            self.wind_speed_mps.is_finite() && self.wind_speed_mps >= 0.0,
-            "finite and >= 0",
-        )
+        Ok(())
     }
 }
 

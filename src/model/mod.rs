@@ -20,8 +20,11 @@ pub mod limits;
 pub mod stepper;
 
 pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
-pub use aircraft::{Aircraft, DataError, Gear, RESOURCE_FILE_NAME, SH2F_TOML, Wheel};
-pub use conditions::{Config, DeckState, Field, InputError};
+pub use aircraft::{
+    Aircraft, DataError, Gear, RESOURCE_FILE_NAME, SH2F_TOML, STABILITY_WARNING_FRACTION, StabilityAxis,
+    StabilityLimit, Wheel,
+};
+pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
 pub use equilibrium::{Equilibrium, Prepared, solve};
 pub use frames::STANDARD_GRAVITY;

@@ -150,22 +150,14 @@ impl Stepper {
         &self.base
     }
 
-    /// Mass override, kg (the data file's weight otherwise); refused unless finite and > 0.
-    pub fn set_mass_kg(&mut self, mass_kg: f64) -> Result<(), InputError> {
+    /// Mass override, kg (the data file's weight otherwise): refused unless finite, > 0 and below the gear's
+    /// static stability limit ([`Aircraft::with_mass_kg`]); the aircraft is unchanged on a refusal.
+    pub fn set_mass_kg(&mut self, mass_kg: f64) -> Result<(), DataError> {
         if mass_kg.to_bits() == self.aircraft.mass_kg().to_bits() {
             return Ok(());
         }
-        self.aircraft = Self::at_mass(&self.base, mass_kg)?;
+        self.aircraft = self.base.with_mass_kg(mass_kg)?;
         Ok(())
-    }
-
-    /// The aircraft `base` at `mass_kg`, or the refusal naming the mass.
-    pub fn at_mass(base: &Aircraft, mass_kg: f64) -> Result<Aircraft, InputError> {
-        base.with_mass_kg(mass_kg).map_err(|_: DataError| InputError {
-            field: Field::Mass,
-            value: mass_kg,
-            expected: "finite and > 0 (kg)",
-        })
     }
 
     pub fn memory(&self) -> StepMemory {
