@@ -146,7 +146,7 @@
       description="true: derive rates and accelerations from ship.roll and ship.pitch by backward differences over the previous communication step (rates 0 on the first step, accelerations 0 on the first two) instead of reading the rate and acceleration inputs">
       <Boolean start="false"/></ScalarVariable>
     <!-- index 24 --><ScalarVariable name="output.limits" valueReference="23" causality="parameter" variability="tunable" initial="exact"
-      description="true: compute limit.slideRoll and limit.liftoffRoll every step (a seeded root search, the main cost of a step when on)">
+      description="true: compute limit.slideRoll and limit.liftoffRoll every step (a model-guided, certified root search, the main cost of a step when on)">
       <Boolean start="true"/></ScalarVariable>
 
     <!-- Outputs: the quasi-steady equilibrium for the inputs held over the last step -->
