@@ -44,3 +44,20 @@ def unzipdir(fmu_path, tmp_path_factory):
 def oracle(fmu_path):
     """`helideck thresholds --json --side both` for a condition, cached (the command is the reference)."""
     return functools.lru_cache(maxsize=None)(h.thresholds)
+
+
+@pytest.fixture
+def slave(model_description, unzipdir, request):
+    """A factory of initialized (or, with init=False, just instantiated) instances, all freed afterwards."""
+    from slave import Slave
+
+    made = []
+
+    def make(init=True, **start):
+        s = Slave(model_description, unzipdir, instance_name=f"{request.node.name}-{len(made)}", **start)
+        made.append(s)
+        return s.initialize() if init else s
+
+    yield make
+    for s in made:
+        s.free()

@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from ctypes import byref
 
+import pytest
 from fmpy import calloc, free
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -111,3 +113,20 @@ class Slave:
 
     def errors(self) -> list[str]:
         return [m for s, _c, m in self.messages if s >= 3]
+
+
+#: FMI 2.0 status codes as the logger reports them.
+FMI2_WARNING, FMI2_ERROR = 1, 3
+
+
+def refused(s: Slave, call, *fragments: str) -> list[str]:
+    """`call()` must raise fmi2Error and log an error message containing every one of `fragments`."""
+    before = len(s.messages)
+    with pytest.raises(FMICallException) as e:
+        call()
+    assert e.value.status == FMI2_ERROR, f"status {e.value.status}, expected fmi2Error"
+    new = [m for st, _c, m in s.messages[before:] if st >= FMI2_ERROR]
+    assert new, "fmi2Error without a logged error message"
+    for f in fragments:
+        assert any(f in m for m in new), f"no logged error names {f!r}: {new}"
+    return new

@@ -9,41 +9,12 @@ from __future__ import annotations
 import math
 
 import pytest
-from fmpy.fmi1 import FMICallException
 
 import helideck_fmu as h
-from slave import Slave
+from slave import FMI2_WARNING, Slave, refused
 
-FMI2_WARNING, FMI2_ERROR = 1, 3
 H = 1.0 / 3.0
 G = 9.80665
-
-
-@pytest.fixture
-def slave(model_description, unzipdir):
-    made = []
-
-    def make(init=True, **start):
-        s = Slave(model_description, unzipdir, instance_name=f"bad{len(made)}", **start)
-        made.append(s)
-        return s.initialize() if init else s
-
-    yield make
-    for s in made:
-        s.free()
-
-
-def refused(s: Slave, call, *fragments: str) -> list[str]:
-    """`call()` raises fmi2Error and a logged error message holds every fragment."""
-    before = len(s.messages)
-    with pytest.raises(FMICallException) as e:
-        call()
-    assert e.value.status == FMI2_ERROR, f"status {e.value.status}, expected fmi2Error"
-    new = [m for st, _c, m in s.messages[before:] if st >= FMI2_ERROR]
-    assert new, "fmi2Error without a logged error message"
-    for f in fragments:
-        assert any(f in m for m in new), f"no logged error holds {f!r}: {new}"
-    return new
 
 
 def declared(variables, name):

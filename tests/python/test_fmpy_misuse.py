@@ -11,41 +11,12 @@ from pathlib import Path
 
 import pytest
 from fmpy import extract
-from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave, fmi2LastSuccessfulTime, fmi2Terminated
 
 import helideck_fmu as h
-from slave import Slave
+from slave import FMI2_ERROR, FMI2_WARNING, Slave, refused
 
-FMI2_WARNING, FMI2_ERROR = 1, 3
 H = 0.1
-
-
-@pytest.fixture
-def slave(model_description, unzipdir):
-    made = []
-
-    def make(init=True, **start):
-        s = Slave(model_description, unzipdir, instance_name=f"misuse{len(made)}", **start)
-        made.append(s)
-        return s.initialize() if init else s
-
-    yield make
-    for s in made:
-        s.free()
-
-
-def refused(s: Slave, call, *names: str):
-    """`call()` must raise fmi2Error and log an error message containing every one of `names`."""
-    before = len(s.messages)
-    with pytest.raises(FMICallException) as e:
-        call()
-    assert e.value.status == FMI2_ERROR, f"status {e.value.status}, expected fmi2Error"
-    new = [m for st, _c, m in s.messages[before:] if st >= FMI2_ERROR]
-    assert new, "fmi2Error without a logged error message"
-    for n in names:
-        assert any(n in m for m in new), f"no logged error names {n!r}: {new}"
-    return new
 
 
 def recover(s: Slave):
