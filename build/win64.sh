@@ -18,7 +18,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 TRIPLE=x86_64-pc-windows-gnu
 TARGET_DIR=${HELIDECK_WIN64_TARGET_DIR:-$PWD/target/win64}
 BUILT=$TARGET_DIR/$TRIPLE/release/helideck.dll
-# what the FMU ships: the same DLL without its COFF symbol table (the exports stay), 2.1 MB instead of 3.0
+# what the FMU ships: the same DLL without its COFF symbol table (the exports stay), about a third smaller
 DLL=$TARGET_DIR/helideck.dll
 CARGO=${HELIDECK_WIN64_CARGO:-/usr/bin/cargo}
 RUSTC=${HELIDECK_WIN64_RUSTC:-/usr/bin/rustc}
