@@ -7,7 +7,7 @@
 use crate::model::{Config, DeckState, Field, InputError, RotorState, StepError, StepResult, StepSettings};
 use nalgebra::Vector3;
 
-use super::variables::{Values, VarType, Variable, lookup, slot, vr};
+use super::variables::{Values, Variable, lookup, slot, vr};
 
 /// The FMU variable that carries a model field.
 pub fn variable(field: Field) -> &'static Variable {
@@ -155,16 +155,6 @@ pub fn write_outputs(v: &mut Values, result: &StepResult) {
     let i = &mut v.integer;
     i[slot::LIFTOFF_WHEEL] = a.liftoff_wheel.map_or(0, |w| w.code());
     i[slot::STATUS] = a.status as i32;
-}
-
-/// A variable's value as a real number (Integer and Boolean as 0, 1, 2, ...), by its type and slot.
-pub fn value_of(v: &Values, var: &Variable) -> f64 {
-    match var.ty {
-        VarType::Real => v.real[var.slot],
-        VarType::Integer => f64::from(v.integer[var.slot]),
-        VarType::Boolean => f64::from(u8::from(v.boolean[var.slot])),
-        VarType::String => f64::NAN,
-    }
 }
 
 /// The status output (0 secure .. 3 airborne).
