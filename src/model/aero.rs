@@ -1,7 +1,7 @@
 //! Aerodynamic sets (MODEL.md section 3): fuselage (always), plus one rotor state: turning, stopped with
 //! blades extended, or folded. Everything returns force and moment about the c.g. in H axes.
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use std::f64::consts::{PI, TAU};
 
 use super::frames::{body_to_h, h_to_body};
@@ -158,9 +158,55 @@ pub enum RotorSet<'a> {
     Folded { table: &'a AeroTable },
 }
 
+/// How body axes and H axes map onto each other: the first-order small rotation of the quasi-steady model
+/// (MODEL.md section 2) or an exact rotation matrix (the dynamic mode, MODEL.md section 9).
+trait BodyMap {
+    fn to_body(&self, v_h: &Vector3<f64>) -> Vector3<f64>;
+    fn to_h(&self, v_b: &Vector3<f64>) -> Vector3<f64>;
+}
+
+/// `v_B = v_H - r x v_H`, `v_H = v_B + r x v_B`.
+struct SmallRotation<'r>(&'r Vector3<f64>);
+
+impl BodyMap for SmallRotation<'_> {
+    #[inline]
+    fn to_body(&self, v_h: &Vector3<f64>) -> Vector3<f64> {
+        h_to_body(self.0, v_h)
+    }
+    #[inline]
+    fn to_h(&self, v_b: &Vector3<f64>) -> Vector3<f64> {
+        body_to_h(self.0, v_b)
+    }
+}
+
+/// `v_H = R v_B`, `R` orthonormal.
+struct Rotation<'r>(&'r Matrix3<f64>);
+
+impl BodyMap for Rotation<'_> {
+    #[inline]
+    fn to_body(&self, v_h: &Vector3<f64>) -> Vector3<f64> {
+        self.0.tr_mul(v_h)
+    }
+    #[inline]
+    fn to_h(&self, v_b: &Vector3<f64>) -> Vector3<f64> {
+        self.0 * v_b
+    }
+}
+
 /// Total aerodynamic force and moment about the c.g., H axes, for helicopter rotation `r`.
 pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    let v_b = h_to_body(r, &inp.air_h_mps);
+    aero_load_with(inp, &SmallRotation(r))
+}
+
+/// [`aero_load`] for a helicopter at the exact attitude `body_to_h` (B relative to H, `v_H = R v_B`): the
+/// dynamic mode's large rotations (MODEL.md section 9).
+pub fn aero_load_rotated(inp: &AeroInputs<'_>, body_to_h: &Matrix3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    aero_load_with(inp, &Rotation(body_to_h))
+}
+
+#[inline]
+fn aero_load_with<M: BodyMap>(inp: &AeroInputs<'_>, map: &M) -> (Vector3<f64>, Vector3<f64>) {
+    let v_b = map.to_body(&inp.air_h_mps);
     let q_d = 0.5 * inp.density_kgpm3 * v_b.norm_squared();
     // Disc angle of attack, + when the air flows up through the disc, and the wind angle from the nose
     // (where the air comes FROM, + toward port) in body axes; only the tabulated sets need them.
@@ -192,8 +238,8 @@ pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vecto
     match inp.rotor {
         RotorSet::Turning { rotor, thrust_n } => {
             let lift_h = inp.up_h * (rotor.lift_per_upflow * v_b.z);
-            let thrust_h = body_to_h(r, &Vector3::new(0.0, 0.0, thrust_n));
-            let point_h = body_to_h(r, &rotor.point_b_m);
+            let thrust_h = map.to_h(&Vector3::new(0.0, 0.0, thrust_n));
+            let point_h = map.to_h(&rotor.point_b_m);
             force_h += lift_h + thrust_h;
             moment_h += point_h.cross(&(lift_h + thrust_h));
             if rotor.has_alpha_derivatives() {
@@ -219,7 +265,7 @@ pub fn aero_load(inp: &AeroInputs<'_>, r: &Vector3<f64>) -> (Vector3<f64>, Vecto
             moment_b += q_d * m;
         }
     }
-    (force_h + body_to_h(r, &force_b), moment_h + body_to_h(r, &moment_b))
+    (force_h + map.to_h(&force_b), moment_h + map.to_h(&moment_b))
 }
 
 /// Parameters of the stopped-rotor strip estimate (MODEL.md section 3; all estimates).

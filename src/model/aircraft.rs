@@ -83,6 +83,8 @@ struct FileGearUnit {
     kx: Quantity<f64>,
     ky: Quantity<f64>,
     kz: Quantity<f64>,
+    /// (cx, cy, cz), the dynamic mode's tyre and oleo damping (optional: [`default_damping`] otherwise).
+    damping: Option<Quantity<[f64; 3]>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -291,6 +293,10 @@ pub struct ThreeWheel {
     pub main_stiffness_npm: Vector3<f64>,
     /// Tail gear stiffness with the wheel locked; castoring zeroes kx and ky.
     pub tail_stiffness_npm: Vector3<f64>,
+    /// (cx, cy, cz) of each main gear and of the tail gear when the file gives them (dynamic mode;
+    /// [`default_damping`] otherwise).
+    pub main_damping_nspm: Option<Vector3<f64>>,
+    pub tail_damping_nspm: Option<Vector3<f64>>,
 }
 
 impl ThreeWheel {
@@ -308,8 +314,9 @@ pub struct ContactPoint {
     pub point_m: Vector3<f64>,
     /// (kx, ky, kz) as the file gives them, before the tyre law.
     pub stiffness_npm: Vector3<f64>,
-    /// (cx, cy, cz), N/(m/s): the dynamic mode's tyre and oleo damping.
-    pub damping_nspm: Vector3<f64>,
+    /// (cx, cy, cz), N/(m/s): the dynamic mode's tyre and oleo damping, when the file gives it
+    /// ([`default_damping`] otherwise).
+    pub damping_nspm: Option<Vector3<f64>>,
     pub tyre: Tyre,
 }
 
@@ -457,7 +464,39 @@ fn three_wheel(file: &AircraftFile) -> Result<ThreeWheel, DataError> {
         cg_height_m,
         main_stiffness_npm: main,
         tail_stiffness_npm: tail,
+        main_damping_nspm: damping(&gm.damping, "gear.main")?,
+        tail_damping_nspm: damping(&gt.damping, "gear.tail")?,
     })
+}
+
+/// A gear's optional `damping = { value = [cx, cy, cz], unit = "N/(m/s)" }`, refused when negative.
+fn damping(q: &Option<Quantity<[f64; 3]>>, gear: &str) -> Result<Option<Vector3<f64>>, DataError> {
+    let Some(q) = q else { return Ok(None) };
+    let field = format!("{gear}.damping");
+    let c = vector(q, &field, "N/(m/s)")?;
+    if c.iter().any(|v| *v < 0.0) {
+        return Err(err(&field, format!("({}, {}, {}): a negative damping is not physical", c.x, c.y, c.z)));
+    }
+    Ok(Some(c))
+}
+
+/// Fraction of critical damping of the default oleo (gear vertical) damping, MODEL.md section 9: an
+/// estimate for helicopter oleo-pneumatic gear (about 0.3 of critical in the heave mode).
+pub const DEFAULT_OLEO_DAMPING_RATIO: f64 = 0.3;
+/// Fraction of critical damping of the default tyre (in-plane) damping: an estimate (about 0.05 for tyres).
+pub const DEFAULT_TYRE_DAMPING_RATIO: f64 = 0.05;
+
+/// The documented default damping of a gear whose file gives none (MODEL.md section 9, estimates):
+/// `c = 2 zeta sqrt(k m)` per axis with `m = F0 / g` the mass the gear carries in the level static state,
+/// `zeta` [`DEFAULT_TYRE_DAMPING_RATIO`] for the tyre axes and [`DEFAULT_OLEO_DAMPING_RATIO`] for the oleo.
+pub fn default_damping(stiffness_npm: &Vector3<f64>, preload_n: f64) -> Vector3<f64> {
+    let m = preload_n.max(0.0) / STANDARD_GRAVITY;
+    let c = |zeta: f64, k: f64| 2.0 * zeta * (k * m).sqrt();
+    Vector3::new(
+        c(DEFAULT_TYRE_DAMPING_RATIO, stiffness_npm.x),
+        c(DEFAULT_TYRE_DAMPING_RATIO, stiffness_npm.y),
+        c(DEFAULT_OLEO_DAMPING_RATIO, stiffness_npm.z),
+    )
 }
 
 /// Deck-plane tolerance of the contact points' heights, m: in the level static state every contact touches
@@ -503,13 +542,7 @@ fn point_layout(file: &AircraftFile) -> Result<PointLayout, DataError> {
                 format!("({}, {}, {}): kx, ky must be >= 0 and kz > 0", k.x, k.y, k.z),
             ));
         }
-        let damping_nspm = match &c.damping {
-            Some(d) => vector(d, &format!("{f}.damping"), "N/(m/s)")?,
-            None => Vector3::zeros(),
-        };
-        if damping_nspm.iter().any(|v| *v < 0.0) {
-            return Err(err(&format!("{f}.damping"), "a negative damping is not physical"));
-        }
+        let damping_nspm = damping(&c.damping, &f)?;
         let tyre = Tyre::parse(&c.tyre).ok_or_else(|| {
             err(&format!("{f}.tyre"), format!("\"{}\" is none of \"braked\", \"locked\", \"castoring\"", c.tyre))
         })?;
@@ -747,11 +780,39 @@ impl Aircraft {
         self.lashings.iter().map(|l| l.name.as_str()).collect()
     }
 
-    /// Damping of contact point `i` (cx, cy, cz), N/(m/s); schema 1 files give none (zero).
+    /// Damping of contact point `i` (cx, cy, cz), N/(m/s), before the tyre law: the file's, or
+    /// [`default_damping`] of its stiffness and level-deck preload when the file gives none.
     pub fn gear_damping_nspm(&self, i: usize) -> Vector3<f64> {
-        match &self.layout {
-            GearLayout::ThreeWheel(_) => Vector3::zeros(),
+        let given = match &self.layout {
+            GearLayout::ThreeWheel(tw) if i < 2 => tw.main_damping_nspm,
+            GearLayout::ThreeWheel(tw) => tw.tail_damping_nspm,
             GearLayout::Points(p) => p.points[i].damping_nspm,
+        };
+        given.unwrap_or_else(|| {
+            let k = match &self.layout {
+                GearLayout::ThreeWheel(tw) if i < 2 => tw.main_stiffness_npm,
+                GearLayout::ThreeWheel(tw) => tw.tail_stiffness_npm,
+                GearLayout::Points(p) => p.points[i].stiffness_npm,
+            };
+            default_damping(&k, self.gears(true)[i].preload_n)
+        })
+    }
+
+    /// Whether the file gives contact point `i`'s damping (else [`default_damping`] applies).
+    pub fn gear_damping_given(&self, i: usize) -> bool {
+        match &self.layout {
+            GearLayout::ThreeWheel(tw) if i < 2 => tw.main_damping_nspm.is_some(),
+            GearLayout::ThreeWheel(tw) => tw.tail_damping_nspm.is_some(),
+            GearLayout::Points(p) => p.points[i].damping_nspm.is_some(),
+        }
+    }
+
+    /// The tyre law of contact point `i` (schema 1: braked mains, a locked tail wheel).
+    pub fn gear_tyre(&self, i: usize) -> Tyre {
+        match &self.layout {
+            GearLayout::ThreeWheel(_) if i < 2 => Tyre::Braked,
+            GearLayout::ThreeWheel(_) => Tyre::Locked,
+            GearLayout::Points(p) => p.points[i].tyre,
         }
     }
 

@@ -20,6 +20,9 @@ pub enum Status {
     Sliding = 1,
     Tipping = 2,
     Airborne = 3,
+    /// Dynamic mode only (MODEL.md section 9): the c.g. has passed over the line of the wheels still on
+    /// the deck; latched.
+    TippedOver = 4,
 }
 
 impl Status {
@@ -29,6 +32,7 @@ impl Status {
             Status::Sliding => "sliding",
             Status::Tipping => "tipping",
             Status::Airborne => "airborne",
+            Status::TippedOver => "tipped over",
         }
     }
 }

@@ -14,6 +14,7 @@ pub mod aero;
 pub mod aircraft;
 pub mod conditions;
 pub mod criteria;
+pub mod dynamic;
 pub mod equilibrium;
 pub mod frames;
 pub mod gear;
@@ -28,6 +29,7 @@ pub use aircraft::{
 };
 pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
+pub use dynamic::{DynamicError, DynamicParams, DynamicReport, DynamicState, Energy, Plant};
 pub use equilibrium::{Equilibrium, Prepared, solve};
 pub use frames::STANDARD_GRAVITY;
 pub use limits::{
