@@ -24,6 +24,51 @@ impl Record {
     pub fn ship_roll_rad(&self) -> f64 {
         self.result.deck.roll_rad
     }
+
+    /// What the FMU reports for this step: the dynamic mode's motion where it ran, else the quasi-steady
+    /// verdict.
+    pub fn reported(&self) -> Reported {
+        match &self.result.dynamic {
+            Some(d) => Reported {
+                slide_active: d.slide_active,
+                liftoff_active: d.liftoff_active,
+                status: d.status,
+                slide_margin: d.slide_margin,
+                liftoff_margin: d.liftoff_margin,
+                securing_margin: d.securing_margin,
+            },
+            None => {
+                let a = &self.result.assessment;
+                Reported {
+                    slide_active: a.slide_active,
+                    liftoff_active: a.liftoff_active,
+                    status: a.status,
+                    slide_margin: a.margins.slide,
+                    liftoff_margin: a.margins.liftoff,
+                    securing_margin: a.securing_margin,
+                }
+            }
+        }
+    }
+
+    /// The reported contact forces (deck on helicopter, H axes), file order.
+    pub fn gear_forces(&self) -> &[nalgebra::Vector3<f64>] {
+        match &self.result.dynamic {
+            Some(d) => &d.gear_force_n[..d.gear_count],
+            None => self.result.assessment.gear_forces(),
+        }
+    }
+}
+
+/// The flags and margins an FMU step reports, whichever the mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reported {
+    pub slide_active: bool,
+    pub liftoff_active: bool,
+    pub status: Status,
+    pub slide_margin: f64,
+    pub liftoff_margin: f64,
+    pub securing_margin: f64,
 }
 
 /// A sample the model refuses: its index in the record and the reason.
@@ -104,6 +149,10 @@ pub fn run_parallel(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Record>, SampleError> {
     use rayon::prelude::*;
+    if matches!(settings.mode, crate::model::Mode::Dynamic(_)) {
+        // the motion carries from step to step: one chunk
+        return run(ac, settings, samples, progress);
+    }
     let chunk_samples = chunk_samples.max(1);
     let starts: Vec<usize> = (0..samples.len()).step_by(chunk_samples).collect();
     let chunks: Vec<Result<Vec<Record>, SampleError>> = starts
@@ -176,7 +225,8 @@ pub fn summarize(outputs: &[Record]) -> Summary {
     };
     let (mut was_sliding, mut was_lifted) = (false, false);
     for (i, o) in outputs.iter().enumerate() {
-        let a = &o.result.assessment;
+        let r = o.reported();
+        let a = &r;
         if a.slide_active && s.first_slide_s.is_none() {
             s.first_slide_s = Some(o.time_s);
         }
@@ -195,11 +245,11 @@ pub fn summarize(outputs: &[Record]) -> Summary {
             let after = if i + 1 < n { outputs[i + 1].time_s - o.time_s } else { 0.0 };
             s.time_at_risk_s += 0.5 * (before + after);
         }
-        if a.margins.slide < s.min_slide_margin {
-            (s.min_slide_margin, s.min_slide_margin_time_s) = (a.margins.slide, o.time_s);
+        if a.slide_margin < s.min_slide_margin {
+            (s.min_slide_margin, s.min_slide_margin_time_s) = (a.slide_margin, o.time_s);
         }
-        if a.margins.liftoff < s.min_liftoff_margin {
-            (s.min_liftoff_margin, s.min_liftoff_margin_time_s) = (a.margins.liftoff, o.time_s);
+        if a.liftoff_margin < s.min_liftoff_margin {
+            (s.min_liftoff_margin, s.min_liftoff_margin_time_s) = (a.liftoff_margin, o.time_s);
         }
         s.max_abs_roll_rad = s.max_abs_roll_rad.max(o.ship_roll_rad().abs());
     }

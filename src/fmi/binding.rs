@@ -4,7 +4,10 @@
 //! unchanged (SI both sides). The tools use the same mapping, so `helideck simulate` writes exactly
 //! what the FMU reports.
 
-use crate::model::{Config, DeckState, Field, InputError, RotorState, StepError, StepResult, StepSettings};
+use crate::model::{
+    Config, DeckState, DynamicError, DynamicParams, DynamicReport, Field, InputError, Mode, RotorState, StepError,
+    StepResult, StepSettings,
+};
 use nalgebra::Vector3;
 
 use super::table::Layout;
@@ -34,6 +37,9 @@ pub fn variable(field: Field) -> &'static Variable {
         Field::SpotY => vr::SPOT_Y,
         Field::SpotZ => vr::SPOT_Z,
         Field::Mass => vr::AIRCRAFT_MASS,
+        Field::ModelMode => vr::MODEL_MODE,
+        Field::DynamicStepSize => vr::DYNAMIC_STEP_SIZE,
+        Field::SinkRate => vr::LANDING_SINK_RATE,
     };
     lookup(r).expect("every model field has its generated FMU variable")
 }
@@ -51,6 +57,10 @@ pub fn describe_step(e: &StepError) -> String {
             "ship.differentiateAngles: the derived {} (previous step h = {h_prev_s} s is too short for these angle changes)",
             describe_input(error)
         ),
+        StepError::Dynamic(d @ DynamicError::Unstable { step_s, .. }) => {
+            format!("{} = {step_s} is refused: {d}", variable(Field::DynamicStepSize).name)
+        }
+        StepError::Dynamic(d) => format!("model.mode = 2 (dynamic): {d}"),
     }
 }
 
@@ -76,12 +86,26 @@ pub fn config(v: &Values) -> Result<Config, InputError> {
     Ok(cfg)
 }
 
+/// The model mode with the dynamic mode's parameters, validated.
+pub fn mode(v: &Values) -> Result<Mode, InputError> {
+    let params = DynamicParams { step_s: v.real[slot::DYNAMIC_STEP_SIZE], sink_rate_mps: v.real[slot::LANDING_SINK_RATE] };
+    let code = v.integer[slot::MODEL_MODE];
+    let mode = Mode::from_code(code, params).ok_or(InputError {
+        field: Field::ModelMode,
+        value: f64::from(code),
+        expected: "1 (quasi-steady) or 2 (dynamic)",
+    })?;
+    params.validate()?;
+    Ok(mode)
+}
+
 /// Every setting a step reads, validated.
 pub fn settings(v: &Values) -> Result<StepSettings, InputError> {
     Ok(StepSettings {
         config: config(v)?,
         differentiate_angles: v.boolean[slot::SHIP_DIFFERENTIATE_ANGLES],
         limits: v.boolean[slot::OUTPUT_LIMITS],
+        mode: mode(v)?,
     })
 }
 
@@ -116,6 +140,7 @@ pub fn mass_kg(v: &Values) -> f64 {
 /// Every input and parameter in range (the aircraft mass included).
 pub fn validate(v: &Values) -> Result<(), InputError> {
     config(v)?;
+    mode(v)?;
     deck(v).validate()?;
     let m = mass_kg(v);
     if !(m.is_finite() && m > 0.0) {
@@ -125,10 +150,22 @@ pub fn validate(v: &Values) -> Result<(), InputError> {
 }
 
 /// Writes one step's answer into the output slots; `layout` places the aircraft's per-gear and per-lashing
-/// outputs (its [`super::table::Table`]'s).
+/// outputs (its [`super::table::Table`]'s). In the dynamic mode the motion's values replace the quasi-steady
+/// ones; `limit.*` stay the quasi-steady limit angles of the inputs (INTERFACE.md "Dynamic mode").
 pub fn write_outputs(v: &mut Values, result: &StepResult, layout: &Layout) {
-    let a = &result.assessment;
+    match &result.dynamic {
+        None => write_quasi_steady(v, result, layout),
+        Some(d) => write_dynamic(v, d, layout),
+    }
     let limits = result.limits.as_ref();
+    let (slide_roll, liftoff_roll) = limits.map_or((0.0, 0.0), |l| (l.slide_roll_rad, l.liftoff_roll_rad));
+    v.real[slot::LIMIT_SLIDE_ROLL] = slide_roll;
+    v.real[slot::LIMIT_LIFTOFF_ROLL] = liftoff_roll;
+    v.boolean[slot::LIMIT_VALID] = limits.is_some();
+}
+
+fn write_quasi_steady(v: &mut Values, result: &StepResult, layout: &Layout) {
+    let a = &result.assessment;
     let r = &mut v.real;
     // Every gear and lashing of the table is written: one the model does not report (a lashing not in
     // force) reads 0, never a stale value.
@@ -148,15 +185,15 @@ pub fn write_outputs(v: &mut Values, result: &StepResult, layout: &Layout) {
     r[slot::HELO_X] = a.displacement_m.x;
     r[slot::HELO_Y] = a.displacement_m.y;
     r[slot::HELO_Z] = a.displacement_m.z;
+    r[slot::HELO_VX] = 0.0;
+    r[slot::HELO_VY] = 0.0;
+    r[slot::HELO_VZ] = 0.0;
+    r[slot::SLIDE_DISTANCE] = 0.0;
     r[slot::SLIDE_MARGIN] = a.margins.slide;
     r[slot::LIFTOFF_MARGIN] = a.margins.liftoff;
-    let (slide_roll, liftoff_roll) = limits.map_or((0.0, 0.0), |l| (l.slide_roll_rad, l.liftoff_roll_rad));
-    r[slot::LIMIT_SLIDE_ROLL] = slide_roll;
-    r[slot::LIMIT_LIFTOFF_ROLL] = liftoff_roll;
     let b = &mut v.boolean;
     b[slot::SLIDE_ACTIVE] = a.slide_active;
     b[slot::LIFTOFF_ACTIVE] = a.liftoff_active;
-    b[slot::LIMIT_VALID] = limits.is_some();
     // Quasi-steady mode: a tyre slips exactly when the lumped slide criterion is met (INTERFACE.md).
     for s in &layout.gear_slipping[..layout.gear_count] {
         b[*s] = a.slide_active;
@@ -166,7 +203,42 @@ pub fn write_outputs(v: &mut Values, result: &StepResult, layout: &Layout) {
     i[slot::STATUS] = a.status as i32;
 }
 
-/// The status output (0 secure .. 3 airborne).
+fn write_dynamic(v: &mut Values, d: &DynamicReport, layout: &Layout) {
+    let r = &mut v.real;
+    for (i, slots) in layout.gear_force[..layout.gear_count].iter().enumerate() {
+        let f = if i < d.gear_count { d.gear_force_n[i] } else { Vector3::zeros() };
+        r[slots[0]] = f.z;
+        r[slots[1]] = f.y;
+        r[slots[2]] = f.x;
+    }
+    for (j, s) in layout.lashing_tension[..layout.lashing_count].iter().enumerate() {
+        r[*s] = if j < d.lashing_count { d.tension_n[j] } else { 0.0 };
+    }
+    r[slot::SECURING_MARGIN] = d.securing_margin;
+    r[slot::HELO_ROLL] = d.attitude_rpy_rad.x;
+    r[slot::HELO_PITCH] = d.attitude_rpy_rad.y;
+    r[slot::HELO_YAW] = d.attitude_rpy_rad.z;
+    r[slot::HELO_X] = d.displacement_m.x;
+    r[slot::HELO_Y] = d.displacement_m.y;
+    r[slot::HELO_Z] = d.displacement_m.z;
+    r[slot::HELO_VX] = d.velocity_mps.x;
+    r[slot::HELO_VY] = d.velocity_mps.y;
+    r[slot::HELO_VZ] = d.velocity_mps.z;
+    r[slot::SLIDE_DISTANCE] = d.slide_distance_m;
+    r[slot::SLIDE_MARGIN] = d.slide_margin;
+    r[slot::LIFTOFF_MARGIN] = d.liftoff_margin;
+    let b = &mut v.boolean;
+    b[slot::SLIDE_ACTIVE] = d.slide_active;
+    b[slot::LIFTOFF_ACTIVE] = d.liftoff_active;
+    for (i, s) in layout.gear_slipping[..layout.gear_count].iter().enumerate() {
+        b[*s] = d.slipping & (1 << i) != 0;
+    }
+    let i = &mut v.integer;
+    i[slot::LIFTOFF_WHEEL] = d.liftoff_wheel.map_or(0, |w| w as i32 + 1);
+    i[slot::STATUS] = d.status as i32;
+}
+
+/// The status output (0 secure .. 4 tipped over).
 pub fn status(v: &Values) -> i32 {
     v.integer[slot::STATUS]
 }

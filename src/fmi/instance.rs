@@ -13,7 +13,7 @@
 
 use std::path::PathBuf;
 
-use crate::model::{Aircraft, RESOURCE_FILE_NAME, StepMemory, StepResult, Stepper};
+use crate::model::{Aircraft, RESOURCE_FILE_NAME, Status, StepMemory, StepResult, Stepper};
 
 /// The aircraft data file an FMU packaged for another aircraft carries in `resources/` (`helideck package
 /// --aircraft FILE`); an instance reads it when present, else [`DEFAULT_RESOURCE`].
@@ -367,10 +367,16 @@ impl Instance {
         self.core.last_step = Some((t, h));
         self.core.time = end;
         let after = binding::status(&values);
+        const NAMES: [&str; 5] = ["secure", "sliding", "tipping", "airborne", "tipped over"];
+        let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
         if after != before && self.log.enabled(variables::category::LOG_EVENTS) {
-            const NAMES: [&str; 4] = ["secure", "sliding", "tipping", "airborne"];
-            let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
             self.log.event(&format!("t = {end} s: status {} -> {}", name(before), name(after)));
+        }
+        if after == Status::TippedOver as i32 && before != after {
+            // MODEL.md section 9: latched; the outputs hold from here and fmi2DoStep goes on answering fmi2OK
+            self.log.warning(&format!(
+                "the helicopter tipped over during the step ending at t = {end} s (dynamic mode): the outputs hold their last values from now on"
+            ));
         }
         OK
     }

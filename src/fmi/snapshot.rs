@@ -14,14 +14,18 @@
 //! | 52 | n | payload: call state, flags, times, angle history, limit seed, aircraft digest, value counts, values |
 //! | 52 + n | 8 | FNV-1a 64 of every byte before it |
 //!
-//! Format version 2 (per-aircraft tables: value arrays of [`REAL_CAPACITY`], [`INTEGER_CAPACITY`] and
-//! [`BOOLEAN_CAPACITY`]); version 1 held the default table's counts only.
+//! Format version 3 adds the dynamic mode's state (MODEL.md section 9: position, velocity, attitude,
+//! angular velocity, tyre patches, contact, slip and break flags, energy bookkeeping, last forces) after the
+//! limit seed; version 2 (per-aircraft tables: value arrays of [`REAL_CAPACITY`], [`INTEGER_CAPACITY`] and
+//! [`BOOLEAN_CAPACITY`]) had none, version 1 held the default table's counts only. Older versions are
+//! refused with their number.
 //!
 //! Bytes that are truncated, padded, corrupted, of another format version or of another FMU are
 //! refused with the reason; values that pass the checksum are still validated like set values, so
 //! no byte string can bring a NaN or an out-of-range parameter into an instance.
 
-use crate::model::{AngleHistory, LimitSeed, StepMemory};
+use crate::model::{AngleHistory, DynamicState, LimitSeed, MAX_GEAR, MAX_LASHING, StepMemory};
+use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
 
 use super::calls::CallState;
 use super::instance::{Core, fnv1a};
@@ -29,7 +33,22 @@ use super::table::Table;
 use super::variables::{BOOLEAN_CAPACITY, INTEGER_CAPACITY, REAL_CAPACITY, Values, VarType};
 
 pub const MAGIC: [u8; 8] = *b"HDKSTATE";
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
+/// Bytes of a serialized [`DynamicState`].
+const DYNAMIC: usize = 2
+    + 8
+    + 3 * 8
+    + 3 * 8
+    + 4 * 8
+    + 3 * 8
+    + MAX_GEAR * 2 * 8
+    + 3 * 2
+    + 2
+    + 2 * 8
+    + 3 * 8
+    + MAX_GEAR * 3 * 8
+    + MAX_LASHING * 8
+    + 8;
 const HEADER: usize = 8 + 4 + 36 + 4;
 const PAYLOAD: usize = 1
     + 1
@@ -38,6 +57,7 @@ const PAYLOAD: usize = 1
     + (1 + 8 + 8)
     + (4 + 5 * 8)
     + 4 * (1 + 4)
+    + DYNAMIC
     + 8
     + 3 * 2
     + REAL_CAPACITY * 8
@@ -100,6 +120,7 @@ impl Snapshot {
             b.push(u8::from(cell.is_some()));
             b.extend_from_slice(&cell.unwrap_or(0).to_le_bytes());
         }
+        put_dynamic(&mut b, &self.memory.dynamic);
         b.extend_from_slice(&self.aircraft_digest.to_le_bytes());
         for n in [REAL_CAPACITY, INTEGER_CAPACITY, BOOLEAN_CAPACITY] {
             b.extend_from_slice(&(n as u16).to_le_bytes());
@@ -128,7 +149,10 @@ impl Snapshot {
         let mut r = Reader { b: bytes, at: 8 };
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            return Err(format!("FMU state format version {version}; this FMU reads version {FORMAT_VERSION} only"));
+            let why = if version < FORMAT_VERSION { " (saved before the dynamic mode's state was part of it)" } else { "" };
+            return Err(format!(
+                "FMU state format version {version}{why}; this FMU reads version {FORMAT_VERSION} only"
+            ));
         }
         let guid = r.take(36)?;
         if guid != table.guid.as_bytes() {
@@ -173,6 +197,7 @@ impl Snapshot {
             *cell = some.then_some(k);
         }
         let seed = LimitSeed { slide: [cells[0], cells[1]], liftoff: [cells[2], cells[3]] };
+        let dynamic = read_dynamic(&mut r)?;
         let aircraft_digest = r.u64()?;
         let counts = [r.u16()? as usize, r.u16()? as usize, r.u16()? as usize];
         let capacity = [REAL_CAPACITY, INTEGER_CAPACITY, BOOLEAN_CAPACITY];
@@ -196,12 +221,107 @@ impl Snapshot {
             }
         }
         let core = Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)) };
-        Ok(Snapshot::new(core, StepMemory { history, seed }, aircraft_digest))
+        Ok(Snapshot::new(core, StepMemory { history, seed, dynamic }, aircraft_digest))
     }
 }
 
 fn put_f64(b: &mut Vec<u8>, x: f64) {
     b.extend_from_slice(&x.to_bits().to_le_bytes());
+}
+
+/// The dynamic mode's state, [`DYNAMIC`] bytes.
+fn put_dynamic(b: &mut Vec<u8>, d: &DynamicState) {
+    let start = b.len();
+    b.push(u8::from(d.started));
+    b.push(u8::from(d.tipped));
+    put_f64(b, d.elapsed_s);
+    let q = d.attitude.into_inner();
+    let vectors = [d.displacement_m, d.velocity_mps];
+    for x in vectors.iter().flat_map(|v| v.iter()).chain([q.w, q.i, q.j, q.k].iter()).chain(d.omega_b_radps.iter()) {
+        put_f64(b, *x);
+    }
+    for a in &d.anchor_m {
+        put_f64(b, a.x);
+        put_f64(b, a.y);
+    }
+    for m in [d.contact, d.slipping, d.broken] {
+        b.extend_from_slice(&m.to_le_bytes());
+    }
+    b.push(u8::from(d.first_lifted.is_some()));
+    b.push(d.first_lifted.unwrap_or(0));
+    for x in [d.start_xy_m.x, d.start_xy_m.y, d.broken_peak_ratio, d.damper_work_j, d.tyre_work_j] {
+        put_f64(b, x);
+    }
+    for f in &d.gear_force_n {
+        for x in f.iter() {
+            put_f64(b, *x);
+        }
+    }
+    for t in &d.tension_n {
+        put_f64(b, *t);
+    }
+    put_f64(b, d.friction_use);
+    debug_assert_eq!(b.len() - start, DYNAMIC);
+}
+
+/// Reads [`put_dynamic`]'s bytes; refuses a state that is not finite, not a unit attitude, or names a gear
+/// past the capacity.
+fn read_dynamic(r: &mut Reader<'_>) -> Result<DynamicState, String> {
+    let started = r.flag("dynamic started")?;
+    let tipped = r.flag("dynamic tipped")?;
+    let elapsed_s = r.f64()?;
+    let mut v3 = || -> Result<Vector3<f64>, String> { Ok(Vector3::new(r.f64()?, r.f64()?, r.f64()?)) };
+    let displacement_m = v3()?;
+    let velocity_mps = v3()?;
+    let (w, i, j, k) = (r.f64()?, r.f64()?, r.f64()?, r.f64()?);
+    let omega_b_radps = Vector3::new(r.f64()?, r.f64()?, r.f64()?);
+    let mut anchor_m = [Vector2::zeros(); MAX_GEAR];
+    for a in &mut anchor_m {
+        *a = Vector2::new(r.f64()?, r.f64()?);
+    }
+    let (contact, slipping, broken) = (r.u16()?, r.u16()?, r.u16()?);
+    let has_lifted = r.flag("dynamic lifted wheel")?;
+    let lifted = r.u8()?;
+    if usize::from(lifted) >= MAX_GEAR {
+        return Err(format!("the state's dynamic mode names gear {lifted}, past the capacity of {MAX_GEAR}"));
+    }
+    let start_xy_m = Vector2::new(r.f64()?, r.f64()?);
+    let (broken_peak_ratio, damper_work_j, tyre_work_j) = (r.f64()?, r.f64()?, r.f64()?);
+    let mut gear_force_n = [Vector3::zeros(); MAX_GEAR];
+    for f in &mut gear_force_n {
+        *f = Vector3::new(r.f64()?, r.f64()?, r.f64()?);
+    }
+    let mut tension_n = [0.0; MAX_LASHING];
+    for t in &mut tension_n {
+        *t = r.f64()?;
+    }
+    let friction_use = r.f64()?;
+    let q = Quaternion::new(w, i, j, k);
+    let d = DynamicState {
+        started,
+        tipped,
+        elapsed_s,
+        displacement_m,
+        velocity_mps,
+        attitude: UnitQuaternion::new_unchecked(q),
+        omega_b_radps,
+        anchor_m,
+        contact,
+        slipping,
+        broken,
+        first_lifted: has_lifted.then_some(lifted),
+        start_xy_m,
+        broken_peak_ratio,
+        damper_work_j,
+        tyre_work_j,
+        gear_force_n,
+        tension_n,
+        friction_use,
+    };
+    if started && !d.is_finite() {
+        return Err("the state's dynamic-mode motion is not finite or its attitude not a unit quaternion".into());
+    }
+    Ok(d)
 }
 
 struct Reader<'a> {
@@ -252,6 +372,12 @@ mod tests {
         let mut memory = StepMemory::default();
         memory.seed.slide = [Some(1929), None];
         memory.history.steps = 3;
+        memory.dynamic.started = true;
+        memory.dynamic.displacement_m = Vector3::new(0.01, -0.2, 0.003);
+        memory.dynamic.attitude = UnitQuaternion::from_scaled_axis(Vector3::new(0.05, -0.01, 0.002));
+        memory.dynamic.anchor_m[2] = Vector2::new(-4.07, 0.001);
+        memory.dynamic.first_lifted = Some(1);
+        memory.dynamic.gear_force_n[0].z = 12345.678;
         Snapshot::new(core, memory, 0xdead_beef)
     }
 
@@ -276,7 +402,7 @@ mod tests {
         flipped[60] ^= 0x10;
         assert!(Snapshot::deserialize(&flipped, &t).unwrap_err().contains("checksum"));
         let mut version = bytes.clone();
-        version[8] = 3;
+        version[8] = 4;
         assert!(Snapshot::deserialize(&version, &t).unwrap_err().contains("version"));
         let mut guid = bytes.clone();
         guid[12] = if guid[12] == b'0' { b'1' } else { b'0' };

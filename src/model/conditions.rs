@@ -35,7 +35,9 @@ pub struct Bound {
 /// - rotor.thrust [-1e6, 1e6] N: 17 times the SH-2F's weight either way.
 /// - deck.friction [0, 2]: no tyre on a deck reaches 1.5 (reference analysis: 0.15 oily to 0.7 dry).
 /// - spot.x, y, z +-500 m: longer than any ship.
-pub const BOUNDS: [Bound; 19] = [
+/// - dynamic.stepSize [1e-6, 0.01] s and landing.sinkRate [0, 10] m/s: the dynamic mode's
+///   ([`super::dynamic::STEP_RANGE_S`], [`super::dynamic::SINK_RATE_RANGE_MPS`]).
+pub const BOUNDS: [Bound; 21] = [
     Bound { field: Field::ShipRoll, min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
     Bound { field: Field::ShipPitch, min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
     Bound { field: Field::ShipRollRate, min: -2.0, max: 2.0, expected: "within +-2 rad/s" },
@@ -55,6 +57,18 @@ pub const BOUNDS: [Bound; 19] = [
     Bound { field: Field::SpotX, min: -500.0, max: 500.0, expected: "within +-500 m" },
     Bound { field: Field::SpotY, min: -500.0, max: 500.0, expected: "within +-500 m" },
     Bound { field: Field::SpotZ, min: -500.0, max: 500.0, expected: "within +-500 m" },
+    Bound {
+        field: Field::DynamicStepSize,
+        min: super::dynamic::STEP_RANGE_S.0,
+        max: super::dynamic::STEP_RANGE_S.1,
+        expected: "in [1e-6, 0.01] s",
+    },
+    Bound {
+        field: Field::SinkRate,
+        min: super::dynamic::SINK_RATE_RANGE_MPS.0,
+        max: super::dynamic::SINK_RATE_RANGE_MPS.1,
+        expected: "in [0, 10] m/s",
+    },
 ];
 
 /// The declared range of `field`, if it has one.
@@ -63,7 +77,7 @@ pub fn bound(field: Field) -> Option<&'static Bound> {
 }
 
 /// Refuses a value outside its declared range, NaN included.
-fn in_bounds(field: Field, value: f64) -> Result<(), InputError> {
+pub fn in_bounds(field: Field, value: f64) -> Result<(), InputError> {
     match bound(field) {
         Some(b) => check(field, value, value >= b.min && value <= b.max, b.expected),
         None => check(field, value, true, "finite"),
@@ -195,6 +209,10 @@ pub enum Field {
     SpotY,
     SpotZ,
     Mass,
+    /// The FMU's `model.mode` (1 quasi-steady, 2 dynamic).
+    ModelMode,
+    DynamicStepSize,
+    SinkRate,
 }
 
 impl Field {
@@ -235,6 +253,9 @@ impl Field {
             Field::SpotY => "spot y (m)",
             Field::SpotZ => "spot z (m)",
             Field::Mass => "aircraft mass (kg)",
+            Field::ModelMode => "model mode",
+            Field::DynamicStepSize => "dynamic-mode internal step (s)",
+            Field::SinkRate => "touchdown sink rate (m/s)",
         }
     }
 }

@@ -49,7 +49,7 @@ use std::ops::AddAssign;
 
 use super::aero::{AeroInputs, aero_load_rotated};
 use super::aircraft::Aircraft;
-use super::conditions::{Config, DeckState};
+use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
 use super::criteria::{MARGIN_FLOOR, Status};
 use super::equilibrium::Prepared;
 use super::frames::{DeckFrame, STANDARD_GRAVITY, skew};
@@ -76,6 +76,14 @@ pub struct DynamicParams {
     pub step_s: f64,
     /// > 0: start with the wheels just touching, the c.g. closing on the deck at this speed (m/s).
     pub sink_rate_mps: f64,
+}
+
+impl DynamicParams {
+    /// Refuses a step or sink rate outside its declared range ([`super::conditions::BOUNDS`]).
+    pub fn validate(&self) -> Result<(), InputError> {
+        in_bounds(Field::DynamicStepSize, self.step_s)?;
+        in_bounds(Field::SinkRate, self.sink_rate_mps)
+    }
 }
 
 impl Default for DynamicParams {

@@ -36,4 +36,4 @@ pub use limits::{
     Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
     limit_angles_by_grid,
 };
-pub use stepper::{AngleHistory, StepError, StepMemory, StepResult, StepSettings, Stepper};
+pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepResult, StepSettings, Stepper};

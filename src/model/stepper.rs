@@ -4,11 +4,14 @@
 //! copyable value that an FMU state holds). Later modes add their state to the memory.
 //!
 //! Semantics (INTERFACE.md "Semantics"): inputs hold over the step; the outputs after `step(deck, h)` are
-//! the quasi-steady equilibrium for them (MODEL.md sections 4-5). A step that is refused changes nothing.
+//! the quasi-steady equilibrium for them (MODEL.md sections 4-5), and in the dynamic mode also the
+//! helicopter's motion over the step (MODEL.md section 9, [`super::dynamic`]), which starts at the first
+//! step from its inputs. A step that is refused changes nothing.
 
 use super::aircraft::{Aircraft, DataError};
 use super::conditions::{Config, DeckState, Field, InputError};
 use super::criteria::{Assessment, assess};
+use super::dynamic::{DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
 use super::limits::{LimitAngles, LimitSeed, limit_angles};
 
 /// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
@@ -67,6 +70,35 @@ pub struct StepMemory {
     pub history: AngleHistory,
     /// The limit search's cells from the last step (changes the work, never the answer).
     pub seed: LimitSeed,
+    /// The dynamic mode's motion (not started in the quasi-steady mode).
+    pub dynamic: DynamicState,
+}
+
+/// Which model a step runs (the FMU's `model.mode`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Mode {
+    /// 1: the equilibrium for the inputs of each step (MODEL.md sections 4-5).
+    QuasiSteady,
+    /// 2: the motion through time (MODEL.md section 9).
+    Dynamic(DynamicParams),
+}
+
+impl Mode {
+    /// The mode of the FMU's `model.mode` code with the dynamic parameters (`None` for another code).
+    pub fn from_code(code: i32, params: DynamicParams) -> Option<Mode> {
+        match code {
+            1 => Some(Mode::QuasiSteady),
+            2 => Some(Mode::Dynamic(params)),
+            _ => None,
+        }
+    }
+
+    pub fn code(&self) -> i32 {
+        match self {
+            Mode::QuasiSteady => 1,
+            Mode::Dynamic(_) => 2,
+        }
+    }
 }
 
 /// The settings a step reads besides the inputs (the FMU's parameters).
@@ -77,6 +109,7 @@ pub struct StepSettings {
     pub differentiate_angles: bool,
     /// Compute the limit angles.
     pub limits: bool,
+    pub mode: Mode,
 }
 
 /// One step's answer: the deck state the model used (rates derived where asked), the assessment, and the
@@ -84,8 +117,13 @@ pub struct StepSettings {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepResult {
     pub deck: DeckState,
+    /// The quasi-steady verdict of the inputs (in the dynamic mode too).
     pub assessment: Assessment,
     pub limits: Option<LimitAngles>,
+    /// The dynamic mode's motion after the step (its outputs replace the quasi-steady ones).
+    pub dynamic: Option<DynamicReport>,
+    /// The helicopter tipped over during this step (dynamic mode; reported once).
+    pub tipped_now: bool,
 }
 
 /// Why a step is refused.
@@ -96,6 +134,14 @@ pub enum StepError {
     /// A rate or acceleration derived from the angles is out of range: the previous step of `h_prev_s`
     /// is too short for the angle change.
     Derived { error: InputError, h_prev_s: f64 },
+    /// The dynamic mode cannot take the step (an internal step too long for the gear, a diverged motion).
+    Dynamic(DynamicError),
+}
+
+impl From<DynamicError> for StepError {
+    fn from(e: DynamicError) -> StepError {
+        StepError::Dynamic(e)
+    }
 }
 
 impl From<InputError> for StepError {
@@ -105,10 +151,11 @@ impl From<InputError> for StepError {
 }
 
 impl StepError {
-    /// The quantity refused.
-    pub fn input(&self) -> &InputError {
+    /// The quantity refused (`None` for a dynamic-mode refusal that names no single input).
+    pub fn input(&self) -> Option<&InputError> {
         match self {
-            StepError::Input(e) | StepError::Derived { error: e, .. } => e,
+            StepError::Input(e) | StepError::Derived { error: e, .. } => Some(e),
+            StepError::Dynamic(_) => None,
         }
     }
 }
@@ -120,6 +167,7 @@ impl std::fmt::Display for StepError {
             StepError::Derived { error, h_prev_s } => {
                 write!(f, "the derived {error} (previous step h = {h_prev_s} s is too short for these angle changes)")
             }
+            StepError::Dynamic(e) => e.fmt(f),
         }
     }
 }
@@ -175,7 +223,8 @@ impl Stepper {
     }
 
     /// The outputs for the inputs as they stand before the first step (Initialization Mode): derived rates
-    /// and accelerations are 0 there. Only the limit seed is remembered.
+    /// and accelerations are 0 there; the dynamic mode reports the state it would start from. Only the limit
+    /// seed is remembered.
     pub fn evaluate(&mut self, settings: &StepSettings, deck: &DeckState) -> Result<StepResult, StepError> {
         let (result, memory) = self.compute(settings, deck, None)?;
         self.memory.seed = memory.seed;
@@ -226,11 +275,30 @@ impl Stepper {
         deck.validate()?;
         let cfg = &settings.config;
         let assessment = assess(&self.aircraft, cfg, &deck);
+        let mut dynamic = None;
+        let mut tipped_now = false;
+        if let Mode::Dynamic(params) = &settings.mode {
+            params.validate()?;
+            let plant = Plant::new(&self.aircraft, cfg, &deck);
+            plant.check_step(params.step_s)?;
+            let mut state = if memory.dynamic.started {
+                memory.dynamic
+            } else {
+                plant.start(&self.aircraft, cfg, &deck, params)
+            };
+            if let Some(h) = step {
+                let before = state.tipped;
+                plant.advance(&mut state, h, params.step_s)?;
+                tipped_now = state.tipped && !before;
+                memory.dynamic = state;
+            }
+            dynamic = Some(plant.report(&self.aircraft, &state));
+        }
         let limits = settings.limits.then(|| limit_angles(&self.aircraft, cfg, &deck, Some(&self.memory.seed)));
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }
-        Ok((StepResult { deck, assessment, limits }, memory))
+        Ok((StepResult { deck, assessment, limits, dynamic, tipped_now }, memory))
     }
 }
 
@@ -256,7 +324,12 @@ mod tests {
 
     fn settings(differentiate_angles: bool) -> StepSettings {
         let ac = Aircraft::sh2f();
-        StepSettings { config: Config::reference(ac.friction_efficiency), differentiate_angles, limits: true }
+        StepSettings {
+            config: Config::reference(ac.friction_efficiency),
+            differentiate_angles,
+            limits: true,
+            mode: Mode::QuasiSteady,
+        }
     }
 
     #[test]

@@ -3,7 +3,7 @@
 
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, Summary, run_parallel, summarize};
-use helideck::model::StepSettings;
+use helideck::model::{Mode, StepSettings};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -160,7 +160,12 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         s.deck.accel_deck_mps2 += offsets.accel_deck_mps2;
     }
     let with_limits = !args.no_limits;
-    let settings = StepSettings { config: cfg, differentiate_angles: args.differentiate_angles, limits: with_limits };
+    let settings = StepSettings {
+        config: cfg,
+        differentiate_angles: args.differentiate_angles,
+        limits: with_limits,
+        mode: Mode::QuasiSteady,
+    };
 
     let bar = if samples.len() >= PROGRESS_MIN_SAMPLES && std::io::stderr().is_terminal() {
         let b = ProgressBar::new(samples.len() as u64);
