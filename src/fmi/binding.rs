@@ -88,7 +88,8 @@ pub fn config(v: &Values) -> Result<Config, InputError> {
 
 /// The model mode with the dynamic mode's parameters, validated.
 pub fn mode(v: &Values) -> Result<Mode, InputError> {
-    let params = DynamicParams { step_s: v.real[slot::DYNAMIC_STEP_SIZE], sink_rate_mps: v.real[slot::LANDING_SINK_RATE] };
+    let params =
+        DynamicParams { step_s: v.real[slot::DYNAMIC_STEP_SIZE], sink_rate_mps: v.real[slot::LANDING_SINK_RATE] };
     let code = v.integer[slot::MODEL_MODE];
     let mode = Mode::from_code(code, params).ok_or(InputError {
         field: Field::ModelMode,

@@ -149,7 +149,8 @@ impl Snapshot {
         let mut r = Reader { b: bytes, at: 8 };
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            let why = if version < FORMAT_VERSION { " (saved before the dynamic mode's state was part of it)" } else { "" };
+            let why =
+                if version < FORMAT_VERSION { " (saved before the dynamic mode's state was part of it)" } else { "" };
             return Err(format!(
                 "FMU state format version {version}{why}; this FMU reads version {FORMAT_VERSION} only"
             ));

@@ -301,8 +301,11 @@ pub struct Plant<'a> {
 }
 
 /// Forces and accelerations of one evaluation.
+/// The accelerations are the velocity-free parts: the Coriolis acceleration `2 omega x v`
+/// ([`Plant::coriolis`]) and the gyroscopic term `I^-1 (Omega x I Omega)` ([`Plant::gyroscopic`]) are
+/// applied by the integrator.
 struct Eval {
-    /// Total force on the helicopter and total moment about its c.g., H axes.
+    /// Total force on the helicopter (Coriolis excluded) and total moment about its c.g., H axes.
     force_h: Vector3<f64>,
     moment_h: Vector3<f64>,
     accel_h: Vector3<f64>,
@@ -343,8 +346,8 @@ impl<'a> Plant<'a> {
                 holding |= 1 << i;
             }
         }
-        let mut ties = [Tie { p: Vector3::zeros(), deck: Vector3::zeros(), len0: 1.0, k: 0.0, t0: 0.0, tb: 1.0 };
-            MAX_LASHING];
+        let mut ties =
+            [Tie { p: Vector3::zeros(), deck: Vector3::zeros(), len0: 1.0, k: 0.0, t0: 0.0, tb: 1.0 }; MAX_LASHING];
         let mut nl = 0;
         if cfg.lashed {
             for (t, l) in ties.iter_mut().zip(&ac.lashings) {
@@ -486,16 +489,25 @@ impl<'a> Plant<'a> {
         let (v0, w0) = (st.velocity_mps, st.omega_b_radps);
         let mut e = self.evaluate(st, &v0, &w0, &rot, 0.0, false);
         for _ in 0..n {
-            let v_half = st.velocity_mps + 0.5 * dt * e.accel_h;
-            let w_half = st.omega_b_radps + 0.5 * dt * e.domega_b;
+            // kick: the velocity-free accelerations, with the Coriolis and gyroscopic terms at the step's start
+            let v_half = st.velocity_mps + 0.5 * dt * (e.accel_h - self.coriolis(&st.velocity_mps));
+            let w_half = st.omega_b_radps + 0.5 * dt * (e.domega_b - self.gyroscopic(&st.omega_b_radps));
+            // drift
             st.displacement_m += dt * v_half;
             let w_rel = w_half - rot.tr_mul(&self.omega_h);
             let q = st.attitude * UnitQuaternion::from_scaled_axis(dt * w_rel);
             st.attitude = UnitQuaternion::new_normalize(q.into_inner());
             rot = st.attitude.to_rotation_matrix().into_inner();
             e = self.evaluate(st, &v_half, &w_half, &rot, dt, true);
-            st.velocity_mps = v_half + 0.5 * dt * e.accel_h;
-            st.omega_b_radps = w_half + 0.5 * dt * e.domega_b;
+            // kick: the Coriolis and gyroscopic terms at the step's end (implicit, a few fixed-point passes:
+            // they do no work, and the symmetric kicks keep the scheme second order)
+            let (mut v, mut w) = (v_half, w_half);
+            for _ in 0..3 {
+                v = v_half + 0.5 * dt * (e.accel_h - self.coriolis(&v));
+                w = w_half + 0.5 * dt * (e.domega_b - self.gyroscopic(&w));
+            }
+            st.velocity_mps = v;
+            st.omega_b_radps = w;
             st.elapsed_s += dt;
             self.update_lift(st);
             if self.tipped_over(st, &rot, &e.applied_h) {
@@ -629,19 +641,27 @@ impl<'a> Plant<'a> {
             moment += ma;
         }
         let r = self.r_s_h + u;
-        let inertial = self.accel_ref_h
-            + self.alpha_h.cross(&r)
-            + self.omega_h.cross(&self.omega_h.cross(&r))
-            + 2.0 * self.omega_h.cross(v);
+        let inertial = self.accel_ref_h + self.alpha_h.cross(&r) + self.omega_h.cross(&self.omega_h.cross(&r));
         applied += self.mass * (self.gravity_h - inertial);
         force += applied;
         st.contact = contact;
         st.slipping = slipping;
         st.friction_use = friction_use;
         let m_b = rot.tr_mul(&moment);
-        let iw = self.inertia.component_mul(w);
-        let domega_b = (m_b - w.cross(&iw)).component_div(&self.inertia);
+        let domega_b = m_b.component_div(&self.inertia);
         Eval { force_h: force, moment_h: moment, accel_h: force / self.mass, domega_b, applied_h: applied }
+    }
+
+    /// The Coriolis acceleration of a c.g. moving at `v` over the rotating deck, H axes.
+    #[inline]
+    fn coriolis(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        2.0 * self.omega_h.cross(v)
+    }
+
+    /// `I^-1 (Omega x I Omega)`, body axes.
+    #[inline]
+    fn gyroscopic(&self, w: &Vector3<f64>) -> Vector3<f64> {
+        w.cross(&self.inertia.component_mul(w)).component_div(&self.inertia)
     }
 
     /// Tracks the wheel that lifted first.
@@ -696,9 +716,8 @@ impl<'a> Plant<'a> {
         let holding_down = self.holding & st.contact;
         let slide_active = on_deck && holding_down & !st.slipping == 0;
         let slide_margin = if on_deck { clamp(1.0 - st.friction_use) } else { 0.0 };
-        let liftoff_margin = clamp(
-            (0..self.n).map(|i| st.gear_force_n[i].z / self.contacts[i].preload).fold(f64::INFINITY, f64::min),
-        );
+        let liftoff_margin =
+            clamp((0..self.n).map(|i| st.gear_force_n[i].z / self.contacts[i].preload).fold(f64::INFINITY, f64::min));
         let mut worst = st.broken_peak_ratio;
         for j in 0..self.nl {
             worst = worst.max(st.tension_n[j] / self.ties[j].tb);

@@ -281,11 +281,8 @@ impl Stepper {
             params.validate()?;
             let plant = Plant::new(&self.aircraft, cfg, &deck);
             plant.check_step(params.step_s)?;
-            let mut state = if memory.dynamic.started {
-                memory.dynamic
-            } else {
-                plant.start(&self.aircraft, cfg, &deck, params)
-            };
+            let mut state =
+                if memory.dynamic.started { memory.dynamic } else { plant.start(&self.aircraft, cfg, &deck, params) };
             if let Some(h) = step {
                 let before = state.tipped;
                 plant.advance(&mut state, h, params.step_s)?;

@@ -34,7 +34,12 @@ fn hour_of_motion(wind_kt: f64) -> Vec<Sample> {
 fn bench(c: &mut Criterion) {
     let ac = Aircraft::sh2f();
     let cfg = Config::reference(ac.friction_efficiency);
-    let on = StepSettings { config: cfg, differentiate_angles: false, limits: true, mode: helideck::model::Mode::QuasiSteady };
+    let on = StepSettings {
+        config: cfg,
+        differentiate_angles: false,
+        limits: true,
+        mode: helideck::model::Mode::QuasiSteady,
+    };
     let off = StepSettings { limits: false, ..on };
     let samples = hour_of_motion(20.0);
     let calm = hour_of_motion(0.0);
