@@ -468,3 +468,29 @@ fn touchdown_peak_load_against_a_one_degree_of_freedom_estimate() {
     // helicopter pitches as it lands: the peak is close to, not equal to, the lumped estimate.
     assert!((0.85..1.1).contains(&ratio), "ratio {ratio}");
 }
+
+#[test]
+fn a_gear_too_stiff_for_the_step_is_refused_never_integrated() {
+    // Oleos a hundred thousand times stiffer: the stiffest mode needs steps far below the default.
+    let mut ac = Aircraft::sh2f();
+    if let GearLayout::ThreeWheel(tw) = &mut ac.layout {
+        tw.main_stiffness_npm.z *= 1e5;
+        tw.tail_stiffness_npm.z *= 1e5;
+    }
+    let cfg = reference_cfg(&ac, 0.5);
+    let deck = DeckState::default();
+    let plant = Plant::new(&ac, &cfg, &deck);
+    let limit = plant.step_limit_s();
+    assert!(limit < 0.002 && limit > 1e-6, "limit {limit} s");
+    let settings =
+        StepSettings { config: cfg, differentiate_angles: false, limits: false, mode: Mode::Dynamic(params(0.002)) };
+    let mut s = Stepper::new(ac.clone());
+    let e = s.step(&settings, &deck, 0.1).unwrap_err();
+    assert!(matches!(e, helideck::model::StepError::Dynamic(helideck::model::DynamicError::Unstable { .. })), "{e}");
+    assert!(e.to_string().contains("too long for this gear"), "{e}");
+    // at the limit it runs, and stays finite
+    let ok = StepSettings { mode: Mode::Dynamic(params(limit)), ..settings };
+    let r = s.step(&ok, &deck, 0.1).expect("a stable step").dynamic.expect("dynamic");
+    assert!(r.gear_force_n.iter().all(|f| f.iter().all(|x| x.is_finite())));
+    assert!((r.gear_force_n.iter().map(|f| f.z).sum::<f64>() - ac.weight_n).abs() < 1e-3 * ac.weight_n);
+}

@@ -119,7 +119,8 @@ pub struct DynamicState {
     pub broken: Mask,
     /// The wheel that left the deck first while the others stayed (cleared when all are down again).
     pub first_lifted: Option<u8>,
-    /// c.g. position over the deck at the start (H x, y), m.
+    /// Where the tyre patches were at the start (their mean over the holding tyres, H x, y), m: what
+    /// `slide.distance` is measured from.
     pub start_xy_m: Vector2<f64>,
     /// Largest `T / tb` of a lashing when it broke (0: none broke).
     pub broken_peak_ratio: f64,
@@ -198,7 +199,8 @@ pub struct DynamicReport {
     pub velocity_mps: Vector3<f64>,
     /// Roll, pitch, yaw of B relative to H (`R = Rz(yaw) Ry(pitch) Rx(roll)`), rad.
     pub attitude_rpy_rad: Vector3<f64>,
-    /// Horizontal distance of the c.g. over the deck from where it started, m.
+    /// Horizontal distance the helicopter has slid over the deck from where it started (the tyre patches'
+    /// mean; the elastic rocking of the c.g. on the gear does not count), m.
     pub slide_distance_m: f64,
     /// `1 - max |F_t| / (mu_d N)` over the holding tyres on the deck, clamped; 0 with no wheel on the deck.
     pub slide_margin: f64,
@@ -415,6 +417,10 @@ impl<'a> Plant<'a> {
             st.displacement_m = Vector3::new(0.0, 0.0, lift);
             st.velocity_mps = Vector3::new(0.0, 0.0, -params.sink_rate_mps);
             st.contact = 0;
+            // the patches will form below the wheels (set again at each first contact)
+            for (a, c) in st.anchor_m.iter_mut().zip(&self.contacts[..self.n]) {
+                *a = c.p.xy();
+            }
         } else {
             let (u, r) = initial_equilibrium(ac, cfg, deck).unwrap_or((Vector3::zeros(), Vector3::zeros()));
             st.displacement_m = u;
@@ -428,7 +434,7 @@ impl<'a> Plant<'a> {
         }
         let rot = st.attitude.to_rotation_matrix().into_inner();
         st.omega_b_radps = rot.tr_mul(&self.omega_h);
-        st.start_xy_m = st.displacement_m.xy();
+        st.start_xy_m = self.centroid(&st.anchor_m, &st.displacement_m);
         let (v, w) = (st.velocity_mps, st.omega_b_radps);
         self.evaluate(&mut st, &v, &w, &rot, 0.0, false);
         self.update_lift(&mut st);
@@ -652,6 +658,22 @@ impl<'a> Plant<'a> {
         Eval { force_h: force, moment_h: moment, accel_h: force / self.mass, domega_b, applied_h: applied }
     }
 
+    /// The mean of `points` over the holding tyres (the c.g. for a helicopter on castoring wheels only).
+    fn centroid(&self, points: &[Vector2<f64>; MAX_GEAR], cg: &Vector3<f64>) -> Vector2<f64> {
+        let n = self.holding.count_ones();
+        if n == 0 {
+            return cg.xy();
+        }
+        (0..self.n).filter(|i| self.holding & (1 << i) != 0).map(|i| points[i]).sum::<Vector2<f64>>() / f64::from(n)
+    }
+
+    /// How far the helicopter has slid over the deck: the distance the tyre patches' mean has moved from
+    /// where it started. It changes only when a patch slips (or a wheel lands elsewhere), never with the
+    /// helicopter's elastic rocking on its gear.
+    pub fn slide_distance_m(&self, st: &DynamicState) -> f64 {
+        (self.centroid(&st.anchor_m, &st.displacement_m) - st.start_xy_m).norm()
+    }
+
     /// The Coriolis acceleration of a c.g. moving at `v` over the rotating deck, H axes.
     #[inline]
     fn coriolis(&self, v: &Vector3<f64>) -> Vector3<f64> {
@@ -746,7 +768,7 @@ impl<'a> Plant<'a> {
             displacement_m: st.displacement_m,
             velocity_mps: st.velocity_mps,
             attitude_rpy_rad: Vector3::new(roll, pitch, yaw),
-            slide_distance_m: (st.displacement_m.xy() - st.start_xy_m).norm(),
+            slide_distance_m: self.slide_distance_m(st),
             slide_margin,
             liftoff_margin,
             securing_margin,
