@@ -44,7 +44,7 @@
 //!   inertia and aerodynamics) through the c.g. meeting the deck plane beyond the line of the wheels still on
 //!   it, away from the lifted ones. The state then freezes and the outputs hold.
 
-use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector2, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector2, Vector3, Vector6};
 use std::ops::AddAssign;
 
 use super::aero::{AeroInputs, aero_load_rotated};
@@ -283,6 +283,8 @@ pub struct Plant<'a> {
     ties: [Tie; MAX_LASHING],
     mass: f64,
     inertia: Vector3<f64>,
+    inv_inertia: Vector3<f64>,
+    inv_mass: f64,
     mu_d: f64,
     /// Deck plane height in H (the level static contact points' z), m.
     deck_z: f64,
@@ -377,6 +379,8 @@ impl<'a> Plant<'a> {
             ties,
             mass,
             inertia,
+            inv_inertia: inertia.map(|x| 1.0 / x),
+            inv_mass: 1.0 / mass,
             mu_d: cfg.friction_efficiency * cfg.friction,
             deck_z: -ac.cg_height_m(),
             gravity_h: -STANDARD_GRAVITY * frame.up_h(),
@@ -501,14 +505,16 @@ impl<'a> Plant<'a> {
             // drift
             st.displacement_m += dt * v_half;
             let w_rel = w_half - rot.tr_mul(&self.omega_h);
-            let q = st.attitude * UnitQuaternion::from_scaled_axis(dt * w_rel);
-            st.attitude = UnitQuaternion::new_normalize(q.into_inner());
+            // q (1, w dt / 2), normalized: the rotation by w dt to second order, without trigonometry
+            let half = 0.5 * dt * w_rel;
+            let q = st.attitude.into_inner() * Quaternion::new(1.0, half.x, half.y, half.z);
+            st.attitude = UnitQuaternion::new_normalize(q);
             rot = st.attitude.to_rotation_matrix().into_inner();
             e = self.evaluate(st, &v_half, &w_half, &rot, dt, true);
             // kick: the Coriolis and gyroscopic terms at the step's end (implicit, a few fixed-point passes:
             // they do no work, and the symmetric kicks keep the scheme second order)
             let (mut v, mut w) = (v_half, w_half);
-            for _ in 0..3 {
+            for _ in 0..2 {
                 v = v_half + 0.5 * dt * (e.accel_h - self.coriolis(&v));
                 w = w_half + 0.5 * dt * (e.domega_b - self.gyroscopic(&w));
             }
@@ -591,9 +597,10 @@ impl<'a> Plant<'a> {
                 }
                 let vel_xy = vel.xy();
                 let mut f = -(ks + c.ct.component_mul(&vel_xy));
-                let total = f.norm();
+                let mut total = f.norm();
                 if total > cap {
                     f *= if total > 0.0 { cap / total } else { 0.0 };
+                    total = cap;
                     slipped = true;
                 }
                 if stepping {
@@ -603,7 +610,7 @@ impl<'a> Plant<'a> {
                     slipping |= 1 << i;
                 }
                 let used = if cap > 0.0 {
-                    f.norm() / cap
+                    total / cap
                 } else {
                     1.0 // a frictionless deck: the tyre is always at its limit
                 };
@@ -654,8 +661,8 @@ impl<'a> Plant<'a> {
         st.slipping = slipping;
         st.friction_use = friction_use;
         let m_b = rot.tr_mul(&moment);
-        let domega_b = m_b.component_div(&self.inertia);
-        Eval { force_h: force, moment_h: moment, accel_h: force / self.mass, domega_b, applied_h: applied }
+        let domega_b = m_b.component_mul(&self.inv_inertia);
+        Eval { force_h: force, moment_h: moment, accel_h: force * self.inv_mass, domega_b, applied_h: applied }
     }
 
     /// The mean of `points` over the holding tyres (the c.g. for a helicopter on castoring wheels only).
@@ -683,7 +690,7 @@ impl<'a> Plant<'a> {
     /// `I^-1 (Omega x I Omega)`, body axes.
     #[inline]
     fn gyroscopic(&self, w: &Vector3<f64>) -> Vector3<f64> {
-        w.cross(&self.inertia.component_mul(w)).component_div(&self.inertia)
+        w.cross(&self.inertia.component_mul(w)).component_mul(&self.inv_inertia)
     }
 
     /// Tracks the wheel that lifted first.

@@ -1,0 +1,92 @@
+//! The dynamic mode's cost (issue 11 aims: one communication step of 1/3 s at or under 30 us, at least
+//! 10,000x real time; one hour of sea state 6 at 3 Hz under 0.5 s). Figures are recorded in
+//! tests/records/BENCHMARKS.md ("Dynamic mode").
+//!
+//! - `dynamic/fmu_step_1_3s/...`: one fmi2DoStep of 1/3 s through the C ABI (the cdylib loaded with dlopen,
+//!   as an importer loads it) on a sea-state-6 record at 3 Hz, a new deck state set before each step, limit
+//!   angles off and on; internal step 0.002 s (167 internal steps).
+//! - `dynamic/model_hour_ss6`: one hour of sea state 6 at 3 Hz (10,800 communication steps) through the
+//!   model's stepping core, limit angles off: what `helideck simulate --mode dynamic` spends.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
+use helideck::fmi::types::fmi2OK;
+use helideck::fmi::variables::vr;
+use helideck::model::{Aircraft, Config, DeckState, DynamicParams, Mode, StepSettings, Stepper};
+use std::hint::black_box;
+
+fn sea_state_6(seconds: f64) -> Vec<DeckState> {
+    let sea = Seaway::sea_state(6, 90f64.to_radians()).expect("sea state 6");
+    let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
+    g.series(seconds, 1.0 / 3.0).iter().map(|m| m.deck_state()).collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let h = 1.0 / 3.0;
+    let record = sea_state_6(3600.0);
+    let inputs = [
+        vr::SHIP_ROLL,
+        vr::SHIP_PITCH,
+        vr::SHIP_ROLL_RATE,
+        vr::SHIP_PITCH_RATE,
+        vr::SHIP_ROLL_ACCEL,
+        vr::SHIP_PITCH_ACCEL,
+        vr::SHIP_ACCEL_X,
+        vr::SHIP_ACCEL_Y,
+        vr::SHIP_ACCEL_Z,
+    ];
+    for (name, limits) in [("limits_off", false), ("limits_on", true)] {
+        let inst = common::instance(name);
+        assert_eq!(inst.set_integer(&[vr::MODEL_MODE], &[2]), fmi2OK);
+        assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
+        assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[10.3, 1.0]), fmi2OK);
+        assert_eq!(inst.initialize(), fmi2OK);
+        let mut k = 0usize;
+        c.bench_function(&format!("dynamic/fmu_step_1_3s/{name}/set_deck+doStep"), |b| {
+            b.iter(|| {
+                let d = &record[k % record.len()];
+                let v = [
+                    d.roll_rad,
+                    d.pitch_rad,
+                    d.roll_rate_radps,
+                    d.pitch_rate_radps,
+                    d.roll_accel_radps2,
+                    d.pitch_accel_radps2,
+                    d.accel_deck_mps2.x,
+                    d.accel_deck_mps2.y,
+                    d.accel_deck_mps2.z,
+                ];
+                let s1 = inst.set_real(&inputs, &v);
+                let s2 = inst.do_step(black_box(k as f64 * h), h);
+                k += 1;
+                black_box((s1, s2))
+            })
+        });
+    }
+    let ac = Aircraft::sh2f();
+    let settings = StepSettings {
+        config: Config::reference(ac.friction_efficiency),
+        differentiate_angles: false,
+        limits: false,
+        mode: Mode::Dynamic(DynamicParams::default()),
+    };
+    let mut group = c.benchmark_group("dynamic");
+    group.sample_size(10);
+    group.bench_function("model_hour_ss6", |b| {
+        b.iter(|| {
+            let mut s = Stepper::new(ac.clone());
+            let mut last = 0.0;
+            for d in &record {
+                last = s.step(&settings, d, h).expect("step").dynamic.expect("dynamic").slide_distance_m;
+            }
+            black_box(last)
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
