@@ -36,6 +36,9 @@ PARAMETERS = [
     ("ship.differentiateAngles", "Boolean", None, "fixed", False),
     ("output.limits", "Boolean", None, "tunable", True),
     ("securing.lashed", "Boolean", None, "tunable", False),
+    ("model.mode", "Integer", None, "fixed", 1),
+    ("dynamic.stepSize", "Real", "s", "fixed", 0.002),
+    ("landing.sinkRate", "Real", "m/s", "fixed", 0.0),
 ]
 OUTPUTS = (
     [(f"gear.{w}.{q}", "Real", "N") for q in ("normalForce", "sideForce", "dragForce")
@@ -49,6 +52,8 @@ OUTPUTS = (
     + [(f"gear.{w}.slipping", "Boolean", None) for w in ("right", "left", "tail")]
     + [(f"lashing.{x}.tension", "Real", "N") for x in ("fwd_port", "fwd_stbd", "aft_port", "aft_stbd")]
     + [("securing.margin", "Real", None)]
+    + [(f"helo.{a}", "Real", "m/s") for a in ("vx", "vy", "vz")]
+    + [("slide.distance", "Real", "m")]
 )
 # INTERFACE.md / FMI-NOTES.md: display unit and factor (display value = factor x SI value) per SI unit.
 DISPLAY = {
