@@ -46,7 +46,7 @@ if [[ ${1:-} == --test ]]; then
     log=$(mktemp)
     trap 'rm -f "$log"' EXIT
     t0=$EPOCHREALTIME
-    env "${CROSS_ENV[@]}" "$CARGO" test --release --locked --lib --no-default-features --no-run \
+    env "${CROSS_ENV[@]}" "$CARGO" test --release --locked --lib --no-default-features --features exports --no-run \
         -Z build-std=std,panic_unwind,test --target "$TRIPLE" --target-dir "$TARGET_DIR" 2>&1 | tee "$log"
     awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { printf "win64 unit-test cross build: %.1f s\n", b - a }'
     exe=$(sed -n 's/^ *Executable unittests src\/lib.rs (\(.*\))$/\1/p' "$log" | tail -n 1)
@@ -62,7 +62,7 @@ if [[ ${1:-} == --test ]]; then
 fi
 
 t0=$EPOCHREALTIME
-env "${CROSS_ENV[@]}" "$CARGO" build --release --locked --lib --no-default-features \
+env "${CROSS_ENV[@]}" "$CARGO" build --release --locked --lib --no-default-features --features exports \
     -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
 t1=$EPOCHREALTIME
 test -s "$BUILT" || { echo "build/win64.sh: cargo wrote no $BUILT" >&2; exit 1; }

@@ -10,3 +10,9 @@ pub mod analysis;
 pub mod fmi;
 pub mod model;
 pub mod units;
+
+// The helideck model's 34 FMI functions, exported from this crate's cdylib (binaries/linux64/helideck.so).
+// Another model's cdylib (src/fmus/shipmotion) links this crate without them: a shared library exports
+// one model's functions only.
+#[cfg(feature = "exports")]
+export_fmi2!(crate::fmi::helideck::Helideck);

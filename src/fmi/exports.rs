@@ -10,15 +10,16 @@ use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::calls::{CallState, Function};
-use super::instance::{Answer, Instance, OK, Scalar, guid_matches, load_aircraft};
+use super::instance::{Answer, Instance, OK, Scalar, guid_matches};
 use super::log::{Logger, log_without_instance};
-use super::snapshot::{SERIALIZED_SIZE, Snapshot};
+use super::model::FmiModel;
+use super::snapshot::{Snapshot, serialized_size};
 use super::types::*;
-use super::variables::{LOG_CATEGORIES, MODEL_IDENTIFIER};
+use super::variables::LOG_CATEGORIES;
 
 /// Last-resort report when there is no instance (hence no logger) to report through.
-fn report_without_logger(function: &str, message: &str) {
-    eprintln!("{MODEL_IDENTIFIER}: {function}: {message}");
+fn report_without_logger<M: FmiModel>(function: &str, message: &str) {
+    eprintln!("{}: {function}: {message}", M::IDENTIFIER);
 }
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
@@ -29,22 +30,25 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// The guard every instance function runs through.
-fn call(
+fn call<M: FmiModel>(
     c: fmi2Component,
     f: Function,
     args: impl FnOnce() -> String,
-    body: impl FnOnce(&mut Instance) -> Answer,
+    body: impl FnOnce(&mut Instance<M>) -> Answer,
 ) -> fmi2Status {
     if c.is_null() {
-        report_without_logger(f.name(), "the instance (fmi2Component) is NULL; answered fmi2Error");
+        report_without_logger::<M>(f.name(), "the instance (fmi2Component) is NULL; answered fmi2Error");
         return fmi2Error;
     }
     // SAFETY: a non-NULL fmi2Component is, by the FMI contract, a pointer fmi2Instantiate returned
     // and fmi2FreeInstance has not yet freed; the marker check below refuses most other pointers.
-    let inst = unsafe { &mut *(c as *mut Instance) };
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         if !inst.is_live() {
-            report_without_logger(f.name(), "the instance pointer is not a live helideck instance; answered fmi2Error");
+            report_without_logger::<M>(
+                f.name(),
+                &format!("the instance pointer is not a live {} instance; answered fmi2Error", M::IDENTIFIER),
+            );
             return fmi2Error;
         }
         if inst.log.calls_enabled() {
@@ -127,22 +131,19 @@ fn text(p: *const c_char) -> Option<String> {
 // -------------------------------------------------------------------------------------------------
 // Inquiry, instantiation, logging
 
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+pub unsafe fn fmi2GetTypesPlatform<M: FmiModel>() -> *const c_char {
     c"default".as_ptr()
 }
 
-#[unsafe(no_mangle)]
-pub extern "C" fn fmi2GetVersion() -> *const c_char {
+pub unsafe fn fmi2GetVersion<M: FmiModel>() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// Creates an instance: checks the interface type and the callbacks, loads the aircraft from
-/// `<resources>/aircraft.toml` (an FMU packaged for another aircraft) or `<resources>/sh2f.toml` (the
-/// default), builds its variable table and checks the GUID against the one that file gives. Any refusal
-/// returns NULL with the reason logged (on stderr when there is no logger).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
+/// Creates an instance: checks the interface type and the callbacks, lets the model read its resources
+/// (helideck: `<resources>/aircraft.toml` for an FMU packaged for another aircraft, else
+/// `<resources>/sh2f.toml`) and build its variable table, and checks the GUID against the model's. Any
+/// refusal returns NULL with the reason logged (on stderr when there is no logger).
+pub unsafe fn fmi2Instantiate<M: FmiModel>(
     instanceName: fmi2String,
     fmuType: fmi2Type,
     fmuGUID: fmi2String,
@@ -154,13 +155,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
     let made = catch_unwind(AssertUnwindSafe(|| -> fmi2Component {
         const F: &str = "fmi2Instantiate";
         if functions.is_null() {
-            report_without_logger(F, "the callback functions pointer is NULL; no instance created");
+            report_without_logger::<M>(F, "the callback functions pointer is NULL; no instance created");
             return std::ptr::null_mut();
         }
         // SAFETY: non-NULL, points to the importer's fmi2CallbackFunctions; copied at once.
         let cb = unsafe { *functions };
         let Some(logger) = cb.logger else {
-            report_without_logger(
+            report_without_logger::<M>(
                 F,
                 "the callback functions have no logger (FMI 2.0 requires one); no instance created",
             );
@@ -178,45 +179,32 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if fmuType != fmi2CoSimulation {
             let what =
                 if fmuType == fmi2ModelExchange { "Model Exchange".to_string() } else { format!("fmuType {fmuType}") };
-            return refuse(format!("{what} is not provided: helideck is a Co-Simulation FMU only"));
+            return refuse(format!("{what} is not provided: {} is a Co-Simulation FMU only", M::IDENTIFIER));
         }
         let Some(guid) = text(fmuGUID) else {
             return refuse("fmuGUID is NULL (the modelDescription.xml guid of this FMU is required)".into());
         };
-        let Some(location) = text(fmuResourceLocation) else {
-            return refuse(
-                "fmuResourceLocation is NULL: the FMU reads its aircraft data from resources/aircraft.toml or resources/sh2f.toml".into(),
-            );
-        };
-        let (aircraft, table, digest, path) = match load_aircraft(&location) {
-            Ok(x) => x,
+        let location = text(fmuResourceLocation);
+        let model = match M::instantiate(location.as_deref()) {
+            Ok(m) => m,
             Err(e) => return refuse(e),
         };
-        if !guid_matches(&guid, &table.guid) {
-            return refuse(format!(
-                "GUID \"{guid}\" does not match \"{}\", the GUID of this FMU's aircraft data file {} (modelDescription.xml, resources and binary from different FMUs or builds?)",
-                table.guid,
-                path.display()
-            ));
+        if !guid_matches(&guid, model.guid()) {
+            return refuse(format!("GUID \"{guid}\" does not match \"{}\", {}", model.guid(), model.guid_origin()));
         }
         let logging_on = loggingOn != fmi2False;
         let log = Logger::new(Some(logger), env, &name, logging_on);
-        let inst = match Instance::new(log, logging_on, aircraft, table, digest) {
+        let inst = match Instance::new(log, logging_on, model) {
             Ok(i) => i,
             Err(e) => return refuse(e),
         };
         if inst.log.enabled(super::variables::category::LOG_EVENTS) {
-            inst.log.event(&format!(
-                "instantiated: aircraft \"{}\" from {}, {:.2} kg",
-                inst.aircraft().name,
-                path.display(),
-                inst.aircraft().mass_kg()
-            ));
+            inst.log.event(&inst.model.instantiated_event());
         }
         Box::into_raw(Box::new(inst)) as fmi2Component
     }));
     made.unwrap_or_else(|p| {
-        report_without_logger(
+        report_without_logger::<M>(
             "fmi2Instantiate",
             &format!("internal fault caught at the C boundary: {}", panic_text(p.as_ref())),
         );
@@ -224,13 +212,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+pub unsafe fn fmi2FreeInstance<M: FmiModel>(c: fmi2Component) {
     if c.is_null() {
         return;
     }
     let mut ok = false;
-    call(c, Function::FreeInstance, String::new, |inst| {
+    call::<M>(c, Function::FreeInstance, String::new, |inst| {
         inst.log.event("freed");
         inst.retire();
         ok = true;
@@ -239,18 +226,17 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     if ok {
         // SAFETY: a live instance made by Box::into_raw in fmi2Instantiate, now retired; the
         // importer may not use the pointer after this call.
-        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance) }));
+        let _ = catch_unwind(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) }));
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
+pub unsafe fn fmi2SetDebugLogging<M: FmiModel>(
     c: fmi2Component,
     loggingOn: fmi2Boolean,
     nCategories: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::SetDebugLogging,
         || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
@@ -280,8 +266,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 // -------------------------------------------------------------------------------------------------
 // Life cycle
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(
+pub unsafe fn fmi2SetupExperiment<M: FmiModel>(
     c: fmi2Component,
     toleranceDefined: fmi2Boolean,
     tolerance: fmi2Real,
@@ -289,7 +274,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::SetupExperiment,
         || {
@@ -305,37 +290,33 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     )
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, Function::EnterInitializationMode, String::new, |inst| inst.enter_initialization_mode())
+pub unsafe fn fmi2EnterInitializationMode<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Function::EnterInitializationMode, String::new, |inst| inst.enter_initialization_mode())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    call(c, Function::ExitInitializationMode, String::new, |inst| inst.exit_initialization_mode())
+pub unsafe fn fmi2ExitInitializationMode<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Function::ExitInitializationMode, String::new, |inst| inst.exit_initialization_mode())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, Function::Terminate, String::new, |inst| inst.terminate())
+pub unsafe fn fmi2Terminate<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Function::Terminate, String::new, |inst| inst.terminate())
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-    call(c, Function::Reset, String::new, |inst| inst.reset())
+pub unsafe fn fmi2Reset<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Function::Reset, String::new, |inst| inst.reset())
 }
 
 // -------------------------------------------------------------------------------------------------
 // Variable access
 
-unsafe fn get<T: Scalar>(
+unsafe fn get<M: FmiModel, T: Scalar>(
     c: fmi2Component,
     f: Function,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut T::C,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         f,
         || format!("nvr = {nvr}"),
@@ -346,14 +327,14 @@ unsafe fn get<T: Scalar>(
     )
 }
 
-unsafe fn set<T: Scalar>(
+unsafe fn set<M: FmiModel, T: Scalar>(
     c: fmi2Component,
     f: Function,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T::C,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         f,
         || format!("nvr = {nvr}"),
@@ -364,45 +345,41 @@ unsafe fn set<T: Scalar>(
     )
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
+pub unsafe fn fmi2GetReal<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { get::<f64>(c, Function::GetReal, vr, nvr, value) }
+    unsafe { get::<M, f64>(c, Function::GetReal, vr, nvr, value) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(
+pub unsafe fn fmi2GetInteger<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe { get::<i32>(c, Function::GetInteger, vr, nvr, value) }
+    unsafe { get::<M, i32>(c, Function::GetInteger, vr, nvr, value) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(
+pub unsafe fn fmi2GetBoolean<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    unsafe { get::<bool>(c, Function::GetBoolean, vr, nvr, value) }
+    unsafe { get::<M, bool>(c, Function::GetBoolean, vr, nvr, value) }
 }
 
-/// helideck has no String variables: any value reference is unknown.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
+/// The models have no String variables: any value reference is unknown.
+pub unsafe fn fmi2GetString<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::GetString,
         || format!("nvr = {nvr}"),
@@ -416,8 +393,8 @@ pub unsafe extern "C" fn fmi2GetString(
     )
 }
 
-fn no_string(inst: &Instance, vr: u32) -> String {
-    match inst.table.lookup(vr) {
+fn no_string<M: FmiModel>(inst: &Instance<M>, vr: u32) -> String {
+    match inst.model.lookup(vr) {
         Some(var) => format!(
             "value reference {vr} ({}) is a {} variable, not a String (this FMU has none)",
             var.name,
@@ -427,44 +404,40 @@ fn no_string(inst: &Instance, vr: u32) -> String {
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
+pub unsafe fn fmi2SetReal<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    unsafe { set::<f64>(c, Function::SetReal, vr, nvr, value) }
+    unsafe { set::<M, f64>(c, Function::SetReal, vr, nvr, value) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
+pub unsafe fn fmi2SetInteger<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    unsafe { set::<i32>(c, Function::SetInteger, vr, nvr, value) }
+    unsafe { set::<M, i32>(c, Function::SetInteger, vr, nvr, value) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
+pub unsafe fn fmi2SetBoolean<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    unsafe { set::<bool>(c, Function::SetBoolean, vr, nvr, value) }
+    unsafe { set::<M, bool>(c, Function::SetBoolean, vr, nvr, value) }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
+pub unsafe fn fmi2SetString<M: FmiModel>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::SetString,
         || format!("nvr = {nvr}"),
@@ -483,56 +456,51 @@ pub unsafe extern "C" fn fmi2SetString(
 
 /// # Safety
 /// A non-NULL `s` must be an fmi2FMUstate: the marker check refuses most other pointers.
-unsafe fn snapshot<'a>(s: fmi2FMUstate) -> Result<&'a mut Snapshot, String> {
+unsafe fn snapshot<'a, M: FmiModel>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, String> {
     if s.is_null() {
         return Err("FMUstate is NULL".into());
     }
     // SAFETY: see above.
-    let snap = unsafe { &mut *(s as *mut Snapshot) };
+    let snap = unsafe { &mut *(s as *mut Snapshot<M>) };
     if snap.is_live() {
         Ok(snap)
     } else {
-        Err("FMUstate does not point to a live helideck FMU state (freed, or another FMU's)".into())
+        Err(format!("FMUstate does not point to a live {} FMU state (freed, or another FMU's)", M::IDENTIFIER))
     }
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    call(c, Function::GetFMUstate, String::new, |inst| {
+pub unsafe fn fmi2GetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, Function::GetFMUstate, String::new, |inst| {
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
-        let snap = Snapshot::new(inst.core, inst.memory(), inst.aircraft_digest);
+        let snap = Snapshot::<M>::new(inst.core, inst.model.memory(), inst.model.digest());
         // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
         let slot = unsafe { &mut *FMUstate };
         if slot.is_null() {
             *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
         } else {
             // FMI 2.0: a non-NULL *FMUstate is a state this FMU returned earlier, to be reused.
-            *unsafe { snapshot(*slot)? } = snap;
+            *unsafe { snapshot::<M>(*slot)? } = snap;
         }
         inst.log.event(&format!("FMU state saved at t = {} s", inst.core.time));
         OK
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    call(c, Function::SetFMUstate, String::new, |inst| {
-        let snap = unsafe { snapshot(FMUstate)? };
-        if snap.aircraft_digest != inst.aircraft_digest {
-            return Err(
-                "the FMU state was made with other aircraft data (the aircraft file in resources/ differs)".into()
-            );
+pub unsafe fn fmi2SetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, Function::SetFMUstate, String::new, |inst| {
+        let snap = unsafe { snapshot::<M>(FMUstate)? };
+        if snap.digest != inst.model.digest() {
+            return Err(format!("the FMU state was made with other {}", M::RESOURCE_WORDS));
         }
         let (core, memory) = (snap.core, snap.memory);
         inst.restore(&core, &memory)
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    call(c, Function::FreeFMUstate, String::new, |_| {
+pub unsafe fn fmi2FreeFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    call::<M>(c, Function::FreeFMUstate, String::new, |_| {
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
@@ -541,69 +509,67 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
         if slot.is_null() {
             return OK;
         }
-        let snap = unsafe { snapshot(*slot)? };
+        let snap = unsafe { snapshot::<M>(*slot)? };
         snap.magic = 0;
         // SAFETY: a live snapshot made by Box::into_raw in fmi2GetFMUstate or fmi2DeSerializeFMUstate.
-        drop(unsafe { Box::from_raw(*slot as *mut Snapshot) });
+        drop(unsafe { Box::from_raw(*slot as *mut Snapshot<M>) });
         *slot = std::ptr::null_mut();
         OK
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+pub unsafe fn fmi2SerializedFMUstateSize<M: FmiModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call(c, Function::SerializedFMUstateSize, String::new, |_| {
-        unsafe { snapshot(FMUstate)? };
+    call::<M>(c, Function::SerializedFMUstateSize, String::new, |_| {
+        unsafe { snapshot::<M>(FMUstate)? };
         if size.is_null() {
             return Err("the size pointer is NULL".into());
         }
         // SAFETY: non-NULL pointer to the importer's size_t.
-        unsafe { *size = SERIALIZED_SIZE };
+        unsafe { *size = serialized_size::<M>() };
         OK
     })
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
+pub unsafe fn fmi2SerializeFMUstate<M: FmiModel>(
     c: fmi2Component,
     FMUstate: fmi2FMUstate,
     serializedState: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::SerializeFMUstate,
         || format!("size = {size}"),
         |inst| {
-            let snap = unsafe { snapshot(FMUstate)? };
-            if size != SERIALIZED_SIZE {
+            let snap = unsafe { snapshot::<M>(FMUstate)? };
+            let expected = serialized_size::<M>();
+            if size != expected {
                 return Err(format!(
-                    "size = {size}, but this FMU's states serialize to {SERIALIZED_SIZE} bytes (fmi2SerializedFMUstateSize)"
+                    "size = {size}, but this FMU's states serialize to {expected} bytes (fmi2SerializedFMUstateSize)"
                 ));
             }
             if serializedState.is_null() {
                 return Err(format!("serializedState is NULL but size = {size}"));
             }
-            let bytes = snap.serialize(&inst.table.guid);
+            let bytes = snap.serialize(inst.model.guid());
             // SAFETY: the importer provides `size` writable bytes; exactly that many are written.
-            unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, SERIALIZED_SIZE) };
+            unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, expected) };
             OK
         },
     )
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+pub unsafe fn fmi2DeSerializeFMUstate<M: FmiModel>(
     c: fmi2Component,
     serializedState: *const fmi2Byte,
     size: usize,
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::DeSerializeFMUstate,
         || format!("size = {size}"),
@@ -616,12 +582,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             }
             let (_, bytes) = unsafe { arrays(serializedState, size, serializedState as *const u8)? };
             let snap =
-                Snapshot::deserialize(bytes, &inst.table).map_err(|e| format!("serialized state refused: {e}"))?;
-            if snap.aircraft_digest != inst.aircraft_digest {
-                return Err(
-                    "serialized state refused: it was made with other aircraft data (the aircraft file in resources/ differs)"
-                        .into(),
-                );
+                Snapshot::deserialize(bytes, &inst.model).map_err(|e| format!("serialized state refused: {e}"))?;
+            if snap.digest != inst.model.digest() {
+                return Err(format!("serialized state refused: it was made with other {}", M::RESOURCE_WORDS));
             }
             inst.admissible(&snap.core, &snap.memory).map_err(|e| format!("serialized state refused: {e}"))?;
             // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
@@ -629,7 +592,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
             if slot.is_null() {
                 *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
             } else {
-                *unsafe { snapshot(*slot)? } = snap;
+                *unsafe { snapshot::<M>(*slot)? } = snap;
             }
             OK
         },
@@ -639,8 +602,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 // -------------------------------------------------------------------------------------------------
 // Derivatives: not provided (the model description says so); refused with the reason.
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+pub unsafe fn fmi2GetDirectionalDerivative<M: FmiModel>(
     c: fmi2Component,
     _vUnknown_ref: *const fmi2ValueReference,
     nUnknown: usize,
@@ -649,7 +611,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::GetDirectionalDerivative,
         || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
@@ -657,15 +619,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     )
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+pub unsafe fn fmi2SetRealInputDerivatives<M: FmiModel>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     nvr: usize,
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::SetRealInputDerivatives,
         || format!("nvr = {nvr}"),
@@ -675,15 +636,14 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     )
 }
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+pub unsafe fn fmi2GetRealOutputDerivatives<M: FmiModel>(
     c: fmi2Component,
     _vr: *const fmi2ValueReference,
     nvr: usize,
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::GetRealOutputDerivatives,
         || format!("nvr = {nvr}"),
@@ -694,14 +654,13 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 // -------------------------------------------------------------------------------------------------
 // Stepping and status
 
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(
+pub unsafe fn fmi2DoStep<M: FmiModel>(
     c: fmi2Component,
     currentCommunicationPoint: fmi2Real,
     communicationStepSize: fmi2Real,
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::DoStep,
         || {
@@ -714,9 +673,8 @@ pub unsafe extern "C" fn fmi2DoStep(
 }
 
 /// Steps never run asynchronously, so there is never a step to cancel: always an illegal call.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    call(c, Function::CancelStep, String::new, |_| {
+pub unsafe fn fmi2CancelStep<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    call::<M>(c, Function::CancelStep, String::new, |_| {
         Err("no asynchronous step is running (fmi2DoStep never returns fmi2Pending)".into())
     })
 }
@@ -737,9 +695,8 @@ fn wrong_kind(s: fmi2StatusKind, wanted: &str) -> String {
 
 /// fmi2DoStepStatus: every step completes within fmi2DoStep, so the answer is the last step's
 /// status, fmi2OK (a failed step leaves the instance in the Error state, where this is not allowed).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    call(
+pub unsafe fn fmi2GetStatus<M: FmiModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    call::<M>(
         c,
         Function::GetStatus,
         || kind_name(s),
@@ -757,9 +714,8 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
 }
 
 /// fmi2LastSuccessfulTime: the end of the last step (the start time before any step).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    call(
+pub unsafe fn fmi2GetRealStatus<M: FmiModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    call::<M>(
         c,
         Function::GetRealStatus,
         || kind_name(s),
@@ -777,23 +733,26 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 /// FMI 2.0 defines no Integer status.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
+pub unsafe fn fmi2GetIntegerStatus<M: FmiModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     _value: *mut fmi2Integer,
 ) -> fmi2Status {
-    call(c, Function::GetIntegerStatus, || kind_name(s), |_| Err(wrong_kind(s, "FMI 2.0 defines no Integer status")))
+    call::<M>(
+        c,
+        Function::GetIntegerStatus,
+        || kind_name(s),
+        |_| Err(wrong_kind(s, "FMI 2.0 defines no Integer status")),
+    )
 }
 
 /// fmi2Terminated: false; the FMU never asks to end a simulation.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
+pub unsafe fn fmi2GetBooleanStatus<M: FmiModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::GetBooleanStatus,
         || kind_name(s),
@@ -811,13 +770,12 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
 }
 
 /// fmi2PendingStatus: a fixed text, since no step is ever pending.
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
+pub unsafe fn fmi2GetStringStatus<M: FmiModel>(
     c: fmi2Component,
     s: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    call(
+    call::<M>(
         c,
         Function::GetStringStatus,
         || kind_name(s),
@@ -834,28 +792,344 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     )
 }
 
+/// Exports the 34 FMI 2.0 Co-Simulation functions of one model from the crate that invokes it (a cdylib
+/// exports exactly one model's functions: the helideck crate invokes it for
+/// [`crate::fmi::helideck::Helideck`] under its `exports` feature, `src/fmus/shipmotion` for
+/// [`crate::fmi::shipmotion::ShipMotion`]). Each is one line: the generic function of this module for
+/// `$model`.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        #[allow(non_snake_case, clippy::missing_safety_doc)]
+        pub mod fmi2_exports {
+            use ::std::ffi::c_char;
+            use $crate::fmi::types::*;
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                unsafe { $crate::fmi::exports::fmi2GetTypesPlatform::<$model>() }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
+                unsafe { $crate::fmi::exports::fmi2GetVersion::<$model>() }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instanceName: fmi2String,
+                fmuType: fmi2Type,
+                fmuGUID: fmi2String,
+                fmuResourceLocation: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                _visible: fmi2Boolean,
+                loggingOn: fmi2Boolean,
+            ) -> fmi2Component {
+                unsafe {
+                    $crate::fmi::exports::fmi2Instantiate::<$model>(
+                        instanceName,
+                        fmuType,
+                        fmuGUID,
+                        fmuResourceLocation,
+                        functions,
+                        _visible,
+                        loggingOn,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                unsafe { $crate::fmi::exports::fmi2FreeInstance::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                loggingOn: fmi2Boolean,
+                nCategories: usize,
+                categories: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                toleranceDefined: fmi2Boolean,
+                tolerance: fmi2Real,
+                startTime: fmi2Real,
+                stopTimeDefined: fmi2Boolean,
+                stopTime: fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    $crate::fmi::exports::fmi2SetupExperiment::<$model>(
+                        c,
+                        toleranceDefined,
+                        tolerance,
+                        startTime,
+                        stopTimeDefined,
+                        stopTime,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2EnterInitializationMode::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2ExitInitializationMode::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2Terminate::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2Reset::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetReal::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetInteger::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetBoolean::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetString::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetReal::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetInteger::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetBoolean::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetString::<$model>(c, vr, nvr, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetFMUstate::<$model>(c, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetFMUstate::<$model>(c, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2FreeFMUstate::<$model>(c, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+                serializedState: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                serializedState: *const fmi2Byte,
+                size: usize,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _vUnknown_ref: *const fmi2ValueReference,
+                nUnknown: usize,
+                _vKnown_ref: *const fmi2ValueReference,
+                nKnown: usize,
+                _dvKnown: *const fmi2Real,
+                _dvUnknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe {
+                    $crate::fmi::exports::fmi2GetDirectionalDerivative::<$model>(
+                        c,
+                        _vUnknown_ref,
+                        nUnknown,
+                        _vKnown_ref,
+                        nKnown,
+                        _dvKnown,
+                        _dvUnknown,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                nvr: usize,
+                _order: *const fmi2Integer,
+                _value: *const fmi2Real,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2SetRealInputDerivatives::<$model>(c, _vr, nvr, _order, _value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                nvr: usize,
+                _order: *const fmi2Integer,
+                _value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetRealOutputDerivatives::<$model>(c, _vr, nvr, _order, _value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                currentCommunicationPoint: fmi2Real,
+                communicationStepSize: fmi2Real,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe {
+                    $crate::fmi::exports::fmi2DoStep::<$model>(
+                        c,
+                        currentCommunicationPoint,
+                        communicationStepSize,
+                        noSetFMUStatePriorToCurrentPoint,
+                    )
+                }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2CancelStep::<$model>(c) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetStatus::<$model>(c, s, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetRealStatus::<$model>(c, s, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                _value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetIntegerStatus::<$model>(c, s, _value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetBooleanStatus::<$model>(c, s, value) }
+            }
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                unsafe { $crate::fmi::exports::fmi2GetStringStatus::<$model>(c, s, value) }
+            }
+        }
+    };
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::helideck::Helideck;
     use crate::model::Aircraft;
 
     fn boxed() -> fmi2Component {
         let log = Logger::new(None, std::ptr::null_mut(), "unit", false);
-        let inst = Instance::new(log, false, Aircraft::sh2f(), crate::fmi::Table::sh2f(), 0).expect("instance");
+        let model = Helideck::new(Aircraft::sh2f(), crate::fmi::Table::sh2f(), 0, "sh2f.toml".into());
+        let inst = Instance::new(log, false, model).expect("instance");
         Box::into_raw(Box::new(inst)) as fmi2Component
     }
 
     #[test]
     fn a_panic_inside_a_call_is_caught_answered_fmi2error_and_leaves_the_instance_readable() {
         let c = boxed();
-        assert_eq!(call(c, Function::SetupExperiment, String::new, |_| panic!("injected fault")), fmi2Error);
-        let inst = unsafe { &mut *(c as *mut Instance) };
+        assert_eq!(
+            call::<Helideck>(c, Function::SetupExperiment, String::new, |_| panic!("injected fault")),
+            fmi2Error
+        );
+        let inst = unsafe { &mut *(c as *mut Instance<Helideck>) };
         assert_eq!(inst.core.state, CallState::Error);
         let mut x = 0.0;
         let v = [super::super::variables::vr::SHIP_ROLL];
-        assert_eq!(unsafe { fmi2GetReal(c, v.as_ptr(), 1, &mut x) }, fmi2OK, "Get* still allowed in the Error state");
-        assert_eq!(unsafe { fmi2Reset(c) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2GetReal::<Helideck>(c, v.as_ptr(), 1, &mut x) },
+            fmi2OK,
+            "Get* still allowed in the Error state"
+        );
+        assert_eq!(unsafe { fmi2Reset::<Helideck>(c) }, fmi2OK);
         assert_eq!(inst.core.state, CallState::Instantiated);
-        unsafe { fmi2FreeInstance(c) };
+        unsafe { fmi2FreeInstance::<Helideck>(c) };
     }
 }

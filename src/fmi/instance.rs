@@ -1,44 +1,29 @@
-//! One FMU instance: the call state, every variable's value, the aircraft loaded from the resources,
-//! the importer's logger, and the FMI semantics of INTERFACE.md on top of the model.
+//! One FMU instance of any model over the generic layer: the call state, every variable's value, the
+//! model (its configuration and equations, [`FmiModel`]), the importer's logger, and the FMI semantics of
+//! INTERFACE.md on top of the model.
 //!
 //! - Instantiated / Initialization Mode: values may be set; from Initialization Mode on, outputs are
 //!   computed on demand from the present inputs and parameters (a `dirty` flag avoids re-solving).
 //! - After fmi2ExitInitializationMode, outputs change only in fmi2DoStep(t, h): the inputs set before
-//!   the step hold over it, and the outputs after it are the equilibrium for them.
+//!   the step hold over it, and the outputs after it are the model's answer for them.
 //! - Every method returns `Err(message)` for a refusal; the C boundary logs it, answers fmi2Error and
 //!   puts the instance into the Error state. A refused value is never stored, and every update is
 //!   computed completely before it is committed, so an error leaves the previous values readable.
 //!
 //! Instances share nothing: no globals, so separate instances may run in separate threads.
 
-use std::path::PathBuf;
-
-use crate::model::{Aircraft, RESOURCE_FILE_NAME, StepMemory, StepResult, Stepper};
-
-/// The aircraft data file an FMU packaged for another aircraft carries in `resources/` (`helideck package
-/// --aircraft FILE`); an instance reads it when present, else [`DEFAULT_RESOURCE`].
-pub const AIRCRAFT_RESOURCE: &str = "aircraft.toml";
-/// The default FMU's aircraft data file in `resources/`: the built-in SH-2F's.
-pub const DEFAULT_RESOURCE: &str = RESOURCE_FILE_NAME;
-
-use super::binding;
 use super::calls::CallState;
 use super::log::Logger;
-use super::table::{Table, TableVariable};
+use super::model::{FmiModel, TableVariable, ValueArrays};
 use super::types::*;
-use super::uri;
-use super::variables::{self, SetPhase, Values, VarType};
+use super::variables::{self, SetPhase, VarType};
 
-/// Marks a live instance; checked on every call so that a foreign or stale pointer is refused
-/// rather than used where possible.
-pub const INSTANCE_MAGIC: u64 = 0x6865_6c69_6465_636b; // "helideck"
-
-/// Everything that determines the instance's future answers besides the stepper's memory: an FMU state
-/// is a copy of this and of [`StepMemory`].
+/// Everything that determines the instance's future answers besides the model's memory: an FMU state
+/// is a copy of this and of the model's [`FmiModel::Memory`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Core {
+pub struct Core<V> {
     pub state: CallState,
-    pub values: Values,
+    pub values: V,
     /// Outputs not yet computed for the present values (Instantiated / Initialization Mode only).
     pub dirty: bool,
     pub start_time: f64,
@@ -48,27 +33,22 @@ pub struct Core {
     pub last_step: Option<(f64, f64)>,
 }
 
-impl Core {
+impl<V> Core<V> {
     /// The core after fmi2Instantiate, with the table's start values.
-    pub fn start(values: Values) -> Core {
+    pub fn start(values: V) -> Core<V> {
         Core { state: CallState::Instantiated, values, dirty: true, start_time: 0.0, time: 0.0, last_step: None }
     }
 }
 
 /// `repr(C)` with the marker first: checking a foreign pointer reads its first 8 bytes only.
 #[repr(C)]
-pub struct Instance {
+pub struct Instance<M: FmiModel> {
     magic: u64,
     pub log: Logger,
     logging_on_at_start: bool,
-    /// The model's stepping core: the aircraft from the resources' data file at the `aircraft.mass`
-    /// parameter, and what the steps remember.
-    stepper: Stepper,
-    /// The variables of this aircraft's FMU (names, value references, slots, GUID).
-    pub table: Table,
-    /// FNV-1a of the aircraft file: a saved state restores only into an instance of the same data.
-    pub aircraft_digest: u64,
-    pub core: Core,
+    /// The model: its configuration (variable table, resources) and equations.
+    pub model: M,
+    pub core: Core<M::Values>,
 }
 
 /// Result of a method: a status to return (fmi2OK, or fmi2Warning with its message logged) or a
@@ -78,7 +58,7 @@ pub type Answer = Result<fmi2Status, String>;
 /// A status a method answers besides its value.
 pub const OK: Answer = Ok(fmi2OK);
 
-/// FNV-1a, 64 bit: the digest of the aircraft file and the checksum of a serialized state.
+/// FNV-1a, 64 bit: the digest of a resource file and the checksum of a serialized state.
 pub fn fnv1a(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for &b in bytes {
@@ -88,36 +68,15 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
     h
 }
 
-/// The aircraft an instance loads: the data file in the resources folder ([`AIRCRAFT_RESOURCE`] when
-/// present, else [`DEFAULT_RESOURCE`]), its variable table, digest and path; or why fmi2Instantiate
-/// refuses, for the log.
-pub fn load_aircraft(resource_location: &str) -> Result<(Aircraft, Table, u64, PathBuf), String> {
-    let dir = uri::resource_dir(resource_location)?;
-    let path = [AIRCRAFT_RESOURCE, DEFAULT_RESOURCE]
-        .iter()
-        .map(|f| dir.join(f))
-        .find(|p| p.is_file())
-        .unwrap_or_else(|| dir.join(DEFAULT_RESOURCE));
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        format!(
-            "cannot read the aircraft data file {}: {e} (resource location \"{resource_location}\"; an FMU carries resources/{AIRCRAFT_RESOURCE} or resources/{DEFAULT_RESOURCE})",
-            path.display()
-        )
-    })?;
-    let ac = Aircraft::from_toml_str(&text).map_err(|e| format!("aircraft data file {}: {e}", path.display()))?;
-    let table = Table::new(&ac, text.as_bytes());
-    Ok((ac, table, fnv1a(text.as_bytes()), path))
-}
-
-/// How a value of each type crosses the C boundary and is kept in [`Values`].
+/// How a value of each type crosses the C boundary and is kept in a model's [`ValueArrays`].
 pub trait Scalar: Copy {
     const TYPE: VarType;
     /// The C type of the importer's array.
     type C: Copy;
     fn from_c(c: Self::C) -> Self;
     fn to_c(self) -> Self::C;
-    fn store(self, values: &mut Values, slot: usize);
-    fn load(values: &Values, slot: usize) -> Self;
+    fn store<V: ValueArrays>(self, values: &mut V, slot: usize);
+    fn load<V: ValueArrays>(values: &V, slot: usize) -> Self;
     fn show(self) -> String;
 }
 
@@ -130,11 +89,11 @@ impl Scalar for f64 {
     fn to_c(self) -> f64 {
         self
     }
-    fn store(self, v: &mut Values, slot: usize) {
-        v.real[slot] = self;
+    fn store<V: ValueArrays>(self, v: &mut V, slot: usize) {
+        v.real_mut()[slot] = self;
     }
-    fn load(v: &Values, slot: usize) -> f64 {
-        v.real[slot]
+    fn load<V: ValueArrays>(v: &V, slot: usize) -> f64 {
+        v.real()[slot]
     }
     /// As typed: plain, or with an exponent when very large or small (1e300, not 301 digits).
     fn show(self) -> String {
@@ -155,11 +114,11 @@ impl Scalar for i32 {
     fn to_c(self) -> fmi2Integer {
         self
     }
-    fn store(self, v: &mut Values, slot: usize) {
-        v.integer[slot] = self;
+    fn store<V: ValueArrays>(self, v: &mut V, slot: usize) {
+        v.integer_mut()[slot] = self;
     }
-    fn load(v: &Values, slot: usize) -> i32 {
-        v.integer[slot]
+    fn load<V: ValueArrays>(v: &V, slot: usize) -> i32 {
+        v.integer()[slot]
     }
     fn show(self) -> String {
         self.to_string()
@@ -176,11 +135,11 @@ impl Scalar for bool {
     fn to_c(self) -> fmi2Boolean {
         if self { fmi2True } else { fmi2False }
     }
-    fn store(self, v: &mut Values, slot: usize) {
-        v.boolean[slot] = self;
+    fn store<V: ValueArrays>(self, v: &mut V, slot: usize) {
+        v.boolean_mut()[slot] = self;
     }
-    fn load(v: &Values, slot: usize) -> bool {
-        v.boolean[slot]
+    fn load<V: ValueArrays>(v: &V, slot: usize) -> bool {
+        v.boolean()[slot]
     }
     fn show(self) -> String {
         self.to_string()
@@ -191,46 +150,26 @@ fn describe(vr: u32, var: &TableVariable) -> String {
     format!("value reference {vr} ({}, {} {})", var.name, var.causality.name(), var.ty.name())
 }
 
-impl Instance {
-    pub fn new(
-        log: Logger,
-        logging_on: bool,
-        base: Aircraft,
-        table: Table,
-        aircraft_digest: u64,
-    ) -> Result<Instance, String> {
-        let values = table.start_values();
-        let mut stepper = Stepper::new(base);
-        stepper
-            .set_mass_kg(binding::mass_kg(&values))
-            .map_err(|e| format!("start value refused: aircraft.mass: {}", e.message))?;
+impl<M: FmiModel> Instance<M> {
+    pub fn new(log: Logger, logging_on: bool, mut model: M) -> Result<Instance<M>, String> {
+        let values = model.start_values();
+        model.reset(&values).map_err(|e| format!("start value refused: {e}"))?;
         Ok(Instance {
-            magic: INSTANCE_MAGIC,
+            magic: M::INSTANCE_MAGIC,
             log,
             logging_on_at_start: logging_on,
-            stepper,
-            aircraft_digest,
             core: Core::start(values),
-            table,
+            model,
         })
     }
 
     pub fn is_live(&self) -> bool {
-        self.magic == INSTANCE_MAGIC
+        self.magic == M::INSTANCE_MAGIC
     }
 
     /// Clears the marker before the memory is freed.
     pub fn retire(&mut self) {
         self.magic = 0;
-    }
-
-    pub fn aircraft(&self) -> &Aircraft {
-        self.stepper.aircraft()
-    }
-
-    /// What the steps remember (part of an FMU state).
-    pub fn memory(&self) -> StepMemory {
-        self.stepper.memory()
     }
 
     // ---------------------------------------------------------------------------------------------
@@ -285,11 +224,8 @@ impl Instance {
 
     /// fmi2Reset: as if freshly instantiated (same resources, logging as at instantiation).
     pub fn reset(&mut self) -> Answer {
-        let start = Core::start(self.table.start_values());
-        self.stepper
-            .set_mass_kg(binding::mass_kg(&start.values))
-            .map_err(|e| format!("aircraft.mass: {}", e.message))?;
-        self.stepper.reset();
+        let start = Core::start(self.model.start_values());
+        self.model.reset(&start.values)?;
         self.core = start;
         self.log.reset(self.logging_on_at_start);
         self.log.event("reset to the state after fmi2Instantiate");
@@ -299,40 +235,31 @@ impl Instance {
     // ---------------------------------------------------------------------------------------------
     // Computing outputs
 
-    /// Outputs for the present values, before the first step (Initialization Mode semantics):
-    /// differentiated rates and accelerations are 0 there.
+    /// Outputs for the present values, before the first step (Initialization Mode semantics).
     fn refresh(&mut self) -> Result<(), String> {
         if !self.core.dirty {
             return Ok(());
         }
-        self.core.values = self.evaluate(None)?;
+        self.core.values = self.evaluate(self.core.time, None)?;
         self.core.dirty = false;
         Ok(())
     }
 
-    /// The values after the stepper's answer for the present values: `step = Some(h)` takes a step of
-    /// size h, `None` evaluates before the first step. Nothing is committed on a refusal.
-    fn evaluate(&mut self, step: Option<f64>) -> Result<Values, String> {
-        let values = &self.core.values;
-        let settings = binding::settings(values).map_err(|e| binding::describe_input(&e))?;
-        let deck = binding::deck(values);
-        let memory = self.stepper.memory();
-        let result: StepResult = match step {
-            Some(h) => self.stepper.step(&settings, &deck, h),
-            None => self.stepper.evaluate(&settings, &deck),
-        }
-        .map_err(|e| binding::describe_step(&e))?;
-        let mut out = *values;
-        binding::write_outputs(&mut out, &result, &self.table.layout);
+    /// The values after the model's answer for the present values: `step = Some(h)` takes a step of
+    /// size h ending at `end`, `None` evaluates before the first step. Nothing is committed on a refusal.
+    fn evaluate(&mut self, end: f64, step: Option<f64>) -> Result<M::Values, String> {
+        let memory = self.model.memory();
+        let out = self.model.evaluate(&self.core.values, end, step)?;
         // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
         // this holds it to that before anything is committed.
-        if let Some(bad) = self.table.variables.iter().find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
-        {
-            self.stepper.set_memory(memory);
-            return Err(format!(
+        let real = out.real();
+        if let Some(bad) = self.model.variables().iter().find(|v| v.ty == VarType::Real && !real[v.slot].is_finite()) {
+            let text = format!(
                 "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
-                bad.name, out.real[bad.slot]
-            ));
+                bad.name, real[bad.slot]
+            );
+            self.model.set_memory(memory);
+            return Err(text);
         }
         Ok(out)
     }
@@ -361,16 +288,14 @@ impl Instance {
         if !end.is_finite() {
             return Err(format!("t + h = {t} + {h} is not finite"));
         }
-        let before = binding::status(&self.core.values);
-        let values = self.evaluate(Some(h))?;
+        let before = M::event_code(&self.core.values);
+        let values = self.evaluate(end, Some(h))?;
         self.core.values = values;
         self.core.last_step = Some((t, h));
         self.core.time = end;
-        let after = binding::status(&values);
+        let after = M::event_code(&values);
         if after != before && self.log.enabled(variables::category::LOG_EVENTS) {
-            const NAMES: [&str; 4] = ["secure", "sliding", "tipping", "airborne"];
-            let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
-            self.log.event(&format!("t = {end} s: status {} -> {}", name(before), name(after)));
+            self.log.event(&M::event_text(end, before, after));
         }
         OK
     }
@@ -391,7 +316,7 @@ impl Instance {
     }
 
     fn variable<T: Scalar>(&self, vr: u32) -> Result<&TableVariable, String> {
-        let var = self.table.lookup(vr).ok_or_else(|| format!("value reference {vr} is not a variable of this FMU"))?;
+        let var = self.model.lookup(vr).ok_or_else(|| format!("value reference {vr} is not a variable of this FMU"))?;
         if var.ty != T::TYPE {
             return Err(format!(
                 "{} is not a {} variable (use fmi2Get/Set{})",
@@ -411,7 +336,6 @@ impl Instance {
             _ => SetPhase::Stepping,
         };
         let mut candidate = self.core.values;
-        let mut mass_changed = false;
         for (vr, value) in vrs.iter().zip(values.iter()) {
             let value = T::from_c(*value);
             let var = self.variable::<T>(*vr)?;
@@ -431,8 +355,8 @@ impl Instance {
             // The declared min/max of modelDescription.xml (where the model stops meaning anything).
             value.store(&mut candidate, var.slot);
             let x = match T::TYPE {
-                VarType::Real => Some(candidate.real[var.slot]),
-                VarType::Integer => Some(f64::from(candidate.integer[var.slot])),
+                VarType::Real => Some(candidate.real()[var.slot]),
+                VarType::Integer => Some(f64::from(candidate.integer()[var.slot])),
                 _ => None,
             };
             if let Some(x) = x {
@@ -453,31 +377,8 @@ impl Instance {
                     ));
                 }
             }
-            mass_changed |= var.slot == variables::slot::AIRCRAFT_MASS && T::TYPE == VarType::Real;
         }
-        if let Err(e) = binding::validate(&candidate) {
-            let v = binding::variable(e.field);
-            let kept = match v.ty {
-                VarType::Real => format!("{}", self.core.values.real[v.slot]),
-                VarType::Integer => self.core.values.integer[v.slot].to_string(),
-                VarType::Boolean => self.core.values.boolean[v.slot].to_string(),
-                VarType::String => String::new(),
-            };
-            return Err(format!("{}; the previous value {kept} is kept", binding::describe_input(&e)));
-        }
-        if mass_changed {
-            // The gear's static stability limit (INTERFACE.md "Physical validity"), and the warning before it.
-            self.stepper.set_mass_kg(binding::mass_kg(&candidate)).map_err(|e| {
-                format!(
-                    "aircraft.mass: {}; the previous value {} kg is kept",
-                    e.message,
-                    binding::mass_kg(&self.core.values)
-                )
-            })?;
-            if let Some(w) = self.stepper.aircraft().stability_warning() {
-                self.log.warning(&format!("aircraft.mass: {w}"));
-            }
-        }
+        self.model.accept_set(&candidate, &self.core.values, vrs, &self.log)?;
         self.core.values = candidate;
         if matches!(phase, SetPhase::Instantiated | SetPhase::Initialization) && !vrs.is_empty() {
             self.core.dirty = true;
@@ -488,13 +389,10 @@ impl Instance {
     // ---------------------------------------------------------------------------------------------
     // FMU state
 
-    /// Replaces the whole core and the stepper's memory (fmi2SetFMUstate); the snapshot was validated
+    /// Replaces the whole core and the model's memory (fmi2SetFMUstate); the snapshot was validated
     /// when it was made.
-    pub fn restore(&mut self, core: &Core, memory: &StepMemory) -> Answer {
-        self.stepper
-            .set_mass_kg(binding::mass_kg(&core.values))
-            .map_err(|e| format!("aircraft.mass: {}", e.message))?;
-        self.stepper.set_memory(*memory);
+    pub fn restore(&mut self, core: &Core<M::Values>, memory: &M::Memory) -> Answer {
+        self.model.restore(&core.values, memory)?;
         self.core = *core;
         if self.log.enabled(variables::category::LOG_EVENTS) {
             self.log.event(&format!("FMU state restored: {} at t = {} s", core.state.name(), core.time));
@@ -503,16 +401,17 @@ impl Instance {
     }
 
     /// Checks that a core (from a snapshot made elsewhere, or deserialized) can be restored here.
-    pub fn admissible(&self, core: &Core, memory: &StepMemory) -> Result<(), String> {
-        binding::validate(&core.values).map_err(|e| format!("the state holds {}", binding::describe_input(&e)))?;
-        for v in self.table.variables.iter().filter(|v| v.ty == VarType::Real) {
-            if !core.values.real[v.slot].is_finite() {
-                return Err(format!("the state holds {} = {}", v.name, core.values.real[v.slot]));
+    pub fn admissible(&self, core: &Core<M::Values>, memory: &M::Memory) -> Result<(), String> {
+        self.model.admissible(&core.values, memory)?;
+        let real = core.values.real();
+        for v in self.model.variables().iter().filter(|v| v.ty == VarType::Real) {
+            if !real[v.slot].is_finite() {
+                return Err(format!("the state holds {} = {}", v.name, real[v.slot]));
             }
         }
-        let times_finite = core.start_time.is_finite() && core.time.is_finite() && memory.history.is_finite();
+        let times_finite = core.start_time.is_finite() && core.time.is_finite();
         if !times_finite || core.last_step.is_some_and(|(t, h)| !(t.is_finite() && h.is_finite() && h > 0.0)) {
-            return Err("the state holds a non-finite time or angle history".into());
+            return Err("the state holds a non-finite time or step".into());
         }
         Ok(())
     }

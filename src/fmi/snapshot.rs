@@ -1,86 +1,105 @@
-//! FMU states (fmi2GetFMUstate / fmi2SetFMUstate) and their serialized form.
+//! FMU states (fmi2GetFMUstate / fmi2SetFMUstate) and their serialized form, the same framing for every
+//! model over the layer.
 //!
-//! A state is a copy of the instance's [`Core`] plus the digest of the aircraft file it was computed
-//! with. Every aircraft's values fit the same arrays (sized for 8 gears and 8 lashings), so every state
-//! has the same length; the GUID in the header is the instance's, which follows the aircraft file. Its bytes (fmi2SerializeFMUstate) are a versioned, self-checking little-endian record that a
-//! fresh instance of the same FMU restores bit for bit:
+//! A state is a copy of the instance's [`Core`], the model's memory and the digest of the resources it
+//! was computed with. A model's values are fixed-size arrays (helideck's sized for 8 gears and 8
+//! lashings), so every state of a model has the same length; the GUID in the header is the instance's
+//! (helideck's follows the aircraft file). Its bytes (fmi2SerializeFMUstate) are a versioned,
+//! self-checking little-endian record that a fresh instance of the same FMU restores bit for bit:
 //!
 //! | offset | size | field |
 //! |---|---|---|
-//! | 0 | 8 | magic `HDKSTATE` |
-//! | 8 | 4 | format version (u32, [`FORMAT_VERSION`]) |
-//! | 12 | 36 | the FMU's GUID (ASCII; per aircraft file) |
+//! | 0 | 8 | the model's magic (helideck `HDKSTATE`, shipmotion `SHMSTATE`) |
+//! | 8 | 4 | the model's format version (u32) |
+//! | 12 | 36 | the FMU's GUID (ASCII) |
 //! | 48 | 4 | payload length (u32) |
-//! | 52 | n | payload: call state, flags, times, angle history, limit seed, aircraft digest, value counts, values |
+//! | 52 | n | payload: call state, flags, times, last step, the model's memory (helideck: angle history, limit seed), resource digest, value counts, values |
 //! | 52 + n | 8 | FNV-1a 64 of every byte before it |
-//!
-//! Format version 2 (per-aircraft tables: value arrays of [`REAL_CAPACITY`], [`INTEGER_CAPACITY`] and
-//! [`BOOLEAN_CAPACITY`]); version 1 held the default table's counts only.
 //!
 //! Bytes that are truncated, padded, corrupted, of another format version or of another FMU are
 //! refused with the reason; values that pass the checksum are still validated like set values, so
 //! no byte string can bring a NaN or an out-of-range parameter into an instance.
 
-use crate::model::{AngleHistory, LimitSeed, StepMemory};
-
 use super::calls::CallState;
 use super::instance::{Core, fnv1a};
-use super::table::Table;
-use super::variables::{BOOLEAN_CAPACITY, INTEGER_CAPACITY, REAL_CAPACITY, Values, VarType};
+use super::model::{FmiModel, ValueArrays};
+use super::variables::VarType;
 
-pub const MAGIC: [u8; 8] = *b"HDKSTATE";
-pub const FORMAT_VERSION: u32 = 2;
-const HEADER: usize = 8 + 4 + 36 + 4;
-const PAYLOAD: usize = 1
-    + 1
-    + 8
-    + 8
-    + (1 + 8 + 8)
-    + (4 + 5 * 8)
-    + 4 * (1 + 4)
-    + 8
-    + 3 * 2
-    + REAL_CAPACITY * 8
-    + INTEGER_CAPACITY * 4
-    + BOOLEAN_CAPACITY;
-/// Length of every serialized state of this FMU version.
-pub const SERIALIZED_SIZE: usize = HEADER + PAYLOAD + 8;
+/// Bytes before the payload: magic, format version, GUID, payload length.
+pub const HEADER: usize = 8 + 4 + 36 + 4;
+/// The layer's part of the payload before the model's memory: call state, dirty flag, start time, time,
+/// last step (flag, t, h).
+const CORE_BYTES: usize = 1 + 1 + 8 + 8 + (1 + 8 + 8);
 
-/// Marks a live snapshot allocated by this FMU.
-pub const SNAPSHOT_MAGIC: u64 = 0x6864_6b5f_7374_6174;
-
-/// What an `fmi2FMUstate` points to. `repr(C)` with the marker first: checking a foreign pointer reads
-/// its first 8 bytes only, whatever the size of the values (sized for 8 gears and 8 lashings).
-#[derive(Debug, Clone, PartialEq)]
-#[repr(C)]
-pub struct Snapshot {
-    pub magic: u64,
-    pub core: Core,
-    /// The stepping core's memory (angle history, limit seed).
-    pub memory: StepMemory,
-    pub aircraft_digest: u64,
+/// Payload length of model `M`'s states: the layer's part, the model's memory, the resource digest, the
+/// three value counts and the values.
+pub const fn payload<M: FmiModel>(counts: [usize; 3]) -> usize {
+    CORE_BYTES + M::MEMORY_BYTES + 8 + 3 * 2 + counts[0] * 8 + counts[1] * 4 + counts[2]
 }
 
-impl Snapshot {
-    pub fn new(core: Core, memory: StepMemory, aircraft_digest: u64) -> Snapshot {
-        Snapshot { magic: SNAPSHOT_MAGIC, core, memory, aircraft_digest }
+/// What an `fmi2FMUstate` points to. `repr(C)` with the marker first: checking a foreign pointer reads
+/// its first 8 bytes only, whatever the size of the values.
+#[repr(C)]
+pub struct Snapshot<M: FmiModel> {
+    pub magic: u64,
+    pub core: Core<M::Values>,
+    /// The model's memory (for helideck: angle history, limit seed).
+    pub memory: M::Memory,
+    pub digest: u64,
+}
+
+// By hand: a derive would ask the model type itself to be Debug / PartialEq / Clone.
+impl<M: FmiModel> std::fmt::Debug for Snapshot<M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Snapshot")
+            .field("core", &self.core)
+            .field("memory", &self.memory)
+            .field("digest", &self.digest)
+            .finish()
+    }
+}
+
+impl<M: FmiModel> PartialEq for Snapshot<M> {
+    fn eq(&self, other: &Snapshot<M>) -> bool {
+        self.magic == other.magic
+            && self.core == other.core
+            && self.memory == other.memory
+            && self.digest == other.digest
+    }
+}
+
+/// The value counts of model `M`'s states (the lengths of its arrays).
+fn counts<M: FmiModel>() -> [usize; 3] {
+    let v = M::Values::zeroed();
+    [v.real().len(), v.integer().len(), v.boolean().len()]
+}
+
+/// Length of every serialized state of model `M`.
+pub fn serialized_size<M: FmiModel>() -> usize {
+    HEADER + payload::<M>(counts::<M>()) + 8
+}
+
+impl<M: FmiModel> Snapshot<M> {
+    pub fn new(core: Core<M::Values>, memory: M::Memory, digest: u64) -> Snapshot<M> {
+        Snapshot { magic: M::SNAPSHOT_MAGIC, core, memory, digest }
     }
 
     pub fn is_live(&self) -> bool {
-        self.magic == SNAPSHOT_MAGIC
+        self.magic == M::SNAPSHOT_MAGIC
     }
 
     /// The bytes of this state of the FMU whose GUID is `guid` (36 ASCII characters).
     pub fn serialize(&self, guid: &str) -> Vec<u8> {
-        let mut b = Vec::with_capacity(SERIALIZED_SIZE);
-        b.extend_from_slice(&MAGIC);
-        b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        let size = serialized_size::<M>();
+        let mut b = Vec::with_capacity(size);
+        b.extend_from_slice(&M::STATE_MAGIC);
+        b.extend_from_slice(&M::STATE_VERSION.to_le_bytes());
         let mut g = [b' '; 36];
         for (d, s) in g.iter_mut().zip(guid.bytes()) {
             *d = s;
         }
         b.extend_from_slice(&g);
-        b.extend_from_slice(&(PAYLOAD as u32).to_le_bytes());
+        b.extend_from_slice(&(payload::<M>(counts::<M>()) as u32).to_le_bytes());
         let c = &self.core;
         b.push(c.state.code());
         b.push(u8::from(c.dirty));
@@ -90,63 +109,64 @@ impl Snapshot {
         b.push(u8::from(c.last_step.is_some()));
         put_f64(&mut b, t);
         put_f64(&mut b, h);
-        let hist = &self.memory.history;
-        b.extend_from_slice(&hist.steps.to_le_bytes());
-        for x in [hist.roll_rad, hist.pitch_rad, hist.roll_rate_radps, hist.pitch_rate_radps, hist.h_prev_s] {
-            put_f64(&mut b, x);
-        }
-        let seed = &self.memory.seed;
-        for cell in seed.slide.iter().chain(seed.liftoff.iter()) {
-            b.push(u8::from(cell.is_some()));
-            b.extend_from_slice(&cell.unwrap_or(0).to_le_bytes());
-        }
-        b.extend_from_slice(&self.aircraft_digest.to_le_bytes());
-        for n in [REAL_CAPACITY, INTEGER_CAPACITY, BOOLEAN_CAPACITY] {
+        let before = b.len();
+        M::write_memory(&self.memory, &mut b);
+        debug_assert_eq!(b.len() - before, M::MEMORY_BYTES);
+        b.extend_from_slice(&self.digest.to_le_bytes());
+        let v = &c.values;
+        for n in [v.real().len(), v.integer().len(), v.boolean().len()] {
             b.extend_from_slice(&(n as u16).to_le_bytes());
         }
-        for x in c.values.real {
-            put_f64(&mut b, x);
+        for x in v.real() {
+            put_f64(&mut b, *x);
         }
-        for x in c.values.integer {
+        for x in v.integer() {
             b.extend_from_slice(&x.to_le_bytes());
         }
-        for x in c.values.boolean {
-            b.push(u8::from(x));
+        for x in v.boolean() {
+            b.push(u8::from(*x));
         }
         let sum = fnv1a(&b);
         b.extend_from_slice(&sum.to_le_bytes());
-        debug_assert_eq!(b.len(), SERIALIZED_SIZE);
+        debug_assert_eq!(b.len(), size);
         b
     }
 
-    /// Reads serialized bytes for the instance whose variables are `table`; the error says what is wrong
-    /// with them.
-    pub fn deserialize(bytes: &[u8], table: &Table) -> Result<Snapshot, String> {
-        if bytes.len() < HEADER + 8 || bytes[..8] != MAGIC {
-            return Err(format!("the {} bytes are not a helideck FMU state (no HDKSTATE header)", bytes.len()));
+    /// Reads serialized bytes for an instance of `model`; the error says what is wrong with them.
+    pub fn deserialize(bytes: &[u8], model: &M) -> Result<Snapshot<M>, String> {
+        let magic = String::from_utf8_lossy(&M::STATE_MAGIC).into_owned();
+        if bytes.len() < HEADER + 8 || bytes[..8] != M::STATE_MAGIC {
+            return Err(format!("the {} bytes are not a {} FMU state (no {magic} header)", bytes.len(), M::IDENTIFIER));
         }
         let mut r = Reader { b: bytes, at: 8 };
         let version = r.u32()?;
-        if version != FORMAT_VERSION {
-            return Err(format!("FMU state format version {version}; this FMU reads version {FORMAT_VERSION} only"));
-        }
-        let guid = r.take(36)?;
-        if guid != table.guid.as_bytes() {
+        if version != M::STATE_VERSION {
             return Err(format!(
-                "the state belongs to another FMU (guid {}: other aircraft data or another helideck version; this FMU is {})",
-                String::from_utf8_lossy(guid),
-                table.guid
+                "FMU state format version {version}; this FMU reads version {} only",
+                M::STATE_VERSION
             ));
         }
-        let payload = r.u32()? as usize;
-        if payload != PAYLOAD || bytes.len() != SERIALIZED_SIZE {
+        let guid = r.take(36)?;
+        if guid != model.guid().as_bytes() {
             return Err(format!(
-                "the state is {} bytes with a payload of {payload}; a state of this FMU is {SERIALIZED_SIZE} bytes with {PAYLOAD} (truncated or padded)",
+                "the state belongs to another FMU (guid {}: other {} or another {} version; this FMU is {})",
+                String::from_utf8_lossy(guid),
+                M::RESOURCE_WORDS.split(" (").next().unwrap_or(M::RESOURCE_WORDS),
+                M::IDENTIFIER,
+                model.guid()
+            ));
+        }
+        let capacity = counts::<M>();
+        let (expected_payload, size) = (payload::<M>(capacity), serialized_size::<M>());
+        let payload = r.u32()? as usize;
+        if payload != expected_payload || bytes.len() != size {
+            return Err(format!(
+                "the state is {} bytes with a payload of {payload}; a state of this FMU is {size} bytes with {expected_payload} (truncated or padded)",
                 bytes.len()
             ));
         }
-        let body = &bytes[..SERIALIZED_SIZE - 8];
-        let stored = u64::from_le_bytes(bytes[SERIALIZED_SIZE - 8..].try_into().expect("8 bytes"));
+        let body = &bytes[..size - 8];
+        let stored = u64::from_le_bytes(bytes[size - 8..].try_into().expect("8 bytes"));
         if fnv1a(body) != stored {
             return Err("the state's checksum does not match its bytes (corrupted)".into());
         }
@@ -158,45 +178,30 @@ impl Snapshot {
         let time = r.f64()?;
         let has_step = r.flag("last step")?;
         let (t, h) = (r.f64()?, r.f64()?);
-        let history = AngleHistory {
-            steps: r.u32()?,
-            roll_rad: r.f64()?,
-            pitch_rad: r.f64()?,
-            roll_rate_radps: r.f64()?,
-            pitch_rate_radps: r.f64()?,
-            h_prev_s: r.f64()?,
-        };
-        let mut cells = [None; 4];
-        for cell in &mut cells {
-            let some = r.flag("seed")?;
-            let k = r.u32()?;
-            *cell = some.then_some(k);
-        }
-        let seed = LimitSeed { slide: [cells[0], cells[1]], liftoff: [cells[2], cells[3]] };
-        let aircraft_digest = r.u64()?;
+        let memory = M::read_memory(r.take(M::MEMORY_BYTES)?)?;
+        let digest = r.u64()?;
         let counts = [r.u16()? as usize, r.u16()? as usize, r.u16()? as usize];
-        let capacity = [REAL_CAPACITY, INTEGER_CAPACITY, BOOLEAN_CAPACITY];
         if counts != capacity {
             return Err(format!("the state holds {counts:?} Real/Integer/Boolean values; this FMU has {capacity:?}"));
         }
-        let mut values = Values::start();
-        for x in &mut values.real {
+        let mut values = M::Values::zeroed();
+        for x in values.real_mut() {
             *x = r.f64()?;
         }
-        for x in &mut values.integer {
+        for x in values.integer_mut() {
             *x = r.u32()? as i32;
         }
-        for x in &mut values.boolean {
+        for x in values.boolean_mut() {
             *x = r.flag("Boolean value")?;
         }
-        for v in table.variables.iter().filter(|v| v.ty == VarType::Integer) {
-            let x = f64::from(values.integer[v.slot]);
+        for v in model.variables().iter().filter(|v| v.ty == VarType::Integer) {
+            let x = f64::from(values.integer()[v.slot]);
             if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
                 return Err(format!("the state holds {} = {x}, outside its declared range", v.name));
             }
         }
         let core = Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)) };
-        Ok(Snapshot::new(core, StepMemory { history, seed }, aircraft_digest))
+        Ok(Snapshot::new(core, memory, digest))
     }
 }
 
@@ -243,8 +248,12 @@ impl Reader<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::helideck::{Helideck, SERIALIZED_STATE_SIZE};
+    use crate::fmi::table::Table;
+    use crate::fmi::variables::Values;
+    use crate::model::{Aircraft, StepMemory};
 
-    fn sample() -> Snapshot {
+    fn sample() -> Snapshot<Helideck> {
         let mut core = Core::start(Values::start());
         core.values.real[0] = 0.1234567890123;
         core.time = 12.5;
@@ -255,19 +264,24 @@ mod tests {
         Snapshot::new(core, memory, 0xdead_beef)
     }
 
+    fn model() -> Helideck {
+        Helideck::new(Aircraft::sh2f(), Table::sh2f(), 0, "sh2f.toml".into())
+    }
+
     #[test]
     fn serialized_state_round_trips_bit_for_bit() {
         let s = sample();
-        let t = Table::sh2f();
-        let bytes = s.serialize(&t.guid);
-        assert_eq!(bytes.len(), SERIALIZED_SIZE);
-        assert_eq!(Snapshot::deserialize(&bytes, &t).unwrap(), s);
+        let m = model();
+        let bytes = s.serialize(&m.table.guid);
+        assert_eq!(bytes.len(), SERIALIZED_STATE_SIZE);
+        assert_eq!(serialized_size::<Helideck>(), SERIALIZED_STATE_SIZE);
+        assert_eq!(Snapshot::deserialize(&bytes, &m).unwrap(), s);
     }
 
     #[test]
     fn truncated_padded_corrupted_and_foreign_bytes_are_refused() {
-        let t = Table::sh2f();
-        let bytes = sample().serialize(&t.guid);
+        let t = model();
+        let bytes = sample().serialize(&t.table.guid);
         assert!(Snapshot::deserialize(&bytes[..bytes.len() - 1], &t).unwrap_err().contains("truncated"));
         let mut padded = bytes.clone();
         padded.push(0);

@@ -26,7 +26,7 @@ use super::variables::{
 };
 
 /// One row of an aircraft's table.
-pub type TableVariable = Variable<String>;
+pub use super::model::TableVariable;
 
 /// The per-gear variables, in the order of their offsets `k` in a gear's value-reference block.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

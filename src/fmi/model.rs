@@ -1,0 +1,106 @@
+//! What a model supplies to the generic FMI 2.0 Co-Simulation layer: its configuration (identifier,
+//! markers, variable table, start values, what it needs from the resources) and its equations
+//! (initialize, step, outputs, the bytes of what its steps remember). The layer (`instance`,
+//! `snapshot`, [`super::exports`]) does everything else the same way for every model: the call-state
+//! machine, argument and range checks, logging, the panic guard, FMU-state copies and their versioned,
+//! checksummed bytes, and variable access by value reference.
+//!
+//! Two models implement it: [`super::helideck::Helideck`] (the helicopter on its deck) and
+//! [`super::shipmotion::ShipMotion`] (the deck motion generator). The README ("Adding a model") says how
+//! to add a third.
+
+use std::fmt::Debug;
+
+use super::log::Logger;
+use super::variables::Variable;
+
+/// One row of a model's variable table (names owned: a table may be built at instantiation).
+pub type TableVariable = Variable<String>;
+
+/// A model's value arrays, by type and slot: plain arrays sized at compile time, so copying one is part
+/// of an FMU state and nothing is allocated per step.
+pub trait ValueArrays: Copy + PartialEq + Debug {
+    /// Every slot zero (outputs before they are computed; the start of a deserialization).
+    fn zeroed() -> Self;
+    fn real(&self) -> &[f64];
+    fn real_mut(&mut self) -> &mut [f64];
+    fn integer(&self) -> &[i32];
+    fn integer_mut(&mut self) -> &mut [i32];
+    fn boolean(&self) -> &[bool];
+    fn boolean_mut(&mut self) -> &mut [bool];
+}
+
+/// One FMU's model over the generic layer. Every method that can refuse returns `Err(message)` in the
+/// FMU's words (variable names and values); the layer logs it, answers fmi2Error and enters the Error
+/// state. A method that refuses must leave the model as it was.
+pub trait FmiModel: Sized + 'static {
+    /// Every variable's value (inputs, parameters and outputs).
+    type Values: ValueArrays;
+    /// What the steps remember besides the values (part of an FMU state).
+    type Memory: Copy + PartialEq + Debug;
+
+    /// The CoSimulation modelIdentifier (the binary's name), used in messages.
+    const IDENTIFIER: &'static str;
+    /// First 8 bytes of a live instance: checked on every call, different for every model, so another
+    /// model's (or any foreign) pointer is refused where possible.
+    const INSTANCE_MAGIC: u64;
+    /// First 8 bytes of a live FMU state of this model (same purpose).
+    const SNAPSHOT_MAGIC: u64;
+    /// First 8 bytes of this model's serialized FMU states, and their format version.
+    const STATE_MAGIC: [u8; 8];
+    const STATE_VERSION: u32;
+    /// Length of [`FmiModel::write_memory`]'s bytes.
+    const MEMORY_BYTES: usize;
+    /// What the resource digest stands for, in messages: "aircraft data (...)".
+    const RESOURCE_WORDS: &'static str;
+
+    /// fmi2Instantiate: reads what the model needs from the resources (`None`: the importer passed
+    /// NULL), builds its variable table.
+    fn instantiate(resource_location: Option<&str>) -> Result<Self, String>;
+    /// The GUID this instance answers to, and where it comes from (for the refusal of another GUID).
+    fn guid(&self) -> &str;
+    fn guid_origin(&self) -> String;
+    /// Digest of the resources the instance was made with: a saved state restores only into the same.
+    fn digest(&self) -> u64;
+    /// The event logged after a successful instantiation.
+    fn instantiated_event(&self) -> String;
+
+    /// Every variable, in ModelVariables order, and the one with a value reference.
+    fn variables(&self) -> &[TableVariable];
+    fn lookup(&self, vr: u32) -> Option<&TableVariable>;
+    /// The values after fmi2Instantiate (and fmi2Reset).
+    fn start_values(&self) -> Self::Values;
+
+    /// fmi2Reset: the model as after fmi2Instantiate, for these start values.
+    fn reset(&mut self, start: &Self::Values) -> Result<(), String>;
+    /// The semantic checks of an fmi2Set* beyond the declared ranges the layer checks: `candidate` holds
+    /// the new values, `current` the old ones, `set` the value references set. May update parameters the
+    /// model keeps (and log warnings) once the values are accepted.
+    fn accept_set(
+        &mut self,
+        candidate: &Self::Values,
+        current: &Self::Values,
+        set: &[u32],
+        log: &Logger,
+    ) -> Result<(), String>;
+    /// The values with the outputs for the present inputs: `Some(h)` after a step of size `h` that ends at
+    /// `end`, `None` before the first step (Initialization Mode, at `end` = the start time). Nothing is
+    /// committed on a refusal.
+    fn evaluate(&mut self, values: &Self::Values, end: f64, step: Option<f64>) -> Result<Self::Values, String>;
+    /// A code that changes when something worth an event happens in a step (0 when nothing does), and the
+    /// event's text.
+    fn event_code(values: &Self::Values) -> i32;
+    fn event_text(end: f64, before: i32, after: i32) -> String;
+
+    /// What the steps remember, each way.
+    fn memory(&self) -> Self::Memory;
+    fn set_memory(&mut self, memory: Self::Memory);
+    /// Exactly [`FmiModel::MEMORY_BYTES`] bytes, little-endian.
+    fn write_memory(memory: &Self::Memory, out: &mut Vec<u8>);
+    fn read_memory(bytes: &[u8]) -> Result<Self::Memory, String>;
+    /// Can these values and memory (from a state made elsewhere, or deserialized) be restored here? The
+    /// layer has checked the times, that every Real is finite and every Integer in its declared range.
+    fn admissible(&self, values: &Self::Values, memory: &Self::Memory) -> Result<(), String>;
+    /// fmi2SetFMUstate: the model's part (parameters it keeps, the memory).
+    fn restore(&mut self, values: &Self::Values, memory: &Self::Memory) -> Result<(), String>;
+}
