@@ -240,7 +240,7 @@ impl FmiModel for Helideck {
         Ok(())
     }
 
-    fn evaluate(&mut self, values: &Values, _end: f64, step: Option<f64>) -> Result<Values, String> {
+    fn evaluate(&mut self, values: &mut Values, _end: f64, step: Option<f64>) -> Result<(), String> {
         let settings = binding::settings(values).map_err(|e| binding::describe_input(&e))?;
         let deck = binding::deck(values);
         let result: StepResult = match step {
@@ -248,9 +248,8 @@ impl FmiModel for Helideck {
             None => self.stepper.evaluate(&settings, &deck),
         }
         .map_err(|e| binding::describe_step(&e))?;
-        let mut out = *values;
-        binding::write_outputs(&mut out, &result, &self.table.layout);
-        Ok(out)
+        binding::write_outputs(values, &result, &self.table.layout);
+        Ok(())
     }
 
     fn event_code(values: &Values) -> i32 {

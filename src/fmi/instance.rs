@@ -49,6 +49,8 @@ pub struct Instance<M: FmiModel> {
     /// The model: its configuration (variable table, resources) and equations.
     pub model: M,
     pub core: Core<M::Values>,
+    /// Where an evaluation writes before it is committed (so a step copies the values twice, in and out).
+    spare: M::Values,
 }
 
 /// Result of a method: a status to return (fmi2OK, or fmi2Warning with its message logged) or a
@@ -159,6 +161,7 @@ impl<M: FmiModel> Instance<M> {
             log,
             logging_on_at_start: logging_on,
             core: Core::start(values),
+            spare: values,
             model,
         })
     }
@@ -240,19 +243,21 @@ impl<M: FmiModel> Instance<M> {
         if !self.core.dirty {
             return Ok(());
         }
-        self.core.values = self.evaluate(self.core.time, None)?;
+        self.evaluate(self.core.time, None)?;
+        self.core.values = self.spare;
         self.core.dirty = false;
         Ok(())
     }
 
-    /// The values after the model's answer for the present values: `step = Some(h)` takes a step of
-    /// size h ending at `end`, `None` evaluates before the first step. Nothing is committed on a refusal.
-    fn evaluate(&mut self, end: f64, step: Option<f64>) -> Result<M::Values, String> {
+    /// Into `spare`: the values with the model's answer for the present values: `step = Some(h)` takes a
+    /// step of size h ending at `end`, `None` evaluates before the first step. Nothing is committed here.
+    fn evaluate(&mut self, end: f64, step: Option<f64>) -> Result<(), String> {
         let memory = self.model.memory();
-        let out = self.model.evaluate(&self.core.values, end, step)?;
+        self.spare = self.core.values;
+        self.model.evaluate(&mut self.spare, end, step)?;
         // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
         // this holds it to that before anything is committed.
-        let real = out.real();
+        let real = self.spare.real();
         if let Some(bad) = self.model.variables().iter().find(|v| v.ty == VarType::Real && !real[v.slot].is_finite()) {
             let text = format!(
                 "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
@@ -261,7 +266,7 @@ impl<M: FmiModel> Instance<M> {
             self.model.set_memory(memory);
             return Err(text);
         }
-        Ok(out)
+        Ok(())
     }
 
     /// fmi2DoStep(t, h): t must continue the last step (a few ulps of drift accepted).
@@ -289,11 +294,11 @@ impl<M: FmiModel> Instance<M> {
             return Err(format!("t + h = {t} + {h} is not finite"));
         }
         let before = M::event_code(&self.core.values);
-        let values = self.evaluate(end, Some(h))?;
-        self.core.values = values;
+        self.evaluate(end, Some(h))?;
+        self.core.values = self.spare;
         self.core.last_step = Some((t, h));
         self.core.time = end;
-        let after = M::event_code(&values);
+        let after = M::event_code(&self.core.values);
         if after != before && self.log.enabled(variables::category::LOG_EVENTS) {
             self.log.event(&M::event_text(end, before, after));
         }

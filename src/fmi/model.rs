@@ -83,10 +83,11 @@ pub trait FmiModel: Sized + 'static {
         set: &[u32],
         log: &Logger,
     ) -> Result<(), String>;
-    /// The values with the outputs for the present inputs: `Some(h)` after a step of size `h` that ends at
-    /// `end`, `None` before the first step (Initialization Mode, at `end` = the start time). Nothing is
-    /// committed on a refusal.
-    fn evaluate(&mut self, values: &Self::Values, end: f64, step: Option<f64>) -> Result<Self::Values, String>;
+    /// Computes the outputs for the present inputs into `values` (on entry a copy of the instance's
+    /// values; the layer commits it only on success): `Some(h)` after a step of size `h` that ends at
+    /// `end`, `None` before the first step (Initialization Mode, at `end` = the start time). Only outputs
+    /// are written; on a refusal the copy is dropped.
+    fn evaluate(&mut self, values: &mut Self::Values, end: f64, step: Option<f64>) -> Result<(), String>;
     /// A code that changes when something worth an event happens in a step (0 when nothing does), and the
     /// event's text.
     fn event_code(values: &Self::Values) -> i32;
