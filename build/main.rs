@@ -1,8 +1,10 @@
-//! Build script: reads `modelDescription/modelDescription.xml` (the one source of truth for the FMU's
-//! variables), checks it against the FMI 2.0 rules that importers enforce (docs/FMI-NOTES.md) and
-//! generates `$OUT_DIR/fmi_model_description.rs`, which `src/fmi/variables.rs` includes: the GUID, the
-//! model identifier, the log categories and the value-reference table (value reference, name, type,
-//! causality, variability, initial, start, unit) with one named constant per variable.
+//! Build script: reads each model's description under `modelDescription/` (the one source of truth for
+//! that FMU's variables: `modelDescription.xml` for helideck, `shipmotion.xml` for the ship-motion FMU),
+//! checks it against the FMI 2.0 rules that importers enforce (docs/FMI-NOTES.md) and generates
+//! `$OUT_DIR/<model>_model_description.rs` (helideck's: `fmi_model_description.rs`, included by
+//! `src/fmi/variables.rs`; shipmotion's by `src/fmi/shipmotion.rs`): the GUID, the model identifier, the
+//! log categories and the value-reference table (value reference, name, type, causality, variability,
+//! initial, start, unit) with one named constant per variable.
 //!
 //! A rule broken in the XML stops the build with every broken rule listed, naming the variable.
 
@@ -11,7 +13,11 @@ use std::collections::{BTreeSet, HashMap, HashSet};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-const XML_PATH: &str = "modelDescription/modelDescription.xml";
+/// (model description, the modelIdentifier it must declare (the binary's name), generated file).
+const MODELS: [(&str, &str, &str); 2] = [
+    ("modelDescription/modelDescription.xml", "helideck", "fmi_model_description.rs"),
+    ("modelDescription/shipmotion.xml", "shipmotion", "shipmotion_model_description.rs"),
+];
 
 // ---------------------------------------------------------------------------------------------
 // The XML as written (serde, quick-xml): attributes are `@name`, child elements by tag.
@@ -233,10 +239,16 @@ impl Problems {
 }
 
 fn main() {
-    println!("cargo:rerun-if-changed={XML_PATH}");
     println!("cargo:rerun-if-changed=build/main.rs");
+    for (xml_path, identifier, generated) in MODELS {
+        build_one(xml_path, identifier, generated);
+    }
+}
+
+fn build_one(xml_path: &str, identifier: &str, generated: &str) {
+    println!("cargo:rerun-if-changed={xml_path}");
     let manifest = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
-    let path = manifest.join(XML_PATH);
+    let path = manifest.join(xml_path);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| fail(&path, &[format!("cannot read it: {e}")]));
 
     let mut problems = Problems::default();
@@ -245,12 +257,12 @@ fn main() {
         Ok(md) => md,
         Err(e) => fail(&path, &[format!("not a readable FMI 2.0 model description: {e}")]),
     };
-    let vars = check(&md, &mut problems);
+    let vars = check(&md, identifier, &mut problems);
     if !problems.0.is_empty() {
         fail(&path, &problems.0);
     }
-    let code = generate(&md, &vars);
-    let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("fmi_model_description.rs");
+    let code = generate(&md, &vars, xml_path);
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join(generated);
     std::fs::write(&out, code).unwrap_or_else(|e| panic!("cannot write {}: {e}", out.display()));
 }
 
@@ -365,7 +377,7 @@ fn is_structured_name(s: &str) -> bool {
     !s.is_empty() && s.split('.').all(is_identifier)
 }
 
-fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
+fn check(md: &ModelDescription, identifier: &str, problems: &mut Problems) -> Vec<Var> {
     if md.fmi_version != "2.0" {
         problems.add(format!("fmiVersion=\"{}\" must be exactly \"2.0\"", md.fmi_version));
     }
@@ -391,13 +403,12 @@ fn check(md: &ModelDescription, problems: &mut Problems) -> Vec<Var> {
     if md.model_exchange.is_some() {
         problems.add("<ModelExchange> is declared but the binary exports only the Co-Simulation interface");
     }
-    let crate_name = std::env::var("CARGO_PKG_NAME").unwrap_or_default();
     match &md.co_simulation {
         None => problems.add("<CoSimulation> is missing"),
         Some(cs) => {
-            if cs.model_identifier != crate_name || !is_identifier(&cs.model_identifier) {
+            if cs.model_identifier != identifier || !is_identifier(&cs.model_identifier) {
                 problems.add(format!(
-                    "CoSimulation modelIdentifier=\"{}\" must be the library name \"{crate_name}\" (the binary is binaries/linux64/<modelIdentifier>.so)",
+                    "CoSimulation modelIdentifier=\"{}\" must be the library name \"{identifier}\" (the binary is binaries/linux64/<modelIdentifier>.so)",
                     cs.model_identifier
                 ));
             }
@@ -799,7 +810,7 @@ fn camel(s: &str) -> String {
     }
 }
 
-fn generate(md: &ModelDescription, vars: &[Var]) -> String {
+fn generate(md: &ModelDescription, vars: &[Var], xml_path: &str) -> String {
     let cs = md.co_simulation.as_ref().expect("checked above");
     let count = |t: BaseType| vars.iter().filter(|v| v.ty == t).count();
     let step = md
@@ -813,7 +824,7 @@ fn generate(md: &ModelDescription, vars: &[Var]) -> String {
     let max_vr = vars.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
     let mut s = String::new();
     let w = &mut s;
-    writeln!(w, "// @generated by build/main.rs from {XML_PATH}. Do not edit: edit the XML.").unwrap();
+    writeln!(w, "// @generated by build/main.rs from {xml_path}. Do not edit: edit the XML.").unwrap();
     writeln!(w).unwrap();
     writeln!(w, "/// The GUID of this FMU's model description; fmi2Instantiate refuses any other.").unwrap();
     writeln!(w, "pub const GUID: &str = {};", rust_str(&md.guid)).unwrap();

@@ -5,7 +5,10 @@
 //! every Real read back is finite, and after every step the outputs are consistent (status and
 //! flags in range, `slide.active` exactly `slide.margin <= 0`).
 //!
-//! Size: `HELIDECK_FUZZ_CALLS` calls in all (default 100,000, what CI runs); e.g.
+//! Both models over the generic FMI layer are fuzzed (helideck with its slide/lift-off consistency checks,
+//! shipmotion with the model-independent ones), each with its own variable table.
+//!
+//! Size: `HELIDECK_FUZZ_CALLS` calls per model (default 100,000, what CI runs); e.g.
 //! `HELIDECK_FUZZ_CALLS=2000000 cargo test --release --test fmi_fuzz -- --nocapture` by hand.
 
 #![allow(non_upper_case_globals)]
@@ -13,8 +16,9 @@
 mod common;
 
 use common::fmu::Instance;
+use helideck::fmi::shipmotion;
 use helideck::fmi::types::*;
-use helideck::fmi::variables::{self, N_VARIABLES, VARIABLES, VarType, vr};
+use helideck::fmi::variables::{self, VARIABLES, VarType, vr};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::ffi::CString;
@@ -85,13 +89,48 @@ fn value() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn reference() -> impl Strategy<Value = u32> {
-    prop_oneof![8 => 0..(N_VARIABLES as u32), 1 => any::<u32>(), 1 => Just(u32::MAX)]
+/// The model under test: its variables (value reference, type) and how to make an instance.
+struct Subject {
+    name: &'static str,
+    variables: Vec<(u32, VarType)>,
+    make: fn(&str) -> Instance<'static>,
+    /// helideck's own checks (status, flags and margins) after each step, and its quicker set-up.
+    helideck: bool,
 }
 
-fn typed_reference(t: VarType) -> impl Strategy<Value = u32> {
-    let of_type: Vec<u32> = VARIABLES.iter().filter(|v| v.ty == t).map(|v| v.vr).collect();
-    prop_oneof![6 => proptest::sample::select(of_type), 1 => reference()]
+impl Subject {
+    fn helideck() -> Subject {
+        Subject {
+            name: "helideck",
+            variables: VARIABLES.iter().map(|v| (v.vr, v.ty)).collect(),
+            make: common::instance,
+            helideck: true,
+        }
+    }
+
+    fn shipmotion() -> Subject {
+        Subject {
+            name: "shipmotion",
+            variables: shipmotion::VARIABLES.iter().map(|v| (v.vr, v.ty)).collect(),
+            make: common::ship_instance,
+            helideck: false,
+        }
+    }
+
+    fn of_type(&self, t: VarType) -> Vec<u32> {
+        self.variables.iter().filter(|v| v.1 == t).map(|v| v.0).collect()
+    }
+}
+
+fn reference(n: u32) -> impl Strategy<Value = u32> {
+    prop_oneof![8 => 0..n, 1 => any::<u32>(), 1 => Just(u32::MAX)]
+}
+
+fn typed_reference(of_type: Vec<u32>, n: u32) -> BoxedStrategy<u32> {
+    if of_type.is_empty() {
+        return reference(n).boxed();
+    }
+    prop_oneof![6 => proptest::sample::select(of_type), 1 => reference(n)].boxed()
 }
 
 fn step_size() -> impl Strategy<Value = f64> {
@@ -115,7 +154,10 @@ fn damage() -> impl Strategy<Value = Damage> {
     prop_oneof![4 => Just(Damage::None), 1 => (0..400usize).prop_map(Damage::Truncate), 1 => (0..400usize).prop_map(Damage::Flip), 1 => Just(Damage::Extend)]
 }
 
-fn call() -> impl Strategy<Value = Call> {
+fn call(subject: &Subject) -> impl Strategy<Value = Call> + use<> {
+    let n = subject.variables.iter().map(|v| v.0 + 1).max().unwrap_or(1);
+    let typed_reference = |t: VarType| typed_reference(subject.of_type(t), n);
+    let reference = || reference(n);
     let categories = proptest::sample::subsequence(
         vec!["logEvents", "logCalls", "logStatusError", "logStatusWarning", "logBogus"],
         0..3,
@@ -158,6 +200,7 @@ enum Shadow {
 
 struct Harness<'a> {
     inst: Instance<'a>,
+    subject: &'a Subject,
     shadow: Shadow,
     /// Communication point the FMU expects next, as the importer tracks it.
     time: f64,
@@ -192,12 +235,15 @@ impl Harness<'_> {
     }
 
     fn all_finite(&mut self, what: &Call) -> Result<(), TestCaseError> {
-        let reals: Vec<u32> = VARIABLES.iter().filter(|v| v.ty == VarType::Real).map(|v| v.vr).collect();
+        let reals = self.subject.of_type(VarType::Real);
         let (s, values) = self.inst.get_real(&reals);
         self.calls += 1;
         prop_assert_eq!(s, fmi2OK, "{:?}: reading every Real: {}", what, self.inst.last_message());
         for (v, x) in reals.iter().zip(&values) {
             prop_assert!(x.is_finite(), "{:?}: vr {} reads {}", what, v, x);
+        }
+        if !self.subject.helideck {
+            return Ok(());
         }
         let (s, ints) = self.inst.get_integer(&[vr::STATUS, vr::LIFTOFF_WHEEL]);
         let (s2, flags) = self.inst.get_boolean(&[vr::SLIDE_ACTIVE, vr::LIFTOFF_ACTIVE]);
@@ -254,7 +300,7 @@ impl Harness<'_> {
                 let mut out = vec![null(); v.len()];
                 let s = unsafe { (api.fmi2GetString)(self.inst.c, v.as_ptr(), v.len(), out.as_mut_ptr()) };
                 let s = self.check(s, self.readable(), c)?;
-                prop_assert!(v.is_empty() || s == fmi2Error, "helideck has no String variables");
+                prop_assert!(v.is_empty() || s == fmi2Error, "the models have no String variables");
             }
             Call::DoStep(o, h) => {
                 let t = match o {
@@ -486,16 +532,26 @@ impl Drop for Harness<'_> {
 
 #[test]
 fn random_fmi_call_sequences_never_panic_never_return_non_finite_values_and_answer_legal_statuses() {
+    fuzz(&Subject::helideck());
+}
+
+#[test]
+fn random_fmi_call_sequences_hold_the_same_promises_for_shipmotion() {
+    fuzz(&Subject::shipmotion());
+}
+
+fn fuzz(subject: &Subject) {
     let total: usize = std::env::var("HELIDECK_FUZZ_CALLS").ok().and_then(|v| v.parse().ok()).unwrap_or(100_000);
     let cases = total.div_ceil(MEAN_CALLS).max(1) as u32;
     let (calls, steps, errors) = (AtomicUsize::new(0), AtomicUsize::new(0), AtomicUsize::new(0));
     let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
-    let strategy = proptest::collection::vec(call(), CALLS_PER_CASE / 2..CALLS_PER_CASE);
+    let strategy = proptest::collection::vec(call(subject), CALLS_PER_CASE / 2..CALLS_PER_CASE);
     let started = std::time::Instant::now();
     let result = runner.run(&strategy, |sequence| {
-        let inst = common::instance("fuzz");
+        let inst = (subject.make)("fuzz");
         let mut h = Harness {
             inst,
+            subject,
             shadow: Shadow::Instantiated,
             time: 0.0,
             states: Vec::new(),
@@ -504,7 +560,7 @@ fn random_fmi_call_sequences_never_panic_never_return_non_finite_values_and_answ
             errors: 0,
         };
         // a quicker instance most of the time: the limit search dominates a step's cost
-        if sequence.len() % 4 != 0 {
+        if subject.helideck && sequence.len() % 4 != 0 {
             h.apply(&Call::SetBoolean(vec![(vr::OUTPUT_LIMITS, 0)]))?;
         }
         // start most sequences initialized, so stepping is exercised
@@ -530,7 +586,8 @@ fn random_fmi_call_sequences_never_panic_never_return_non_finite_values_and_answ
     });
     let n = calls.load(Ordering::Relaxed);
     println!(
-        "fmi_fuzz: {n} FMI calls in {cases} sequences ({} steps taken, {} calls refused), {:.1} s",
+        "fmi_fuzz {}: {n} FMI calls in {cases} sequences ({} steps taken, {} calls refused), {:.1} s",
+        subject.name,
         steps.load(Ordering::Relaxed),
         errors.load(Ordering::Relaxed),
         started.elapsed().as_secs_f64()

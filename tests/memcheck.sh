@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The FMU's C-ABI test suite (tests/fmi_abi.rs: the cdylib loaded with dlopen and driven through all
-# 34 functions, misuse included) under valgrind memcheck: fails on any memory error or any
-# definitely-lost byte. Needs Debian's `valgrind`. Run from anywhere: `bash tests/memcheck.sh`.
+# The FMUs' C-ABI test suites under valgrind memcheck: tests/fmi_abi.rs (helideck's cdylib loaded with
+# dlopen and driven through all 34 functions, misuse included) and tests/shipmotion_fmu.rs (the shipmotion
+# binary, the same generic layer: records, misuse, states, foreign pointers). Fails on any memory error or
+# any definitely-lost byte. Needs Debian's `valgrind`. Run from anywhere: `bash tests/memcheck.sh`.
 #
 # Options by environment: MEMCHECK_PROFILE=debug checks the debug build (reports with line numbers,
 # about 18 minutes on a 2-core machine); the default checks the optimised build `cargo test --release`
@@ -20,26 +21,27 @@ if [[ "${MEMCHECK_PROFILE:-release}" == "debug" ]]; then
     profile_flag=()
 fi
 
-# Build the test binary and the cdylib beside it, and find the binary cargo made.
-build_log=$(cargo test "${profile_flag[@]}" --test fmi_abi --no-run 2>&1) || { echo "$build_log" >&2; exit 1; }
-bin=$(printf '%s\n' "$build_log" | sed -n 's/.*Executable tests\/fmi_abi\.rs (\(.*\))$/\1/p' | tail -n 1)
-if [[ -z "$bin" || ! -x "$bin" ]]; then
-    echo "memcheck: could not find the fmi_abi test binary in cargo's output:" >&2
-    echo "$build_log" >&2
-    exit 1
-fi
-echo "memcheck: valgrind $(valgrind --version | sed 's/valgrind-//') on $bin"
-
-# --test-threads=2: the threads test still runs its threads; valgrind serialises them anyway.
 status=0
-valgrind \
-    --error-exitcode=1 \
-    --leak-check=full \
-    --errors-for-leak-kinds=definite \
-    --show-leak-kinds=definite \
-    --track-origins=yes \
-    --quiet \
-    "$bin" --test-threads=2 "$@" || status=$?
+for suite in fmi_abi shipmotion_fmu; do
+    # Build the test binary and the cdylib beside it, and find the binary cargo made.
+    build_log=$(cargo test "${profile_flag[@]}" --test "$suite" --no-run 2>&1) || { echo "$build_log" >&2; exit 1; }
+    bin=$(printf '%s\n' "$build_log" | sed -n "s/.*Executable tests\/$suite\.rs (\(.*\))\$/\1/p" | tail -n 1)
+    if [[ -z "$bin" || ! -x "$bin" ]]; then
+        echo "memcheck: could not find the $suite test binary in cargo's output:" >&2
+        echo "$build_log" >&2
+        exit 1
+    fi
+    echo "memcheck: valgrind $(valgrind --version | sed 's/valgrind-//') on $bin"
+    # --test-threads=2: the threads test still runs its threads; valgrind serialises them anyway.
+    valgrind \
+        --error-exitcode=1 \
+        --leak-check=full \
+        --errors-for-leak-kinds=definite \
+        --show-leak-kinds=definite \
+        --track-origins=yes \
+        --quiet \
+        "$bin" --test-threads=2 "$@" || status=$?
+done
 if [[ $status -eq 0 ]]; then
     echo "memcheck: no memory errors, no definitely-lost bytes"
 fi

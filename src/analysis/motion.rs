@@ -457,10 +457,6 @@ pub struct MotionGenerator {
     spot_m: Vector3<f64>,
 }
 
-/// Steps between exact re-evaluations of the phase rotation in [`MotionGenerator::series`] (its
-/// rounding drift stays near 1e-14 rad per component).
-const RESYNC_STEPS: usize = 256;
-
 impl MotionGenerator {
     /// Draws the components for `ship` in `sea` (MOTION.md, module doc). The same inputs and seed give
     /// the same generator on every platform up to the last bit of the platform's `sin`/`cos`.
@@ -531,32 +527,13 @@ impl MotionGenerator {
     }
 
     /// Samples at `t = i dt` for `i = 0 ..= floor(duration / dt)`; a longer record starts with the shorter
-    /// one (the components do not depend on the duration). The phase of each component is
-    /// advanced by a fixed rotation `exp(i W dt)` and re-evaluated exactly every 256 steps; agrees with
-    /// [`MotionGenerator::sample`] to about 1e-12 relative.
+    /// one (the components do not depend on the duration). Each sample is [`MotionGenerator::sample`] at
+    /// its time, evaluated exactly, so a record equals, bit for bit at the same times, what the shipmotion
+    /// FMU (src/fmi/shipmotion.rs) outputs whatever its step size (an earlier phase-rotation recurrence
+    /// was 4 times faster but agreed only to 1e-12).
     pub fn series(&self, duration_s: f64, dt_s: f64) -> Vec<DeckMotion> {
         let steps = if duration_s > 0.0 && dt_s > 0.0 { (duration_s / dt_s + 1e-9).floor() as usize } else { 0 };
-        let step: Vec<(f64, f64)> = self.components.iter().map(|c| (c.omega * dt_s).sin_cos()).collect();
-        let mut phase: Vec<(f64, f64)> = vec![(0.0, 1.0); self.components.len()];
-        let mut out = Vec::with_capacity(steps + 1);
-        for i in 0..=steps {
-            let t = i as f64 * dt_s;
-            if i % RESYNC_STEPS == 0 {
-                for (p, c) in phase.iter_mut().zip(&self.components) {
-                    *p = (c.omega * t).sin_cos();
-                }
-            }
-            let mut acc = Sums::default();
-            for ((s, co), c) in phase.iter().zip(&self.components) {
-                acc.add(c, *co, *s);
-            }
-            out.push(acc.motion(t, &self.spot_m));
-            for (p, (ds, dc)) in phase.iter_mut().zip(&step) {
-                let (s, c) = *p;
-                *p = (s * dc + c * ds, c * dc - s * ds);
-            }
-        }
-        out
+        (0..=steps).map(|i| self.sample(i as f64 * dt_s)).collect()
     }
 }
 
@@ -616,6 +593,17 @@ pub fn spot_acceleration(
     let omega = Vector3::new(rate[0], rate[1], 0.0);
     let alpha = Vector3::new(accel[0], accel[1], 0.0);
     e_to_d * Vector3::new(0.0, 0.0, heave_accel_mps2) + alpha.cross(r) + omega.cross(&omega.cross(r))
+}
+
+/// The relative wind over the deck `(speed m/s, direction rad)` of a true wind of `true_speed_mps` coming
+/// from `true_direction_rad` (from the bow, + toward port) over a ship making `ship_speed_mps` ahead: the
+/// air's velocity relative to the ship is the true wind's less the ship's, so the vector the wind comes
+/// from is `V (cos d, sin d) + (U, 0)`. The direction is in (-pi, pi], 0 in still air at rest.
+pub fn relative_wind(true_speed_mps: f64, true_direction_rad: f64, ship_speed_mps: f64) -> (f64, f64) {
+    let (s, c) = true_direction_rad.sin_cos();
+    let (x, y) = (true_speed_mps * c + ship_speed_mps, true_speed_mps * s);
+    let speed = x.hypot(y);
+    (speed, if speed > 0.0 { y.atan2(x) } else { 0.0 })
 }
 
 // ------------------------------------------------------------------------------------------------

@@ -23,6 +23,9 @@
 //!   ([`crate::model::Stepper`]), the bytes of its memory; [`binding`] copies values between the variable
 //!   table and the model's `StepSettings` / `DeckState` / `StepResult` and names the model's fields (the
 //!   tools use it too).
+//!
+//! The shipmotion model ([`shipmotion`]): the ship-motion generator of [`crate::analysis::motion`] over
+//! the layer, its variables generated from `modelDescription/shipmotion.xml`.
 
 pub mod binding;
 pub mod calls;
@@ -32,6 +35,7 @@ pub mod helideck;
 mod instance;
 mod log;
 pub mod model;
+pub mod shipmotion;
 mod snapshot;
 pub mod table;
 pub mod types;

@@ -15,6 +15,7 @@ pub mod png;
 pub mod polar;
 pub mod report;
 pub mod simulate;
+pub mod ssp;
 pub mod thresholds;
 pub mod timeseries;
 pub mod units;

@@ -12,17 +12,24 @@
 //!
 //! `--aircraft FILE` writes `target/fmu/<file stem>.fmu` by default: the same binaries serve every
 //! aircraft (the instance builds the file's variable table at fmi2Instantiate).
+//!
+//! Without `--aircraft`, `--out` and `--library` it also writes the system (docs/INTERFACE.md, "Second
+//! FMU and the system"): `target/fmu/shipmotion.fmu` (modelDescription/shipmotion.xml and
+//! `binaries/linux64/shipmotion.so`, the cdylib [`SHIPMOTION_BUILD`] builds in
+//! `target/shipmotion/release`) and `target/ssp/helideck-frigate.ssp` ([`super::ssp`]: SystemStructure.ssd and both FMUs).
 
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use helideck::fmi::shipmotion;
 use helideck::fmi::{AIRCRAFT_RESOURCE, DEFAULT_RESOURCE, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, Table};
 use helideck::model::SH2F_TOML;
 use zip::write::SimpleFileOptions;
 
 use super::ToolError;
 use super::fmu_docs;
+use super::ssp;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {
@@ -71,7 +78,26 @@ pub fn fmu_dir() -> PathBuf {
 
 /// The cdylib cargo built beside this program: `target/<profile>/libhelideck.so`.
 pub fn locate_library() -> Result<PathBuf, ToolError> {
-    let file = format!("lib{MODEL_IDENTIFIER}.so");
+    locate_named_library(MODEL_IDENTIFIER, "cargo build --release")
+}
+
+/// How the shipmotion binary is built: in its own target folder, since building it also writes a
+/// `libhelideck.so` without helideck's exports (it links this crate without its `exports` feature).
+pub const SHIPMOTION_BUILD: &str = "cargo build --release -p shipmotion --target-dir target/shipmotion";
+
+/// `target/shipmotion/release/libshipmotion.so` (or one beside this program).
+pub fn locate_shipmotion() -> Result<PathBuf, ToolError> {
+    let file = format!("lib{}.so", shipmotion::MODEL_IDENTIFIER);
+    let own = target_dir().join("shipmotion").join("release").join(&file);
+    if own.is_file() {
+        return Ok(own);
+    }
+    locate_named_library(shipmotion::MODEL_IDENTIFIER, SHIPMOTION_BUILD)
+}
+
+/// The cdylib `lib<identifier>.so` cargo built beside this program; `build` says how to build it.
+pub fn locate_named_library(identifier: &str, build: &str) -> Result<PathBuf, ToolError> {
+    let file = format!("lib{identifier}.so");
     let exe = std::env::current_exe().map_err(|e| ToolError::new(format!("cannot locate this program: {e}")))?;
     let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut candidates = vec![dir.join(&file)];
@@ -84,7 +110,7 @@ pub fn locate_library() -> Result<PathBuf, ToolError> {
     }
     candidates.into_iter().find(|p| p.is_file()).ok_or_else(|| {
         ToolError::new(format!(
-            "the FMU binary {file} is not beside {} (cargo builds it with the library: run `cargo build --release`, or pass --library FILE)",
+            "the FMU binary {file} is not beside {} (cargo builds it with the library: run `{build}`, or pass --library FILE)",
             exe.display()
         ))
     })
@@ -142,13 +168,73 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         Some(p) => p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "aircraft".into()),
         None => MODEL_IDENTIFIER.to_string(),
     };
+    let system = args.aircraft.is_none() && args.out.is_none() && args.library.is_none();
+    // The ship's binary first: nothing is written when it is missing.
+    let ship_library = if system { Some(locate_shipmotion()?) } else { None };
     let out = args.out.clone().unwrap_or_else(|| fmu_dir().join(format!("{stem}.fmu")));
     package_content(&library, args.win64.as_deref(), &out, &content)?;
     println!("wrote {}", out.display());
+    if let Some(ship_library) = ship_library {
+        let ship_fmu = fmu_dir().join(format!("{}.fmu", shipmotion::MODEL_IDENTIFIER));
+        package_shipmotion(&ship_library, &ship_fmu)?;
+        println!("wrote {}", ship_fmu.display());
+        let ssp = target_dir().join("ssp").join("helideck-frigate.ssp");
+        package_ssp(&out, &ship_fmu, &content.table, &ssp)?;
+        println!("wrote {}", ssp.display());
+    }
     if args.win64.is_none() {
         println!("{WIN64_HINT}");
     }
     Ok(())
+}
+
+/// Writes a zip archive of `(name, bytes)` entries (text files 0644, binaries 0755).
+fn write_zip(out: &Path, entries: &[(String, &[u8], bool)]) -> Result<(), ToolError> {
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
+    }
+    let file = File::create(out).map_err(|e| ToolError::new(format!("{}: {e}", out.display())))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let text =
+        SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
+    let fail = |e: &dyn std::fmt::Display| ToolError::new(format!("{}: {e}", out.display()));
+    for (name, bytes, executable) in entries {
+        let options = if *executable { text.unix_permissions(0o755) } else { text };
+        zip.start_file(name.as_str(), options).map_err(|e| fail(&e))?;
+        zip.write_all(bytes).map_err(|e| fail(&e))?;
+    }
+    zip.finish().map_err(|e| fail(&e))?;
+    Ok(())
+}
+
+/// Writes `shipmotion.fmu`: modelDescription/shipmotion.xml as committed and the linux64 binary.
+pub fn package_shipmotion(library: &Path, out: &Path) -> Result<(), ToolError> {
+    let binary = std::fs::read(library).map_err(|e| ToolError::input(format!("{}: {e}", library.display())))?;
+    if binary.get(..4) != Some(b"\x7fELF") {
+        return Err(ToolError::input(format!("{}: not an ELF shared library", library.display())));
+    }
+    write_zip(
+        out,
+        &[
+            ("modelDescription.xml".into(), shipmotion::MODEL_DESCRIPTION_XML.as_bytes(), false),
+            (format!("binaries/linux64/{}.so", shipmotion::MODEL_IDENTIFIER), &binary, true),
+        ],
+    )
+}
+
+/// Writes the SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/.
+pub fn package_ssp(helo_fmu: &Path, ship_fmu: &Path, helo_table: &Table, out: &Path) -> Result<(), ToolError> {
+    let read = |p: &Path| std::fs::read(p).map_err(|e| ToolError::new(format!("{}: {e}", p.display())));
+    let (helo, ship) = (read(helo_fmu)?, read(ship_fmu)?);
+    let ssd = ssp::system_structure(helo_table);
+    write_zip(
+        out,
+        &[
+            ("SystemStructure.ssd".into(), ssd.as_bytes(), false),
+            (ssp::SHIP_SOURCE.into(), &ship, false),
+            (ssp::HELO_SOURCE.into(), &helo, false),
+        ],
+    )
 }
 
 /// Writes the FMU archive with the linux64 binary only.

@@ -171,3 +171,44 @@ impl Lcg {
         lo + (hi - lo) * self.unit()
     }
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// The second FMU binary (shipmotion, a workspace member: src/fmus/shipmotion)
+
+/// `target/shipmotion/release/libshipmotion.so`, brought up to date once per test process with `cargo build
+/// --release -p shipmotion --target-dir target/shipmotion` (cargo builds only this package's own cdylib for
+/// its tests; the ship's is a second package over the same generic FMI layer, built in its own target
+/// folder because building it also writes an export-less `libhelideck.so` beside it).
+pub fn shipmotion_library_path() -> PathBuf {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let out = Command::new(cargo)
+            .args(["build", "--release", "-p", "shipmotion", "--target-dir"])
+            .arg(shipmotion_target_dir())
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("run cargo build -p shipmotion");
+        assert!(out.status.success(), "cargo build --release -p shipmotion: {}", String::from_utf8_lossy(&out.stderr));
+        shipmotion_target_dir().join("release").join("libshipmotion.so")
+    })
+    .clone()
+}
+
+/// `target/shipmotion`: the shipmotion binary's own cargo target folder.
+pub fn shipmotion_target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| repo_path("target"), PathBuf::from).join("shipmotion")
+}
+
+/// The shipmotion library, loaded once per test process.
+pub fn shipmotion_library() -> &'static Library {
+    static LIB: OnceLock<Library> = OnceLock::new();
+    LIB.get_or_init(|| Library::load(&shipmotion_library_path()).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// A shipmotion instance with logging on, in Instantiated state (it needs no resources; the URI given is
+/// helideck's resources folder, as an importer always passes one).
+pub fn ship_instance(name: &str) -> Instance<'static> {
+    Instance::new(shipmotion_library(), name, helideck::fmi::shipmotion::GUID, &resources_uri(), true)
+        .unwrap_or_else(|e| panic!("fmi2Instantiate (shipmotion): {e}"))
+}

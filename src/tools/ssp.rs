@@ -1,0 +1,182 @@
+//! The system `target/ssp/helideck-frigate.ssp` (SSP 1.0; docs/INTERFACE.md "Second FMU and the system"):
+//! `SystemStructure.ssd` and the two FMUs under `resources/`. Everything in the SSD is derived from the
+//! two variable tables (helideck's [`Table`], shipmotion's generated one) and the two model descriptions'
+//! unit definitions; nothing lists a variable by hand:
+//!
+//! - instances `ship` (resources/shipmotion.fmu) and `helo` (resources/helideck.fmu), each with a
+//!   connector for every input, output and parameter of its FMU (type and unit from the table);
+//! - a connection from every `ship` output to the `helo` input of the same name;
+//! - the units the connectors use (base units copied from the model descriptions);
+//! - a default experiment from 0 s to 1800 s with a fixed step of 0.1 s (libcosim reads the step from
+//!   its OSP annotation; fmpy and ecos take it as an argument);
+//! - a parameter set `seaState5Beam` bound to `ship`: every ship parameter at its start value, which is
+//!   sea state 5 in beam seas (sea.state = 5, ship.headingToWaves = pi/2), checked here.
+
+use helideck::fmi::FmiModel;
+use helideck::fmi::model::TableVariable;
+use helideck::fmi::shipmotion;
+use helideck::fmi::variables::{Causality, Value, VarType};
+use helideck::fmi::{MODEL_DESCRIPTION_XML, Table};
+
+/// Instance names (INTERFACE.md).
+pub const SHIP: &str = "ship";
+pub const HELO: &str = "helo";
+/// Where the FMUs sit inside the archive.
+pub const SHIP_SOURCE: &str = "resources/shipmotion.fmu";
+pub const HELO_SOURCE: &str = "resources/helideck.fmu";
+/// The system's fixed communication step, s, and its default stop time.
+pub const STEP_S: f64 = 0.1;
+pub const STOP_S: f64 = 1800.0;
+/// Name of the parameter set bound to `ship`.
+pub const PARAMETER_SET: &str = "seaState5Beam";
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// The SSP connector kind of an FMU variable, `None` for those that are no connector (locals).
+fn kind(v: &TableVariable) -> Option<&'static str> {
+    match v.causality {
+        Causality::Input => Some("input"),
+        Causality::Output => Some("output"),
+        Causality::Parameter => Some("parameter"),
+        Causality::CalculatedParameter => Some("calculatedParameter"),
+        _ => None,
+    }
+}
+
+fn type_element(v: &TableVariable) -> String {
+    match v.ty {
+        VarType::Real => match v.unit {
+            Some(u) => format!("<ssc:Real unit=\"{}\"/>", xml_escape(u)),
+            None => "<ssc:Real/>".into(),
+        },
+        VarType::Integer => "<ssc:Integer/>".into(),
+        VarType::Boolean => "<ssc:Boolean/>".into(),
+        VarType::String => "<ssc:String/>".into(),
+    }
+}
+
+/// `(unit name, BaseUnit attributes as written)` of a model description's UnitDefinitions.
+fn base_units(xml: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut rest = xml;
+    while let Some(at) = rest.find("<Unit name=\"") {
+        rest = &rest[at + 12..];
+        let name_end = rest.find('"').unwrap_or(0);
+        let name = rest[..name_end].to_string();
+        let unit_end = rest.find("</Unit>").unwrap_or(rest.len()).min(rest.find("<Unit name=\"").unwrap_or(rest.len()));
+        let body = &rest[..unit_end];
+        let attrs = body
+            .find("<BaseUnit")
+            .and_then(|b| body[b + 9..].find("/>").map(|e| body[b + 9..b + 9 + e].trim().to_string()))
+            .unwrap_or_default();
+        out.push((name, attrs));
+    }
+    out
+}
+
+fn connectors(vars: &[TableVariable]) -> String {
+    let mut s = String::from("        <ssd:Connectors>\n");
+    for v in vars {
+        if let Some(k) = kind(v) {
+            s += &format!(
+                "          <ssd:Connector name=\"{}\" kind=\"{k}\">{}</ssd:Connector>\n",
+                xml_escape(&v.name),
+                type_element(v)
+            );
+        }
+    }
+    s + "        </ssd:Connectors>\n"
+}
+
+fn parameter_value(v: &TableVariable) -> Option<String> {
+    Some(match v.start? {
+        Value::Real(x) => match v.unit {
+            Some(u) => format!("<ssv:Real value=\"{x}\" unit=\"{}\"/>", xml_escape(u)),
+            None => format!("<ssv:Real value=\"{x}\"/>"),
+        },
+        Value::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+        Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
+        Value::String(t) => format!("<ssv:String value=\"{}\"/>", xml_escape(t)),
+    })
+}
+
+/// The ship's variables as a table (rows of the generated one, names owned).
+pub fn ship_variables() -> Vec<TableVariable> {
+    shipmotion::ShipMotion::new().variables().to_vec()
+}
+
+/// The text of SystemStructure.ssd for helideck's `helo` table and the ship's.
+pub fn system_structure(helo: &Table) -> String {
+    let ship = ship_variables();
+    let by_name = |name: &str| ship.iter().find(|v| v.name == name).and_then(|v| v.start);
+    debug_assert_eq!(by_name("sea.state"), Some(Value::Integer(5)), "the ship's start values are sea state 5");
+    debug_assert_eq!(by_name("ship.headingToWaves"), Some(Value::Real(std::f64::consts::FRAC_PI_2)), "beam seas");
+    let mut s = String::new();
+    s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    s += "<ssd:SystemStructureDescription\n";
+    s += "  xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n";
+    s += "  xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n";
+    s += "  xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n";
+    s += "  xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\"\n";
+    s += "  version=\"1.0\" name=\"helideck-frigate\"\n";
+    s += "  generationTool=\"helideck package (src/tools/ssp.rs, from the two FMUs' variable tables)\">\n";
+    s += "  <ssd:System name=\"frigate\" description=\"A frigate's deck motion (shipmotion.fmu) driving a helicopter on its deck (helideck.fmu): every ship output into the helo input of the same name\">\n";
+    s += "    <ssd:Elements>\n";
+    s += &format!(
+        "      <ssd:Component name=\"{SHIP}\" type=\"application/x-fmu-sharedlibrary\" source=\"{SHIP_SOURCE}\">\n"
+    );
+    s += &connectors(&ship);
+    s += "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n";
+    s += &format!(
+        "              <ssv:ParameterSet version=\"1.0\" name=\"{PARAMETER_SET}\">\n                <ssv:Parameters>\n"
+    );
+    for v in ship.iter().filter(|v| v.causality == Causality::Parameter) {
+        if let Some(value) = parameter_value(v) {
+            s +=
+                &format!("                  <ssv:Parameter name=\"{}\">{value}</ssv:Parameter>\n", xml_escape(&v.name));
+        }
+    }
+    s += "                </ssv:Parameters>\n              </ssv:ParameterSet>\n";
+    s += "            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n";
+    s += "      </ssd:Component>\n";
+    s += &format!(
+        "      <ssd:Component name=\"{HELO}\" type=\"application/x-fmu-sharedlibrary\" source=\"{HELO_SOURCE}\">\n"
+    );
+    s += &connectors(&helo.variables);
+    s += "      </ssd:Component>\n";
+    s += "    </ssd:Elements>\n";
+    s += "    <ssd:Connections>\n";
+    for out in ship.iter().filter(|v| v.causality == Causality::Output) {
+        let input = helo.variables.iter().find(|v| v.name == out.name && v.causality == Causality::Input);
+        if input.is_some() {
+            s += &format!(
+                "      <ssd:Connection startElement=\"{SHIP}\" startConnector=\"{0}\" endElement=\"{HELO}\" endConnector=\"{0}\"/>\n",
+                xml_escape(&out.name)
+            );
+        }
+    }
+    s += "    </ssd:Connections>\n";
+    s += "  </ssd:System>\n";
+    // The units the connectors use, base units as the model descriptions define them.
+    let mut used: Vec<&str> =
+        ship.iter().chain(helo.variables.iter()).filter(|v| kind(v).is_some()).filter_map(|v| v.unit).collect();
+    used.sort_unstable();
+    used.dedup();
+    let defined: Vec<(String, String)> =
+        base_units(MODEL_DESCRIPTION_XML).into_iter().chain(base_units(shipmotion::MODEL_DESCRIPTION_XML)).collect();
+    s += "  <ssd:Units>\n";
+    for u in used {
+        let attrs = defined.iter().find(|(n, _)| n == u).map(|(_, a)| a.as_str()).unwrap_or("");
+        s += &format!("    <ssc:Unit name=\"{}\"><ssc:BaseUnit {attrs}/></ssc:Unit>\n", xml_escape(u));
+    }
+    s += "  </ssd:Units>\n";
+    s += &format!("  <ssd:DefaultExperiment startTime=\"0\" stopTime=\"{STOP_S}\">\n");
+    s += "    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n";
+    s += &format!("        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{STEP_S}\"/></osp:Algorithm>\n");
+    s += "      </ssc:Annotation>\n    </ssd:Annotations>\n";
+    s += "  </ssd:DefaultExperiment>\n";
+    s += "</ssd:SystemStructureDescription>\n";
+    s
+}
