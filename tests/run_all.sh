@@ -99,15 +99,20 @@ fi
 
 section "build"
 cargo build --release --locked
+# the second FMU binary, in its own target folder (src/fmus/shipmotion; Cargo.toml says why)
+cargo build --release --locked -p shipmotion --target-dir target/shipmotion
 
 section "lint"
 cargo fmt --check
 cargo clippy --release --all-targets --locked -- -D warnings
 
 section "package"
+# helideck.fmu, shipmotion.fmu and the system target/ssp/helideck-frigate.ssp
 cargo run --release --locked -- package
-test -s target/fmu/helideck.fmu || { echo "cargo run --release -- package wrote no target/fmu/helideck.fmu"; exit 1; }
-ls -l target/fmu/helideck.fmu
+for f in target/fmu/helideck.fmu target/fmu/shipmotion.fmu target/ssp/helideck-frigate.ssp; do
+    test -s "$f" || { echo "cargo run --release -- package wrote no $f"; exit 1; }
+done
+ls -l target/fmu/helideck.fmu target/fmu/shipmotion.fmu target/ssp/helideck-frigate.ssp
 # an FMU per shipped aircraft file (tests/python/test_fmpy_aircraft.py packages its own copies too)
 for aircraft in sh60b nh90; do
     cargo run --release --locked -- package --aircraft "src/model/data/$aircraft.toml"
