@@ -651,7 +651,16 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
 
 #[test]
 fn a_null_instance_is_refused_by_every_function() {
-    let api = &library().api;
+    null_instance_refused_by(&library().api);
+}
+
+/// The same generic layer answers for the second model: every function of the shipmotion binary too.
+#[test]
+fn a_null_instance_is_refused_by_every_function_of_the_shipmotion_binary_too() {
+    null_instance_refused_by(&common::shipmotion_library().api);
+}
+
+fn null_instance_refused_by(api: &common::fmu::Api) {
     let c = null_mut();
     let (mut r, mut i, mut b, mut s, mut st, mut n) = (0.0, 0, 0, null(), null_mut(), 0usize);
     let v = [0u32];

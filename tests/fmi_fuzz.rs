@@ -94,6 +94,8 @@ struct Subject {
     name: &'static str,
     variables: Vec<(u32, VarType)>,
     make: fn(&str) -> Instance<'static>,
+    /// Calls a sequence makes on average with the reads after each step (sizes the run).
+    mean_calls: usize,
     /// helideck's own checks (status, flags and margins) after each step, and its quicker set-up.
     helideck: bool,
 }
@@ -104,6 +106,7 @@ impl Subject {
             name: "helideck",
             variables: VARIABLES.iter().map(|v| (v.vr, v.ty)).collect(),
             make: common::instance,
+            mean_calls: MEAN_CALLS,
             helideck: true,
         }
     }
@@ -113,6 +116,8 @@ impl Subject {
             name: "shipmotion",
             variables: shipmotion::VARIABLES.iter().map(|v| (v.vr, v.ty)).collect(),
             make: common::ship_instance,
+            // fewer reads after a step (no helideck flags and margins to check)
+            mean_calls: 270,
             helideck: false,
         }
     }
@@ -542,7 +547,7 @@ fn random_fmi_call_sequences_hold_the_same_promises_for_shipmotion() {
 
 fn fuzz(subject: &Subject) {
     let total: usize = std::env::var("HELIDECK_FUZZ_CALLS").ok().and_then(|v| v.parse().ok()).unwrap_or(100_000);
-    let cases = total.div_ceil(MEAN_CALLS).max(1) as u32;
+    let cases = total.div_ceil(subject.mean_calls).max(1) as u32;
     let (calls, steps, errors) = (AtomicUsize::new(0), AtomicUsize::new(0), AtomicUsize::new(0));
     let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
     let strategy = proptest::collection::vec(call(subject), CALLS_PER_CASE / 2..CALLS_PER_CASE);

@@ -174,13 +174,22 @@ fn misuse_is_refused_naming_the_variable_value_or_call_and_nothing_is_stored() {
     // an output is not set
     assert_refused(&s, s.set_real(&[vr::SHIP_ROLL], &[0.1]), &["ship.roll", "output"]);
     assert_eq!(s.reset(), fmi2OK);
-    // a sea state without a tabulated sea needs both overrides: refused when the outputs are first needed
-    assert_eq!(s.set_integer(&[vr::SEA_STATE], &[1]), fmi2OK);
-    assert_refused(&s, s.initialize(), &["sea.state = 1", "sea.significantWaveHeight must be > 0"]);
+    // a sea state without a tabulated sea needs both overrides, set first
+    assert_refused(
+        &s,
+        s.set_integer(&[vr::SEA_STATE], &[1]),
+        &["sea.state = 1", "sea.significantWaveHeight must be > 0"],
+    );
     assert_eq!(s.reset(), fmi2OK);
-    assert_eq!(s.set_integer(&[vr::SEA_STATE], &[1]), fmi2OK);
+    assert_refused(&s, s.set_real(&[vr::SEA_PEAK_PERIOD], &[1e-300]), &["sea.peakPeriod = 1e-300", "at least 1 s"]);
+    assert_eq!(s.reset(), fmi2OK);
     assert_eq!(s.set_real(&[vr::SEA_SIGNIFICANT_WAVE_HEIGHT, vr::SEA_PEAK_PERIOD], &[0.5, 5.0]), fmi2OK);
+    assert_eq!(s.set_integer(&[vr::SEA_STATE], &[1]), fmi2OK);
     assert_eq!(s.initialize(), fmi2OK, "{}", s.last_message());
+    assert_eq!(s.real(vr::SEA_SIGNIFICANT_WAVE_HEIGHT), 0.5);
+    assert_refused(&s, s.set_real(&[vr::SEA_PEAK_PERIOD], &[0.0]), &["only before fmi2ExitInitializationMode"]);
+    assert_eq!(s.reset(), fmi2OK);
+    assert_eq!(s.initialize(), fmi2OK);
     // fixed parameters after initialization: refused, kept; tunable ones accepted
     let before = s.real(vr::SHIP_SPEED);
     assert_refused(
@@ -201,6 +210,9 @@ fn misuse_is_refused_naming_the_variable_value_or_call_and_nothing_is_stored() {
     assert_eq!(s.initialize(), fmi2OK);
     assert_eq!(s.do_step(0.0, 0.1), fmi2OK);
     assert_refused(&s, s.do_step(5.0, 0.1), &["currentCommunicationPoint = 5", "does not continue"]);
+    // a time the generator cannot answer for (its phases W t): refused at the set-up
+    let far = ship_instance("far");
+    assert_refused(&far, far.setup(f64::MAX), &["startTime = 1.7976931348623157e308 s", "time range +-1000000000 s"]);
 }
 
 #[test]

@@ -182,6 +182,13 @@ impl<M: FmiModel> Instance<M> {
         if !start.is_finite() {
             return Err(format!("startTime = {start} is not finite"));
         }
+        if start.abs() > M::MAX_TIME_S {
+            return Err(format!(
+                "startTime = {} s is beyond this FMU's time range +-{} s",
+                start.show(),
+                M::MAX_TIME_S
+            ));
+        }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return Err(format!("stopTime = {stop} must be finite and >= startTime = {start}"));
@@ -292,6 +299,9 @@ impl<M: FmiModel> Instance<M> {
         let end = t + h;
         if !end.is_finite() {
             return Err(format!("t + h = {t} + {h} is not finite"));
+        }
+        if end.abs() > M::MAX_TIME_S {
+            return Err(format!("t + h = {} s is beyond this FMU's time range +-{} s", end.show(), M::MAX_TIME_S));
         }
         let before = M::event_code(&self.core.values);
         self.evaluate(end, Some(h))?;

@@ -53,6 +53,9 @@ pub trait FmiModel: Sized + 'static {
     const MEMORY_BYTES: usize;
     /// What the resource digest stands for, in messages: "aircraft data (...)".
     const RESOURCE_WORDS: &'static str;
+    /// The largest |time| the model answers for, s (fmi2SetupExperiment's start and every step's end are
+    /// refused beyond it); the default is any finite time.
+    const MAX_TIME_S: f64 = f64::MAX;
 
     /// fmi2Instantiate: reads what the model needs from the resources (`None`: the importer passed
     /// NULL), builds its variable table.

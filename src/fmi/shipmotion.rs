@@ -25,7 +25,7 @@ use crate::analysis::motion::{
     MotionGenerator, Seaway, ShipModel, Spreading, Synthesis, relative_wind, sea_state as sea_state_table,
 };
 
-use super::instance::fnv1a;
+use super::instance::{Scalar, fnv1a};
 use super::log::Logger;
 use super::model::{FmiModel, TableVariable, ValueArrays};
 use super::variables::{Causality, VarType};
@@ -117,6 +117,10 @@ pub struct ShipMotion {
     generator: Option<(RecordKey, MotionGenerator)>,
 }
 
+/// The shortest peak period an override may give, s (estimate: wind waves of 1 s are ripples of 1.6 m
+/// length, far below any ship response).
+pub const MIN_PEAK_PERIOD_S: f64 = 1.0;
+
 /// The ship model, seaway and synthesis the parameters give, or why they cannot (naming the variable).
 pub fn resolve(v: &ShipValues, base: &ShipModel) -> Result<(ShipModel, Seaway, Synthesis), String> {
     let number = v.integer[slot::SEA_STATE];
@@ -132,6 +136,13 @@ pub fn resolve(v: &ShipValues, base: &ShipModel) -> Result<(ShipModel, Seaway, S
             )
         })
     };
+    // a peak period below 1 s is no sea a ship meets (and below 1e-150 s it overflows the spectrum)
+    if tp_override > 0.0 && tp_override < MIN_PEAK_PERIOD_S {
+        return Err(format!(
+            "sea.peakPeriod = {} s is refused: an override is at least {MIN_PEAK_PERIOD_S} s (0 = the sea state's)",
+            tp_override.show()
+        ));
+    }
     let hs_m = pick(hs_override, table.map(|t| t.0), "sea.significantWaveHeight")?;
     let tp_s = pick(tp_override, table.map(|t| t.1), "sea.peakPeriod")?;
     let mut ship = base.clone();
@@ -215,6 +226,9 @@ impl FmiModel for ShipMotion {
     const STATE_VERSION: u32 = 1;
     const MEMORY_BYTES: usize = 0;
     const RESOURCE_WORDS: &'static str = "ship data (another shipmotion binary)";
+    /// 1e9 s (32 years): beyond it the components' phases `W t` lose their meaning (and at 1e308 s their
+    /// sine is NaN).
+    const MAX_TIME_S: f64 = 1e9;
 
     /// Needs no resources (the ship data are built in): any resource location, NULL included, is accepted.
     fn instantiate(_resource_location: Option<&str>) -> Result<ShipMotion, String> {
@@ -254,9 +268,9 @@ impl FmiModel for ShipMotion {
         Ok(())
     }
 
-    /// Every Real finite (NaN passes no range check), within the declared ranges (the layer's check); a
-    /// sea state without a tabulated sea is refused when the outputs are first computed, since its
-    /// overrides may be set after it.
+    /// Every Real finite (NaN passes no range check; the layer checked the declared ranges), and a sea:
+    /// a sea state without a tabulated sea (0, 1) needs both overrides set first, so that the outputs can
+    /// always be computed (in Initialization Mode a read computes them).
     fn accept_set(&mut self, c: &ShipValues, v: &ShipValues, set: &[u32], _log: &Logger) -> Result<(), String> {
         for var in self.variables.iter().filter(|x| x.ty == VarType::Real && set.contains(&x.vr)) {
             let x = c.real[var.slot];
@@ -267,7 +281,11 @@ impl FmiModel for ShipMotion {
                 ));
             }
         }
-        Ok(())
+        resolve(c, &self.base).map(|_| ()).map_err(|e| {
+            format!(
+                "{e} (set sea.significantWaveHeight and sea.peakPeriod before such a sea.state); the previous values are kept"
+            )
+        })
     }
 
     fn evaluate(&mut self, values: &mut ShipValues, end: f64, step: Option<f64>) -> Result<(), String> {
@@ -311,8 +329,9 @@ impl FmiModel for ShipMotion {
         Ok(())
     }
 
-    /// Every parameter within its declared range (the layer checked finiteness and the Integers).
+    /// Every parameter within its declared range (the layer checked finiteness and the Integers), and a sea.
     fn admissible(&self, values: &ShipValues, _memory: &()) -> Result<(), String> {
+        resolve(values, &self.base).map_err(|e| format!("the state holds {e}"))?;
         for v in self.variables.iter().filter(|v| v.ty == VarType::Real && v.causality == Causality::Parameter) {
             let x = values.real[v.slot];
             if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
