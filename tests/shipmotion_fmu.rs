@@ -223,7 +223,7 @@ fn a_saved_state_restores_bit_for_bit_and_damaged_or_foreign_bytes_are_refused()
         assert_eq!(s.do_step(t, 0.1), fmi2OK);
         t += 0.1;
     }
-    let (st, saved) = s.get_state();
+    let (st, mut saved) = s.get_state();
     assert_eq!(st, fmi2OK);
     let bytes = s.serialize(saved).expect("serialize");
     let at_save = bits(&s);
@@ -234,7 +234,7 @@ fn a_saved_state_restores_bit_for_bit_and_damaged_or_foreign_bytes_are_refused()
     }
     // into a fresh instance with other parameters: the state carries them
     let fresh = ship(3, 0.0, 2);
-    let (st, restored) = fresh.deserialize(&bytes);
+    let (st, mut restored) = fresh.deserialize(&bytes);
     assert_eq!(st, fmi2OK, "{}", fresh.last_message());
     assert_eq!(fresh.set_state(restored), fmi2OK, "{}", fresh.last_message());
     assert_eq!(bits(&fresh), at_save);
@@ -254,13 +254,19 @@ fn a_saved_state_restores_bit_for_bit_and_damaged_or_foreign_bytes_are_refused()
     // a helideck state is not a shipmotion state
     let helo = common::instance("helo");
     assert_eq!(helo.initialize(), fmi2OK);
-    let (_, hs) = helo.get_state();
+    let (_, mut hs) = helo.get_state();
     let helo_bytes = helo.serialize(hs).expect("helideck serialize");
     let (st, _) = fresh.deserialize(&helo_bytes);
     assert_refused(&fresh, st, &["not a shipmotion FMU state", "SHMSTATE"]);
     let (st, _) = helo.deserialize(&bytes);
     assert_eq!(st, fmi2Error, "and the other way round: {}", helo.last_message());
     assert!(helo.last_message().contains("not a helideck FMU state"));
+    // an importer frees what it got (memcheck counts every state)
+    assert_eq!(s.free_state(&mut saved), fmi2OK);
+    assert_eq!(fresh.reset(), fmi2OK);
+    assert_eq!(fresh.free_state(&mut restored), fmi2OK);
+    assert_eq!(helo.reset(), fmi2OK);
+    assert_eq!(helo.free_state(&mut hs), fmi2OK);
 }
 
 #[test]
