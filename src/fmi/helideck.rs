@@ -1,0 +1,457 @@
+//! helideck as one model over the generic FMI layer ([`FmiModel`]): the aircraft from the resources'
+//! data file and its variable table ([`Table`]), the model's stepping core ([`Stepper`]), and the two
+//! helideck-specific places the layer calls into:
+//!
+//! - values to and from the model: [`binding`] (settings, deck state, outputs, validation);
+//! - what the steps remember ([`StepMemory`]) to and from an FMU state's bytes: [`write_memory`] and
+//!   [`read_memory`], the one function each way.
+//!
+//! No physics here: every number comes from [`crate::model`].
+
+use std::path::PathBuf;
+
+use crate::model::{
+    Aircraft, AngleHistory, DynamicState, LimitSeed, MAX_GEAR, MAX_LASHING, RESOURCE_FILE_NAME, Status, StepMemory,
+    StepResult, Stepper,
+};
+use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
+
+use super::binding;
+use super::instance::fnv1a;
+use super::log::Logger;
+use super::model::{FmiModel, TableVariable, ValueArrays};
+use super::snapshot;
+use super::table::Table;
+use super::uri;
+use super::variables::{self, BOOLEAN_CAPACITY, INTEGER_CAPACITY, REAL_CAPACITY, Values, VarType};
+
+/// The aircraft data file an FMU packaged for another aircraft carries in `resources/` (`helideck package
+/// --aircraft FILE`); an instance reads it when present, else [`DEFAULT_RESOURCE`].
+pub const AIRCRAFT_RESOURCE: &str = "aircraft.toml";
+/// The default FMU's aircraft data file in `resources/`: the built-in SH-2F's.
+pub const DEFAULT_RESOURCE: &str = RESOURCE_FILE_NAME;
+
+/// The helicopter on its deck, behind the FMI layer.
+pub struct Helideck {
+    /// The model's stepping core: the aircraft from the resources' data file at the `aircraft.mass`
+    /// parameter, and what the steps remember.
+    stepper: Stepper,
+    /// The variables of this aircraft's FMU (names, value references, slots, GUID).
+    pub table: Table,
+    /// FNV-1a of the aircraft file: a saved state restores only into an instance of the same data.
+    pub aircraft_digest: u64,
+    /// Where the aircraft file was read (for messages).
+    pub path: PathBuf,
+}
+
+impl Helideck {
+    /// The model for an aircraft and its table (tests; fmi2Instantiate reads them from the resources).
+    pub fn new(base: Aircraft, table: Table, aircraft_digest: u64, path: PathBuf) -> Helideck {
+        Helideck { stepper: Stepper::new(base), table, aircraft_digest, path }
+    }
+
+    pub fn aircraft(&self) -> &Aircraft {
+        self.stepper.aircraft()
+    }
+}
+
+/// The aircraft an instance loads: the data file in the resources folder ([`AIRCRAFT_RESOURCE`] when
+/// present, else [`DEFAULT_RESOURCE`]), its variable table, digest and path; or why fmi2Instantiate
+/// refuses, for the log.
+pub fn load_aircraft(resource_location: &str) -> Result<(Aircraft, Table, u64, PathBuf), String> {
+    let dir = uri::resource_dir(resource_location)?;
+    let path = [AIRCRAFT_RESOURCE, DEFAULT_RESOURCE]
+        .iter()
+        .map(|f| dir.join(f))
+        .find(|p| p.is_file())
+        .unwrap_or_else(|| dir.join(DEFAULT_RESOURCE));
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        format!(
+            "cannot read the aircraft data file {}: {e} (resource location \"{resource_location}\"; an FMU carries resources/{AIRCRAFT_RESOURCE} or resources/{DEFAULT_RESOURCE})",
+            path.display()
+        )
+    })?;
+    let ac = Aircraft::from_toml_str(&text).map_err(|e| format!("aircraft data file {}: {e}", path.display()))?;
+    let table = Table::new(&ac, text.as_bytes());
+    Ok((ac, table, fnv1a(text.as_bytes()), path))
+}
+
+impl ValueArrays for Values {
+    fn zeroed() -> Values {
+        let mut v = Values::start();
+        v.real.fill(0.0);
+        v.integer.fill(0);
+        v.boolean.fill(false);
+        v
+    }
+    fn real(&self) -> &[f64] {
+        &self.real
+    }
+    fn real_mut(&mut self) -> &mut [f64] {
+        &mut self.real
+    }
+    fn integer(&self) -> &[i32] {
+        &self.integer
+    }
+    fn integer_mut(&mut self) -> &mut [i32] {
+        &mut self.integer
+    }
+    fn boolean(&self) -> &[bool] {
+        &self.boolean
+    }
+    fn boolean_mut(&mut self) -> &mut [bool] {
+        &mut self.boolean
+    }
+}
+
+/// Bytes of a [`StepMemory`] in an FMU state: the angle history (4 + 5 x 8), the limit seed (4 x (1 + 4))
+/// and the dynamic mode's motion ([`DYNAMIC_BYTES`]).
+pub const MEMORY_BYTES: usize = (4 + 5 * 8) + 4 * (1 + 4) + DYNAMIC_BYTES;
+
+/// Bytes of a serialized [`DynamicState`]: flags, time, position, velocity, attitude, angular velocity,
+/// tyre patches, contact / slip / break masks, the first lifted wheel, the start point, the break ratio and
+/// the work done, the last forces and tensions, the friction use.
+pub const DYNAMIC_BYTES: usize = 2
+    + 8
+    + 3 * 8
+    + 3 * 8
+    + 4 * 8
+    + 3 * 8
+    + MAX_GEAR * 2 * 8
+    + 3 * 2
+    + 2
+    + 2 * 8
+    + 3 * 8
+    + MAX_GEAR * 3 * 8
+    + MAX_LASHING * 8
+    + 8;
+
+fn put_f64(b: &mut Vec<u8>, x: f64) {
+    b.extend_from_slice(&x.to_bits().to_le_bytes());
+}
+
+/// What the steps remember, as an FMU state's bytes (little-endian; [`MEMORY_BYTES`] of them).
+pub fn write_memory(memory: &StepMemory, b: &mut Vec<u8>) {
+    let hist = &memory.history;
+    b.extend_from_slice(&hist.steps.to_le_bytes());
+    for x in [hist.roll_rad, hist.pitch_rad, hist.roll_rate_radps, hist.pitch_rate_radps, hist.h_prev_s] {
+        put_f64(b, x);
+    }
+    let seed = &memory.seed;
+    for cell in seed.slide.iter().chain(seed.liftoff.iter()) {
+        b.push(u8::from(cell.is_some()));
+        b.extend_from_slice(&cell.unwrap_or(0).to_le_bytes());
+    }
+    write_dynamic(&memory.dynamic, b);
+}
+
+fn write_dynamic(d: &DynamicState, b: &mut Vec<u8>) {
+    let start = b.len();
+    b.push(u8::from(d.started));
+    b.push(u8::from(d.tipped));
+    put_f64(b, d.elapsed_s);
+    let q = d.attitude.into_inner();
+    let vectors = [d.displacement_m, d.velocity_mps];
+    for x in vectors.iter().flat_map(|v| v.iter()).chain([q.w, q.i, q.j, q.k].iter()).chain(d.omega_b_radps.iter()) {
+        put_f64(b, *x);
+    }
+    for a in &d.anchor_m {
+        put_f64(b, a.x);
+        put_f64(b, a.y);
+    }
+    for m in [d.contact, d.slipping, d.broken] {
+        b.extend_from_slice(&m.to_le_bytes());
+    }
+    b.push(u8::from(d.first_lifted.is_some()));
+    b.push(d.first_lifted.unwrap_or(0));
+    for x in [d.start_xy_m.x, d.start_xy_m.y, d.broken_peak_ratio, d.damper_work_j, d.tyre_work_j] {
+        put_f64(b, x);
+    }
+    for f in &d.gear_force_n {
+        for x in f.iter() {
+            put_f64(b, *x);
+        }
+    }
+    for t in &d.tension_n {
+        put_f64(b, *t);
+    }
+    put_f64(b, d.friction_use);
+    debug_assert_eq!(b.len() - start, DYNAMIC_BYTES);
+}
+
+/// Little-endian reads from a slice whose length was checked.
+struct Bytes<'a> {
+    b: &'a [u8],
+    at: usize,
+}
+
+impl Bytes<'_> {
+    fn take<const N: usize>(&mut self) -> [u8; N] {
+        let out: [u8; N] = self.b[self.at..self.at + N].try_into().expect("length checked");
+        self.at += N;
+        out
+    }
+    fn u8(&mut self) -> u8 {
+        self.take::<1>()[0]
+    }
+    fn flag(&mut self, what: &str) -> Result<bool, String> {
+        match self.u8() {
+            0 => Ok(false),
+            1 => Ok(true),
+            x => Err(format!("{what} flag byte {x} is neither 0 nor 1")),
+        }
+    }
+    fn u16(&mut self) -> u16 {
+        u16::from_le_bytes(self.take())
+    }
+    fn u32(&mut self) -> u32 {
+        u32::from_le_bytes(self.take())
+    }
+    fn f64(&mut self) -> f64 {
+        f64::from_bits(u64::from_le_bytes(self.take()))
+    }
+    fn v3(&mut self) -> Vector3<f64> {
+        Vector3::new(self.f64(), self.f64(), self.f64())
+    }
+}
+
+/// The inverse of [`write_memory`]; `bytes` is exactly [`MEMORY_BYTES`] long.
+pub fn read_memory(bytes: &[u8]) -> Result<StepMemory, String> {
+    if bytes.len() != MEMORY_BYTES {
+        return Err(format!("the state's memory is {} bytes, not {MEMORY_BYTES}", bytes.len()));
+    }
+    let mut r = Bytes { b: bytes, at: 0 };
+    let history = AngleHistory {
+        steps: r.u32(),
+        roll_rad: r.f64(),
+        pitch_rad: r.f64(),
+        roll_rate_radps: r.f64(),
+        pitch_rate_radps: r.f64(),
+        h_prev_s: r.f64(),
+    };
+    let mut cells = [None; 4];
+    for cell in &mut cells {
+        let some = r.flag("seed")?;
+        let k = r.u32();
+        *cell = some.then_some(k);
+    }
+    let seed = LimitSeed { slide: [cells[0], cells[1]], liftoff: [cells[2], cells[3]] };
+    let dynamic = read_dynamic(&mut r)?;
+    Ok(StepMemory { history, seed, dynamic })
+}
+
+/// Refuses a motion that is not finite, not a unit attitude, or names a gear past the capacity.
+fn read_dynamic(r: &mut Bytes<'_>) -> Result<DynamicState, String> {
+    let started = r.flag("dynamic started")?;
+    let tipped = r.flag("dynamic tipped")?;
+    let elapsed_s = r.f64();
+    let displacement_m = r.v3();
+    let velocity_mps = r.v3();
+    let q = Quaternion::new(r.f64(), r.f64(), r.f64(), r.f64());
+    let omega_b_radps = r.v3();
+    let mut anchor_m = [Vector2::zeros(); MAX_GEAR];
+    for a in &mut anchor_m {
+        *a = Vector2::new(r.f64(), r.f64());
+    }
+    let (contact, slipping, broken) = (r.u16(), r.u16(), r.u16());
+    let has_lifted = r.flag("dynamic lifted wheel")?;
+    let lifted = r.u8();
+    if usize::from(lifted) >= MAX_GEAR {
+        return Err(format!("the state's dynamic mode names gear {lifted}, past the capacity of {MAX_GEAR}"));
+    }
+    let start_xy_m = Vector2::new(r.f64(), r.f64());
+    let (broken_peak_ratio, damper_work_j, tyre_work_j) = (r.f64(), r.f64(), r.f64());
+    let mut gear_force_n = [Vector3::zeros(); MAX_GEAR];
+    for f in &mut gear_force_n {
+        *f = r.v3();
+    }
+    let mut tension_n = [0.0; MAX_LASHING];
+    for t in &mut tension_n {
+        *t = r.f64();
+    }
+    let friction_use = r.f64();
+    let d = DynamicState {
+        started,
+        tipped,
+        elapsed_s,
+        displacement_m,
+        velocity_mps,
+        attitude: UnitQuaternion::new_unchecked(q),
+        omega_b_radps,
+        anchor_m,
+        contact,
+        slipping,
+        broken,
+        first_lifted: has_lifted.then_some(lifted),
+        start_xy_m,
+        broken_peak_ratio,
+        damper_work_j,
+        tyre_work_j,
+        gear_force_n,
+        tension_n,
+        friction_use,
+    };
+    if started && !d.is_finite() {
+        return Err("the state's dynamic-mode motion is not finite or its attitude not a unit quaternion".into());
+    }
+    Ok(d)
+}
+
+/// Format version of helideck's serialized FMU states ([`FmiModel::STATE_VERSION`]).
+pub const STATE_FORMAT_VERSION: u32 = <Helideck as FmiModel>::STATE_VERSION;
+/// Length of every serialized helideck state.
+pub const SERIALIZED_STATE_SIZE: usize =
+    snapshot::HEADER + snapshot::payload::<Helideck>([REAL_CAPACITY, INTEGER_CAPACITY, BOOLEAN_CAPACITY]) + 8;
+
+impl FmiModel for Helideck {
+    type Values = Values;
+    type Memory = StepMemory;
+
+    const IDENTIFIER: &'static str = variables::MODEL_IDENTIFIER;
+    const INSTANCE_MAGIC: u64 = 0x6865_6c69_6465_636b; // "helideck"
+    const SNAPSHOT_MAGIC: u64 = 0x6864_6b5f_7374_6174;
+    const STATE_MAGIC: [u8; 8] = *b"HDKSTATE";
+    /// Version 3 adds the dynamic mode's motion to the memory (MODEL.md section 9); version 2: per-aircraft
+    /// tables (value arrays of REAL_CAPACITY, INTEGER_CAPACITY and BOOLEAN_CAPACITY); version 1 held the
+    /// default table's counts only. Older versions are refused with their number.
+    const STATE_VERSION: u32 = 3;
+    const MEMORY_BYTES: usize = MEMORY_BYTES;
+    const RESOURCE_WORDS: &'static str = "aircraft data (the aircraft file in resources/ differs)";
+
+    fn instantiate(resource_location: Option<&str>) -> Result<Helideck, String> {
+        let Some(location) = resource_location else {
+            return Err(format!(
+                "fmuResourceLocation is NULL: the FMU reads its aircraft data from resources/{AIRCRAFT_RESOURCE} or resources/{DEFAULT_RESOURCE}"
+            ));
+        };
+        let (aircraft, table, digest, path) = load_aircraft(location)?;
+        Ok(Helideck::new(aircraft, table, digest, path))
+    }
+
+    fn guid(&self) -> &str {
+        &self.table.guid
+    }
+
+    fn guid_origin(&self) -> String {
+        format!(
+            "the GUID of this FMU's aircraft data file {} (modelDescription.xml, resources and binary from different FMUs or builds?)",
+            self.path.display()
+        )
+    }
+
+    fn digest(&self) -> u64 {
+        self.aircraft_digest
+    }
+
+    fn instantiated_event(&self) -> String {
+        format!(
+            "instantiated: aircraft \"{}\" from {}, {:.2} kg",
+            self.aircraft().name,
+            self.path.display(),
+            self.aircraft().mass_kg()
+        )
+    }
+
+    fn variables(&self) -> &[TableVariable] {
+        &self.table.variables
+    }
+
+    fn lookup(&self, vr: u32) -> Option<&TableVariable> {
+        self.table.lookup(vr)
+    }
+
+    fn start_values(&self) -> Values {
+        self.table.start_values()
+    }
+
+    fn reset(&mut self, start: &Values) -> Result<(), String> {
+        self.stepper.set_mass_kg(binding::mass_kg(start)).map_err(|e| format!("aircraft.mass: {}", e.message))?;
+        self.stepper.reset();
+        Ok(())
+    }
+
+    fn accept_set(&mut self, candidate: &Values, current: &Values, set: &[u32], log: &Logger) -> Result<(), String> {
+        if let Err(e) = binding::validate(candidate) {
+            let v = binding::variable(e.field);
+            let kept = match v.ty {
+                VarType::Real => format!("{}", current.real[v.slot]),
+                VarType::Integer => current.integer[v.slot].to_string(),
+                VarType::Boolean => current.boolean[v.slot].to_string(),
+                VarType::String => String::new(),
+            };
+            return Err(format!("{}; the previous value {kept} is kept", binding::describe_input(&e)));
+        }
+        // fmi2SetReal only reaches here with Real value references (the layer checked each one's type).
+        if set.contains(&variables::vr::AIRCRAFT_MASS) {
+            // The gear's static stability limit (INTERFACE.md "Physical validity"), and the warning before it.
+            self.stepper.set_mass_kg(binding::mass_kg(candidate)).map_err(|e| {
+                format!("aircraft.mass: {}; the previous value {} kg is kept", e.message, binding::mass_kg(current))
+            })?;
+            if let Some(w) = self.stepper.aircraft().stability_warning() {
+                log.warning(&format!("aircraft.mass: {w}"));
+            }
+        }
+        Ok(())
+    }
+
+    fn evaluate(&mut self, values: &mut Values, _end: f64, step: Option<f64>) -> Result<(), String> {
+        let settings = binding::settings(values).map_err(|e| binding::describe_input(&e))?;
+        let deck = binding::deck(values);
+        let result: StepResult = match step {
+            Some(h) => self.stepper.step(&settings, &deck, h),
+            None => self.stepper.evaluate(&settings, &deck),
+        }
+        .map_err(|e| binding::describe_step(&e))?;
+        binding::write_outputs(values, &result, &self.table.layout);
+        Ok(())
+    }
+
+    fn event_code(values: &Values) -> i32 {
+        binding::status(values)
+    }
+
+    fn event_text(end: f64, before: i32, after: i32) -> String {
+        const NAMES: [&str; 5] = ["secure", "sliding", "tipping", "airborne", "tipped over"];
+        let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
+        format!("t = {end} s: status {} -> {}", name(before), name(after))
+    }
+
+    fn step_warning(end: f64, _before: i32, after: i32) -> Option<String> {
+        // MODEL.md section 9: latched; the outputs hold from here and fmi2DoStep goes on answering fmi2OK
+        (after == Status::TippedOver as i32).then(|| {
+            format!(
+                "the helicopter tipped over during the step ending at t = {end} s (dynamic mode): the outputs hold their last values from now on"
+            )
+        })
+    }
+
+    fn memory(&self) -> StepMemory {
+        self.stepper.memory()
+    }
+
+    fn set_memory(&mut self, memory: StepMemory) {
+        self.stepper.set_memory(memory);
+    }
+
+    fn write_memory(memory: &StepMemory, out: &mut Vec<u8>) {
+        write_memory(memory, out)
+    }
+
+    fn read_memory(bytes: &[u8]) -> Result<StepMemory, String> {
+        read_memory(bytes)
+    }
+
+    fn admissible(&self, values: &Values, memory: &StepMemory) -> Result<(), String> {
+        binding::validate(values).map_err(|e| format!("the state holds {}", binding::describe_input(&e)))?;
+        if !memory.history.is_finite() {
+            return Err("the state holds a non-finite angle history".into());
+        }
+        Ok(())
+    }
+
+    fn restore(&mut self, values: &Values, memory: &StepMemory) -> Result<(), String> {
+        self.stepper.set_mass_kg(binding::mass_kg(values)).map_err(|e| format!("aircraft.mass: {}", e.message))?;
+        self.stepper.set_memory(*memory);
+        Ok(())
+    }
+}
