@@ -28,6 +28,11 @@ fn stdout_commands(dir: &Path) -> Vec<(&'static str, Vec<String>)> {
         ("estimate-tables", v(&["estimate-tables"])),
         ("simulate", v(&["simulate", "--motion", motion.to_str().unwrap()])),
         ("simulate --json", v(&["simulate", "--motion", motion.to_str().unwrap(), "--json"])),
+        ("simulate --mode dynamic", v(&["simulate", "--motion", motion.to_str().unwrap(), "--mode", "dynamic"])),
+        (
+            "simulate --mode both --sink-rate 1 --json",
+            v(&["simulate", "--motion", motion.to_str().unwrap(), "--mode", "both", "--sink-rate", "1", "--json"]),
+        ),
         ("envelope", v(&["envelope", "--directions", "4", "--speeds", "2", "--out", &png])),
         ("motion", v(&["motion", "--sea-state", "4", "--duration", "20"])),
         ("motion --print-ship", v(&["motion", "--print-ship"])),

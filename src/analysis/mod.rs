@@ -3,6 +3,7 @@
 
 pub mod calibration;
 pub mod compare;
+pub mod dynamic;
 pub mod envelope;
 pub mod estimates;
 pub mod motion;

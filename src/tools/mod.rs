@@ -3,6 +3,7 @@
 pub mod calibrate;
 pub mod compare;
 pub mod default_run;
+pub mod dynamic_plot;
 pub mod envelope;
 pub mod fmu;
 pub mod fmu_docs;

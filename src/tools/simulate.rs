@@ -1,9 +1,12 @@
 //! `helideck simulate`: a ship-motion time history through the model, every FMU output written as CSV,
 //! an optional PNG (deck roll, wheel loads, margins, slide and lift-off events) and a summary.
 
+use clap::ValueEnum;
+use helideck::analysis::dynamic::{Comparison, DynamicSummary, compare, summarize_dynamic, touchdown_trace};
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
-use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, Summary, run_parallel, summarize};
-use helideck::model::{Mode, StepSettings};
+use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, SampleError, Summary, run_parallel, summarize};
+use helideck::model::dynamic::DEFAULT_STEP_S;
+use helideck::model::{DynamicParams, Field, Mode, Plant, StepSettings};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -38,13 +41,44 @@ pub struct DefaultCase {
 /// Runs at least this long show a progress bar (on a terminal only).
 const PROGRESS_MIN_SAMPLES: usize = 5000;
 
+/// Which model `simulate` runs (`--mode`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RunMode {
+    /// The verdict at each instant (model.mode = 1, MODEL.md sections 4-5).
+    QuasiSteady,
+    /// The motion that follows (model.mode = 2, MODEL.md section 9): slide distance, wheel off, tip-over.
+    Dynamic,
+    /// Both on the same record: the quasi-steady "sliding" instants next to the distance the dynamic mode
+    /// slid (--out: comparison CSV, --plot: comparison figure).
+    Both,
+}
+
+/// How long the touchdown figure and summary follow a `--sink-rate` run, s.
+const TOUCHDOWN_SPAN_S: f64 = 1.0;
+
 #[derive(clap::Args, Debug)]
 pub struct Args {
+    /// quasi-steady, dynamic, or both (the comparison) [FMU: model.mode].
+    #[arg(long, value_enum, default_value_t = RunMode::QuasiSteady)]
+    pub mode: RunMode,
+    /// Dynamic mode: longest internal step, s, in [1e-6, 0.01] [FMU: dynamic.stepSize; default 0.002].
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub step_size: Option<f64>,
+    /// Dynamic mode: > 0 starts a touchdown, wheels just touching, the c.g. closing on the deck at M m/s,
+    /// in [0, 10]; the plot is then the touchdown figure (the first second) [FMU: landing.sinkRate; default 0].
+    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    pub sink_rate: Option<f64>,
     /// Ship-motion CSV (`time`, `ship.roll` and optionally the other FMU inputs, SI; --lat-accel-g and
     /// --vert-accel-g add a steady offset to its accelerations) [default: the embedded case: sea state 5,
     /// 30 min, beam seas, 20 kt wind from 60 deg].
     #[arg(long, value_name = "FILE")]
     pub motion: Option<PathBuf>,
+    /// The embedded case at another sea state (0-8, MOTION.md; its 30 min, beam seas and wind stay).
+    #[arg(long, conflicts_with = "motion", value_parser = clap::value_parser!(u32).range(0..=8))]
+    pub sea_state: Option<u32>,
+    /// The embedded case with another random seed [default: 1].
+    #[arg(long, conflicts_with = "motion")]
+    pub seed: Option<u64>,
     #[command(flatten)]
     pub condition: ConditionArgs,
     /// Relative wind speed over the deck, kt, held over the run [default: the file's wind.speed, else 0].
@@ -109,7 +143,11 @@ fn input(args: &Args) -> Result<Input, ToolError> {
             Ok(Input { samples: rec.samples, lines: rec.lines, label, default_wind })
         }
         None => {
-            let c = DEFAULT_CASE;
+            let c = DefaultCase {
+                sea_state: args.sea_state.unwrap_or(DEFAULT_CASE.sea_state),
+                seed: args.seed.unwrap_or(DEFAULT_CASE.seed),
+                ..DEFAULT_CASE
+            };
             let sea = Seaway::sea_state(c.sea_state, c.heading_to_waves_deg.to_radians()).expect("tabulated sea state");
             let ship = ShipModel::frigate();
             let generator = MotionGenerator::new(&ship, &sea, &Synthesis { components: 256, seed: c.seed })
@@ -143,9 +181,16 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let table = super::aircraft_table(args.condition.aircraft.as_deref())?;
     super::thresholds::check_wind(args.wind_speed_kt, args.wind_dir_deg)?;
     // Every output checked and staged before any work; renamed into place together at the end.
+    let params = dynamic_params(args)?;
     let mut out = args.out.as_deref().map(|p| Target::new("--out", p, Format::Text)).transpose()?;
     let mut plot = args.plot.as_deref().map(|p| Target::new("--plot", p, Format::Png)).transpose()?;
     let Input { mut samples, lines, label, default_wind } = input(args)?;
+    if let (Some(p), Some(first)) = (&params, samples.first()) {
+        // an internal step the gear cannot take is the user's option, refused before the run
+        Plant::new(&ac, &cfg, &first.deck)
+            .check_step(p.step_s)
+            .map_err(|e| ToolError::input(format!("option --step-size {}: refused: {e}", p.step_s)))?;
+    }
     // Wind: an option overrides the file's column; without either, the default (calm, or the embedded case's).
     let wind_speed_kt = args.wind_speed_kt.or(default_wind.map(|w| w.0));
     let wind_dir_deg = args.wind_dir_deg.or(default_wind.map(|w| w.1));
@@ -160,33 +205,59 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         s.deck.accel_deck_mps2 += offsets.accel_deck_mps2;
     }
     let with_limits = !args.no_limits;
-    let settings = StepSettings {
+    let qs_settings = StepSettings {
         config: cfg,
         differentiate_angles: args.differentiate_angles,
         limits: with_limits,
         mode: Mode::QuasiSteady,
     };
 
+    let runs = if args.mode == RunMode::Both { 2 } else { 1 };
     let bar = if samples.len() >= PROGRESS_MIN_SAMPLES && std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(samples.len() as u64);
+        let b = ProgressBar::new((runs * samples.len()) as u64);
         b.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left").expect("template"));
         b
     } else {
         ProgressBar::hidden()
     };
-    let outputs = run_parallel(&ac, &settings, &samples, CHUNK_SAMPLES, &|done| bar.inc(done as u64)).map_err(|e| {
+    let refused = |e: SampleError| {
         let where_ = match &args.motion {
             Some(p) => format!("{}:{}", p.display(), lines[e.index]),
             None => format!("embedded case, sample {}", e.index),
         };
         ToolError::input(format!("{where_}: {}", helideck::fmi::binding::describe_step(&e.error)))
-    })?;
+    };
+    let progress = |done: usize| bar.inc(done as u64);
+    let qs_outputs = if args.mode == RunMode::Dynamic {
+        Vec::new()
+    } else {
+        run_parallel(&ac, &qs_settings, &samples, CHUNK_SAMPLES, &progress).map_err(refused)?
+    };
+    let dyn_settings = params.map(|p| StepSettings { mode: Mode::Dynamic(p), ..qs_settings });
+    let dyn_outputs = match &dyn_settings {
+        Some(st) => run_parallel(&ac, st, &samples, CHUNK_SAMPLES, &progress).map_err(refused)?,
+        None => Vec::new(),
+    };
     bar.finish_and_clear();
+    let sink_rate = params.map_or(0.0, |p| p.sink_rate_mps);
+    let trace = match &dyn_settings {
+        Some(st) if sink_rate > 0.0 => {
+            Some(touchdown_trace(&ac, st, &dyn_outputs, &samples, TOUCHDOWN_SPAN_S).map_err(refused)?)
+        }
+        _ => None,
+    };
 
+    let gear_names = &table.gear_names;
+    let comparison = (args.mode == RunMode::Both).then(|| compare(&qs_outputs, &dyn_outputs, gear_names.len()));
+    let outputs = if args.mode == RunMode::QuasiSteady { &qs_outputs } else { &dyn_outputs };
     if let Some(t) = out.as_mut() {
-        t.write_with(|w| write_outputs(w, &outputs, &table))?;
+        match &comparison {
+            Some(_) => t.write_with(|w| write_comparison(w, &qs_outputs, &dyn_outputs))?,
+            None => t.write_with(|w| write_outputs(w, outputs, &table))?,
+        }
     }
-    let summary = summarize(&outputs);
+    let summary = summarize(outputs);
+    let dyn_summary = (args.mode != RunMode::QuasiSteady).then(|| summarize_dynamic(&dyn_outputs, gear_names.len()));
     let wind = match (wind_speed_kt, wind_dir_deg) {
         (Some(s), Some(d)) => format!("wind {s} kt from {d} deg"),
         (Some(s), None) => format!("wind {s} kt, direction from the file"),
@@ -196,11 +267,32 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     if let Some(t) = plot.as_mut() {
         let lashed = if cfg.lashed { ", lashed" } else { "" };
         let title = format!("{label}; {wind}, friction {}, rotor {}{lashed}", cfg.friction, cfg.rotor.name());
-        super::history_plot::draw(t, &outputs, &summary, &title, &table.gear_names)?;
+        match (&comparison, &dyn_summary, &trace) {
+            (Some(c), _, _) => super::dynamic_plot::draw_comparison(t, &qs_outputs, &dyn_outputs, c, &title)?,
+            (None, Some(_), Some(tr)) => {
+                let title = format!("{title}; touchdown at {sink_rate} m/s");
+                super::dynamic_plot::draw_touchdown(t, tr, &title, gear_names)?
+            }
+            (None, Some(d), None) => super::dynamic_plot::draw_dynamic(t, &dyn_outputs, d, &title, gear_names)?,
+            (None, None, _) => super::history_plot::draw(t, outputs, &summary, &title, gear_names)?,
+        }
     }
     output::commit(out.into_iter().chain(plot).collect())?;
+    let touchdown = trace.as_deref().map(|tr| Touchdown::of(tr, sink_rate));
     if args.json {
-        return outln!("{}", summary_json(&summary, with_limits));
+        let mut j = summary_json(&summary, with_limits);
+        j["mode"] = serde_json::json!(args.mode.to_possible_value().expect("a named mode").get_name());
+        if let (Some(p), Some(d)) = (&params, &dyn_summary) {
+            j["dynamic"] = dynamic_json(d, gear_names, p);
+        }
+        if let Some(c) = &comparison {
+            j["quasi_steady"] = summary_json(&summarize(&qs_outputs), with_limits);
+            j["comparison"] = comparison_json(c);
+        }
+        if let Some(td) = &touchdown {
+            j["touchdown"] = td.json(gear_names);
+        }
+        return outln!("{}", j);
     }
     outln!("{label}")?;
     outln!(
@@ -213,12 +305,30 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         if cfg.tail_wheel_locked { "locked" } else { "castoring" },
         if with_limits { "on" } else { "off" }
     )?;
-    print_summary(&summary, &outputs, &table.gear_names)?;
+    if let Some(p) = &params {
+        let start = if sink_rate > 0.0 { format!("touchdown at {sink_rate} m/s") } else { "at rest".into() };
+        outln!("{:<22} dynamic (MODEL.md section 9), internal step {} s, start {start}", "mode", p.step_s)?;
+    }
+    if comparison.is_some() {
+        outln!("quasi-steady mode (the verdict at each instant):")?;
+        print_summary(&summarize(&qs_outputs), &qs_outputs, gear_names)?;
+        outln!("dynamic mode (the motion that follows):")?;
+    }
+    print_summary(&summary, outputs, gear_names)?;
+    if let Some(d) = &dyn_summary {
+        print_dynamic(d, gear_names)?;
+    }
+    if let Some(c) = &comparison {
+        print_comparison(c)?;
+    }
+    if let Some(td) = &touchdown {
+        td.print(gear_names)?;
+    }
     if cfg.lashed {
         // The lashings' least margin to their breaking loads over the run (securing.margin).
         let (m, t) = outputs
             .iter()
-            .map(|o| (o.result.assessment.securing_margin, o.time_s))
+            .map(|o| (o.reported().securing_margin, o.time_s))
             .fold((f64::INFINITY, 0.0), |best, x| if x.0 < best.0 { x } else { best });
         outln!("{:<22} {:.4} at {:.2} s (lashed: {})", "min securing margin", m, t, table.lashing_names.join(", "))?;
     }
@@ -228,6 +338,256 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         }
     }
     Ok(())
+}
+
+/// The dynamic parameters of `--step-size` and `--sink-rate` (`None` in quasi-steady mode), refused with
+/// exit 2 naming the option outside their declared ranges or without a dynamic run.
+fn dynamic_params(args: &Args) -> Result<Option<DynamicParams>, ToolError> {
+    if args.mode == RunMode::QuasiSteady {
+        for (name, v) in [("--step-size", args.step_size), ("--sink-rate", args.sink_rate)] {
+            if let Some(v) = v {
+                return Err(ToolError::input(format!(
+                    "option {name} {v}: applies to the dynamic mode only; add --mode dynamic (or --mode both)"
+                )));
+            }
+        }
+        return Ok(None);
+    }
+    let p = DynamicParams {
+        step_s: args.step_size.unwrap_or(DEFAULT_STEP_S),
+        sink_rate_mps: args.sink_rate.unwrap_or(0.0),
+    };
+    p.validate().map_err(|e| {
+        let (name, unit) = match e.field {
+            Field::SinkRate => ("--sink-rate", "m/s"),
+            _ => ("--step-size", "s"),
+        };
+        ToolError::input(format!("option {name} {}: refused, expected {} {unit}", e.value, e.expected))
+    })?;
+    Ok(Some(p))
+}
+
+/// The comparison CSV of `--mode both`: per sample, the quasi-steady verdict and the dynamic motion.
+fn write_comparison(w: &mut impl std::io::Write, qs: &[Record], dynamic: &[Record]) -> std::io::Result<()> {
+    use super::timeseries::real_text;
+    writeln!(
+        w,
+        "time,ship.roll,qs.slide.active,qs.liftoff.active,qs.slide.margin,qs.status,dyn.slide.active,\
+         dyn.liftoff.active,dyn.slide.margin,dyn.status,dyn.slide.path,slide.distance,dyn.slide.speed"
+    )?;
+    let mut path = 0.0;
+    for (k, (q, d)) in qs.iter().zip(dynamic).enumerate() {
+        let (rq, rd) = (q.reported(), d.reported());
+        let dy = d.result.dynamic.expect("a dynamic record");
+        if rd.slide_active && k > 0 {
+            let prev = dynamic[k - 1].result.dynamic.expect("a dynamic record");
+            path += (dy.displacement_m.xy() - prev.displacement_m.xy()).norm();
+        }
+        writeln!(
+            w,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            real_text(q.time_s),
+            real_text(q.ship_roll_rad()),
+            u8::from(rq.slide_active),
+            u8::from(rq.liftoff_active),
+            real_text(rq.slide_margin),
+            rq.status as i32,
+            u8::from(rd.slide_active),
+            u8::from(rd.liftoff_active),
+            real_text(rd.slide_margin),
+            rd.status as i32,
+            real_text(path),
+            real_text(dy.slide_distance_m),
+            real_text(dy.velocity_mps.xy().norm()),
+        )?;
+    }
+    w.flush()
+}
+
+fn gear_name(gears: &[String], i: usize) -> String {
+    gears.get(i).map_or_else(|| format!("#{}", i + 1), |g| format!("gear.{g}"))
+}
+
+fn print_dynamic(d: &DynamicSummary, gears: &[String]) -> Result<(), ToolError> {
+    let largest = d
+        .slide_events
+        .iter()
+        .max_by(|a, b| a.distance_m.total_cmp(&b.distance_m))
+        .map_or(String::new(), |e| format!(", largest {:.4} m from {:.2} s", e.distance_m, e.start_s));
+    outln!(
+        "{:<22} {} (path of the c.g. over the deck {:.4} m in all{largest})",
+        "gross slide events",
+        d.slide_events.len(),
+        d.total_slide_m
+    )?;
+    outln!("{:<22} {:.4} m/s", "largest slide speed", d.max_slide_speed_mps)?;
+    outln!("{:<22} {:.4} m (from the start, last sample)", "final slide.distance", d.final_slide_distance_m)?;
+    let partial: Vec<String> =
+        d.partial_slip_s.iter().enumerate().map(|(i, t)| format!("{} {t:.1} s", gear_name(gears, i))).collect();
+    outln!("{:<22} {}", "partial slip", partial.join(", "))?;
+    let offs = match d.wheel_off.iter().max_by(|a, b| a.duration_s.total_cmp(&b.duration_s)) {
+        None => "0".to_string(),
+        Some(l) => {
+            let shown: Vec<String> = d.wheel_off.iter().take(8).map(|e| format!("{:.2}", e.duration_s)).collect();
+            let more = if d.wheel_off.len() > 8 { ", ..." } else { "" };
+            format!(
+                "{} (durations {}{more} s; longest {:.2} s from {:.2} s, {} first)",
+                d.wheel_off.len(),
+                shown.join(", "),
+                l.duration_s,
+                l.start_s,
+                l.wheel.map_or("-".into(), |w| gear_name(gears, w))
+            )
+        }
+    };
+    outln!("{:<22} {offs}", "wheel-off events")?;
+    outln!("{:<22} {}", "tipped over", d.tipped_over_s.map_or("no".into(), |t| format!("at {t:.2} s (status 4)")))
+}
+
+fn print_comparison(c: &Comparison) -> Result<(), ToolError> {
+    outln!("comparison (same record, same inputs):")?;
+    outln!(
+        "{:<22} quasi-steady {} events, {:.1} s; dynamic {} gross slides, {:.1} s, {:.4} m of path",
+        "sliding",
+        c.qs_slide_events,
+        c.qs_slide_time_s,
+        c.dynamic.slide_events.len(),
+        c.dyn_slide_time_s,
+        c.dynamic.total_slide_m
+    )?;
+    outln!(
+        "{:<22} {} of {} quasi-steady slide events overlap a dynamic slide; {} dynamic slides overlap none",
+        "overlap",
+        c.qs_events_with_dynamic_slide,
+        c.qs_slide_events,
+        c.dynamic_events_without_qs
+    )?;
+    outln!(
+        "{:<22} quasi-steady {} events, {:.1} s; dynamic {} events",
+        "wheel off",
+        c.qs_liftoff_events,
+        c.qs_liftoff_time_s,
+        c.dynamic.wheel_off.len()
+    )
+}
+
+/// The first second of a touchdown: peak gear loads against the static ones.
+struct Touchdown {
+    sink_rate_mps: f64,
+    /// Per gear: peak normal load in the trace, N, and when (s after the start).
+    peak_n: Vec<(f64, f64)>,
+    /// Per gear: the static load of the first sample's inputs (quasi-steady), N.
+    static_n: Vec<f64>,
+    /// Peak of the summed normal loads, N, and the summed static loads.
+    peak_total_n: f64,
+    static_total_n: f64,
+}
+
+impl Touchdown {
+    fn of(trace: &[Record], sink_rate_mps: f64) -> Touchdown {
+        let t0 = trace.first().map_or(0.0, |o| o.time_s);
+        let n = trace.first().map_or(0, |o| o.gear_forces().len());
+        let static_n: Vec<f64> =
+            trace.first().map_or(Vec::new(), |o| o.result.assessment.gear_forces().iter().map(|f| f.z).collect());
+        let mut peak_n = vec![(0.0, 0.0); n];
+        let mut peak_total_n: f64 = 0.0;
+        for o in trace {
+            let f = o.gear_forces();
+            for (p, fi) in peak_n.iter_mut().zip(f) {
+                if fi.z > p.0 {
+                    *p = (fi.z, o.time_s - t0);
+                }
+            }
+            peak_total_n = peak_total_n.max(f.iter().map(|x| x.z).sum());
+        }
+        let static_total_n = static_n.iter().sum();
+        Touchdown { sink_rate_mps, peak_n, static_n, peak_total_n, static_total_n }
+    }
+
+    fn print(&self, gears: &[String]) -> Result<(), ToolError> {
+        outln!(
+            "touchdown at {} m/s, first {} s at {} s steps:",
+            self.sink_rate_mps,
+            TOUCHDOWN_SPAN_S,
+            helideck::analysis::dynamic::TRACE_STEP_S
+        )?;
+        for (i, ((p, t), s)) in self.peak_n.iter().zip(&self.static_n).enumerate() {
+            outln!(
+                "  {:<20} peak {:.0} lbf at {:.3} s, {:.2} x its static {:.0} lbf",
+                gear_name(gears, i),
+                n_to_lbf(*p),
+                t,
+                p / s,
+                n_to_lbf(*s)
+            )?;
+        }
+        outln!(
+            "  {:<20} peak {:.0} lbf, {:.2} x the static {:.0} lbf",
+            "all gears",
+            n_to_lbf(self.peak_total_n),
+            self.peak_total_n / self.static_total_n,
+            n_to_lbf(self.static_total_n)
+        )
+    }
+
+    fn json(&self, gears: &[String]) -> serde_json::Value {
+        let per: Vec<serde_json::Value> = self
+            .peak_n
+            .iter()
+            .zip(&self.static_n)
+            .enumerate()
+            .map(|(i, ((p, t), s))| {
+                serde_json::json!({"gear": gear_name(gears, i), "peak_n": p, "peak_time_s": t, "static_n": s})
+            })
+            .collect();
+        serde_json::json!({
+            "sink_rate_mps": self.sink_rate_mps,
+            "span_s": TOUCHDOWN_SPAN_S,
+            "trace_step_s": helideck::analysis::dynamic::TRACE_STEP_S,
+            "gears": per,
+            "peak_total_n": self.peak_total_n,
+            "static_total_n": self.static_total_n,
+        })
+    }
+}
+
+fn dynamic_json(d: &DynamicSummary, gears: &[String], p: &DynamicParams) -> serde_json::Value {
+    serde_json::json!({
+        "step_size_s": p.step_s,
+        "sink_rate_mps": p.sink_rate_mps,
+        "slide_events": d.slide_events.iter().map(|e| serde_json::json!({
+            "start_s": e.start_s, "end_s": e.end_s, "distance_m": e.distance_m, "max_speed_mps": e.max_speed_mps,
+        })).collect::<Vec<_>>(),
+        "total_slide_m": d.total_slide_m,
+        "largest_slide_m": d.largest_slide_m,
+        "max_slide_speed_mps": d.max_slide_speed_mps,
+        "final_slide_distance_m": d.final_slide_distance_m,
+        "partial_slip_s": d.partial_slip_s.iter().enumerate()
+            .map(|(i, t)| (gear_name(gears, i), serde_json::json!(t))).collect::<serde_json::Map<_, _>>(),
+        "wheel_off_events": d.wheel_off.iter().map(|e| serde_json::json!({
+            "start_s": e.start_s, "duration_s": e.duration_s, "wheel": e.wheel.map(|w| gear_name(gears, w)),
+        })).collect::<Vec<_>>(),
+        "tipped_over_s": d.tipped_over_s,
+        "max_wheel_load_n": d.max_wheel_load_n,
+        "max_wheel_load_lbf": n_to_lbf(d.max_wheel_load_n),
+        "max_wheel_load_gear": gear_name(gears, d.max_wheel_load_gear),
+        "max_wheel_load_time_s": d.max_wheel_load_time_s,
+    })
+}
+
+fn comparison_json(c: &Comparison) -> serde_json::Value {
+    serde_json::json!({
+        "qs_slide_events": c.qs_slide_events,
+        "qs_slide_time_s": c.qs_slide_time_s,
+        "qs_liftoff_events": c.qs_liftoff_events,
+        "qs_liftoff_time_s": c.qs_liftoff_time_s,
+        "dyn_slide_events": c.dynamic.slide_events.len(),
+        "dyn_slide_time_s": c.dyn_slide_time_s,
+        "dyn_total_slide_m": c.dynamic.total_slide_m,
+        "dyn_wheel_off_events": c.dynamic.wheel_off.len(),
+        "qs_events_with_dynamic_slide": c.qs_events_with_dynamic_slide,
+        "dynamic_events_without_qs": c.dynamic_events_without_qs,
+    })
 }
 
 fn roll_at(outputs: &[Record], t: f64) -> f64 {
@@ -251,7 +611,7 @@ fn print_summary(s: &Summary, outputs: &[Record], gears: &[String]) -> Result<()
     // The largest normal load of any gear, and which.
     let (peak, at) = outputs
         .iter()
-        .flat_map(|o| o.result.assessment.gear_forces().iter().enumerate().map(|(i, f)| (f.z, i)))
+        .flat_map(|o| o.gear_forces().iter().enumerate().map(|(i, f)| (f.z, i)))
         .fold((0.0, 0), |best, x| if x.0 > best.0 { x } else { best });
     let name = gears.get(at).map_or("-", String::as_str);
     outln!("{:<22} {:.0} lbf (gear.{name})", "largest wheel load", n_to_lbf(peak))
