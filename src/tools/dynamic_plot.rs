@@ -30,9 +30,10 @@ const GEAR_COLOURS: [RGBColor; 8] = [
 
 type Chart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
+/// A tick label: whole numbers from 100 up, else two decimals; no negative zero.
 fn tick(v: f64) -> String {
-    let s = format!("{v:.2}");
-    if s == "-0.00" { "0.00".into() } else { s }
+    let s = if v.abs() >= 100.0 { format!("{v:.0}") } else { format!("{v:.2}") };
+    if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') { s.trim_start_matches('-').into() } else { s }
 }
 
 fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
@@ -246,7 +247,7 @@ pub fn draw_touchdown(target: &mut Target, trace: &[Record], label: &str, gears:
         }
         legend(&mut c, SeriesLabelPosition::UpperRight)?;
         let y = range(trace.iter().map(|o| dyn_of(o).displacement_m.z), 0.08);
-        let mut c = chart(&panels[1], (0.0, t1), y, "time from the start, s", "helo.z, m (H axes)")?;
+        let mut c = chart(&panels[1], (0.0, t1), y, "time from the start, s", "helo.z, m (H axes, + up)")?;
         c.draw_series(LineSeries::new(
             trace.iter().map(|o| (o.time_s - t0, dyn_of(o).displacement_m.z)),
             DYN.stroke_width(2),
@@ -255,7 +256,7 @@ pub fn draw_touchdown(target: &mut Target, trace: &[Record], label: &str, gears:
         .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], DYN));
         legend(&mut c, SeriesLabelPosition::UpperRight)?;
         let y = range(trace.iter().map(|o| dyn_of(o).velocity_mps.z), 0.08);
-        let mut c = chart(&panels[2], (0.0, t1), y, "time from the start, s", "helo.vz, m/s (H axes)")?;
+        let mut c = chart(&panels[2], (0.0, t1), y, "time from the start, s", "helo.vz, m/s (H axes, + up)")?;
         c.draw_series(LineSeries::new([(0.0, 0.0), (t1, 0.0)], BLACK.stroke_width(1)))?;
         c.draw_series(LineSeries::new(
             trace.iter().map(|o| (o.time_s - t0, dyn_of(o).velocity_mps.z)),

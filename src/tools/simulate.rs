@@ -73,8 +73,8 @@ pub struct Args {
     /// 30 min, beam seas, 20 kt wind from 60 deg].
     #[arg(long, value_name = "FILE")]
     pub motion: Option<PathBuf>,
-    /// The embedded case at another sea state (0-8, MOTION.md; its 30 min, beam seas and wind stay).
-    #[arg(long, conflicts_with = "motion", value_parser = clap::value_parser!(u32).range(0..=8))]
+    /// The embedded case at another sea state (2-8, MOTION.md; its 30 min, beam seas and wind stay).
+    #[arg(long, conflicts_with = "motion", value_parser = clap::value_parser!(u32).range(2..=8))]
     pub sea_state: Option<u32>,
     /// The embedded case with another random seed [default: 1].
     #[arg(long, conflicts_with = "motion")]

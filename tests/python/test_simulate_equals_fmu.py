@@ -1,6 +1,8 @@
 """`helideck simulate` and the FMU are two callers of one stepping core: on the same motion record the
 command's CSV and the FMU driven call by call through fmpy must agree on every output, bit for bit, with
-ship.differentiateAngles off and on (the angle history lives in the core, not in the FMU layer).
+ship.differentiateAngles off and on (the angle history lives in the core, not in the FMU layer), in the
+quasi-steady mode and in the dynamic mode (`simulate --mode dynamic` against model.mode = 2: the motion
+carried from step to step must be the same, internal steps and all).
 
 The record is a `helideck motion` sea-state-6 run with the wind as file columns (SI), so that no unit
 conversion stands between the two. The FMU steps as the command does: inputs of sample k held over
@@ -51,14 +53,17 @@ def record(tmp_path_factory, fmu_path):
     return motion, header, rows
 
 
+@pytest.mark.parametrize("mode", [1, 2], ids=["quasi-steady", "dynamic"])
 @pytest.mark.parametrize("differentiate", [False, True], ids=["given-rates", "differentiateAngles"])
 def test_simulate_csv_equals_the_fmu_stepped_by_fmpy_bit_for_bit(record, model_description, unzipdir, tmp_path,
-                                                                  differentiate):
+                                                                  differentiate, mode):
     motion, in_header, in_rows = record
     out = tmp_path / "run.csv"
     args = ["simulate", "--motion", str(motion), "--out", str(out), "--friction", "0.45"]
     if differentiate:
         args.append("--differentiate-angles")
+    if mode == 2:
+        args += ["--mode", "dynamic"]
     _run(args)
     header, rows = _read(out)
     outputs = [v for v in model_description.modelVariables if v.causality == "output"]
@@ -67,7 +72,8 @@ def test_simulate_csv_equals_the_fmu_stepped_by_fmpy_bit_for_bit(record, model_d
     assert len(rows) == len(in_rows)
 
     times = [float(r[0]) for r in in_rows]
-    slave = Slave(model_description, unzipdir, **{"deck.friction": 0.45, "ship.differentiateAngles": differentiate})
+    slave = Slave(model_description, unzipdir, **{"deck.friction": 0.45, "ship.differentiateAngles": differentiate,
+                                                  "model.mode": mode})
     try:
         slave.fmu.setupExperiment(startTime=times[0])
         for k, v in slave._start.items():
@@ -98,6 +104,13 @@ def test_simulate_csv_equals_the_fmu_stepped_by_fmpy_bit_for_bit(record, model_d
     loads = [float(r[header.index("gear.right.normalForce")]) for r in rows]
     assert max(loads) - min(loads) > 0.05 * h.WEIGHT_N, "the sea state moves the wheel loads"
     assert all(int(r[header.index("limit.valid")]) == 1 for r in rows)
+    distance = [float(r[header.index("slide.distance")]) for r in rows]
+    if mode == 2:
+        # the dynamic run moves: the c.g. sways on the gear away from its start and tyres slip (partly)
+        slips = sum(int(r[i]) for r in rows for i, n in enumerate(header) if n.endswith(".slipping"))
+        assert max(distance) > 0.01 and slips > 0, (max(distance), slips)
+    else:
+        assert max(distance) == 0.0
     if differentiate:
         # the derived rates differ from the record's analytic ones but follow them
         rate_col = header.index("ship.rollRate")
