@@ -358,11 +358,8 @@ fn dynamic_params(args: &Args) -> Result<Option<DynamicParams>, ToolError> {
         sink_rate_mps: args.sink_rate.unwrap_or(0.0),
     };
     p.validate().map_err(|e| {
-        let (name, unit) = match e.field {
-            Field::SinkRate => ("--sink-rate", "m/s"),
-            _ => ("--step-size", "s"),
-        };
-        ToolError::input(format!("option {name} {}: refused, expected {} {unit}", e.value, e.expected))
+        let name = if e.field == Field::SinkRate { "--sink-rate" } else { "--step-size" };
+        ToolError::input(format!("option {name} {}: refused, expected {}", e.value, e.expected))
     })?;
     Ok(Some(p))
 }
@@ -456,7 +453,7 @@ fn print_comparison(c: &Comparison) -> Result<(), ToolError> {
         c.dynamic.total_slide_m
     )?;
     outln!(
-        "{:<22} {} of {} quasi-steady slide events overlap a dynamic slide; {} dynamic slides overlap none",
+        "{:<22} {} of {} quasi-steady slide events overlap a dynamic slide; dynamic slides overlapping none: {}",
         "overlap",
         c.qs_events_with_dynamic_slide,
         c.qs_slide_events,
