@@ -175,3 +175,48 @@ fn bad_dynamic_options_are_refused_naming_them_before_any_work() {
         assert!(!out.exists(), "{args:?}: wrote {} before refusing", out.display());
     }
 }
+
+#[test]
+fn a_steep_ramp_in_a_beam_wind_lifts_a_wheel_and_tips_over_as_the_csv_shows() {
+    // 0 to 45 deg over 60 s, 30 kt port-beam wind, friction 0.9: a wheel lifts before the tyres let go, and
+    // three wheels have no two-wheel stance: the helicopter tips over (status 4, latched).
+    let path = scratch("ramp.csv");
+    let mut text = String::from("time,ship.roll\n");
+    for k in 0..=240 {
+        let t = k as f64 / 3.0;
+        text += &format!("{t},{}\n", (45.0 * t / 60.0).min(45.0_f64).to_radians());
+    }
+    std::fs::write(&path, text).unwrap();
+    let out = scratch("ramp-out.csv");
+    let plot = scratch("ramp.png");
+    let args = [
+        "simulate",
+        "--motion",
+        s(&path),
+        "--mode",
+        "dynamic",
+        "--friction",
+        "0.9",
+        "--wind-speed-kt",
+        "30",
+        "--wind-dir-deg",
+        "90",
+    ];
+    let j = json(&helideck(&[&args[..], &["--out", s(&out), "--plot", s(&plot), "--json"]].concat()));
+    let (header, rows) = read_numeric_csv(&out);
+    let (t, status, lift) = (col(&header, "time"), col(&header, "status"), col(&header, "liftoff.active"));
+    let d = &j["dynamic"];
+    let tipped = d["tipped_over_s"].as_f64().expect("tips over");
+    let first4 = rows.iter().find(|r| r[status] == 4.0).expect("status 4 in the CSV")[t];
+    assert_eq!(tipped, first4);
+    assert!(rows.iter().skip_while(|r| r[status] != 4.0).all(|r| r[status] == 4.0), "status 4 is latched");
+    let offs = d["wheel_off_events"].as_array().unwrap();
+    assert!(!offs.is_empty());
+    let first_lift = rows.iter().find(|r| r[lift] == 1.0).unwrap()[t];
+    assert_eq!(offs[0]["start_s"].as_f64().unwrap(), first_lift);
+    assert!(first_lift <= tipped, "the wheel lifts ({first_lift} s) before the tip-over ({tipped} s)");
+    let lifted_time: f64 = rows.iter().filter(|r| r[lift] == 1.0).count() as f64 / 3.0;
+    let total: f64 = offs.iter().map(|e| e["duration_s"].as_f64().unwrap()).sum();
+    assert!((total - lifted_time).abs() < 1e-9, "wheel-off durations {total} s, CSV {lifted_time} s");
+    assert!(std::fs::read(&plot).unwrap().starts_with(b"\x89PNG"));
+}
