@@ -30,6 +30,10 @@ const GEAR_COLOURS: [RGBColor; 8] = [
 
 type Chart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
+fn events(n: usize) -> String {
+    if n == 1 { "1 event".into() } else { format!("{n} events") }
+}
+
 /// A tick label: whole numbers from 100 up, else two decimals; no negative zero.
 fn tick(v: f64) -> String {
     let s = if v.abs() >= 100.0 { format!("{v:.0}") } else { format!("{v:.2}") };
@@ -126,10 +130,10 @@ pub fn draw_dynamic(
         root.fill(&WHITE)?;
         let (top, body) = root.split_vertically(60);
         let events = format!(
-            "shaded: gross slide (orange, {} events, {:.3} m of path), partial slip (yellow), wheel off (red, {} events){}",
-            d.slide_events.len(),
+            "shaded: gross slide (orange, {}, {:.3} m of path), partial slip (yellow), wheel off (red, {}){}",
+            events(d.slide_events.len()),
             d.total_slide_m,
-            d.wheel_off.len(),
+            events(d.wheel_off.len()),
             d.tipped_over_s.map_or(String::new(), |t| format!("; tipped over at {t:.1} s (black line)"))
         );
         title(&top, &format!("helideck simulate --mode dynamic: {label}"), &events)?;
@@ -285,10 +289,10 @@ pub fn draw_comparison(
             &top,
             &format!("helideck simulate --mode both: {label}"),
             &format!(
-                "quasi-steady sliding (orange): {} events, {:.1} s;  dynamic gross slides (blue): {} events, {:.1} s, {:.3} m of path",
-                cmp.qs_slide_events,
+                "quasi-steady sliding (orange): {}, {:.1} s;  dynamic gross slides (blue): {}, {:.1} s, {:.3} m of path",
+                events(cmp.qs_slide_events),
                 cmp.qs_slide_time_s,
-                cmp.dynamic.slide_events.len(),
+                events(cmp.dynamic.slide_events.len()),
                 cmp.dyn_slide_time_s,
                 cmp.dynamic.total_slide_m
             ),

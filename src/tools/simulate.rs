@@ -444,11 +444,11 @@ fn print_dynamic(d: &DynamicSummary, gears: &[String]) -> Result<(), ToolError> 
 fn print_comparison(c: &Comparison) -> Result<(), ToolError> {
     outln!("comparison (same record, same inputs):")?;
     outln!(
-        "{:<22} quasi-steady {} events, {:.1} s; dynamic {} gross slides, {:.1} s, {:.4} m of path",
+        "{:<22} quasi-steady {}, {:.1} s; dynamic {}, {:.1} s, {:.4} m of path",
         "sliding",
-        c.qs_slide_events,
+        plural(c.qs_slide_events, "event"),
         c.qs_slide_time_s,
-        c.dynamic.slide_events.len(),
+        plural(c.dynamic.slide_events.len(), "gross slide"),
         c.dyn_slide_time_s,
         c.dynamic.total_slide_m
     )?;
@@ -460,11 +460,11 @@ fn print_comparison(c: &Comparison) -> Result<(), ToolError> {
         c.dynamic_events_without_qs
     )?;
     outln!(
-        "{:<22} quasi-steady {} events, {:.1} s; dynamic {} events",
+        "{:<22} quasi-steady {}, {:.1} s; dynamic {}",
         "wheel off",
-        c.qs_liftoff_events,
+        plural(c.qs_liftoff_events, "event"),
         c.qs_liftoff_time_s,
-        c.dynamic.wheel_off.len()
+        plural(c.dynamic.wheel_off.len(), "event")
     )
 }
 
