@@ -275,7 +275,7 @@
       description="Dynamic mode: c.g. velocity normal to the deck (H z, up); 0 in quasi-steady mode">
       <Real unit="m/s"/></ScalarVariable>
     <!-- index 64 --><ScalarVariable name="slide.distance" valueReference="56" causality="output" variability="continuous" initial="calculated"
-      description="Dynamic mode: horizontal distance of the c.g. over the deck from where it started; 0 in quasi-steady mode">
+      description="Dynamic mode: how far the helicopter has slid over the deck from where it started, measured by its tyre patches (the elastic rocking of the c.g. on the gear does not count); 0 in quasi-steady mode">
       <Real unit="m" min="0"/></ScalarVariable>
   </ModelVariables>
 
