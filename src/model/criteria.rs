@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Vector2};
 
 use super::aircraft::{Aircraft, GearLayout};
 use super::conditions::{Config, DeckState};
-use super::equilibrium::{Equilibrium, Prepared};
+use super::equilibrium::{Equilibrium, Prepared, Support};
 use super::gear::{GearSet, MAX_GEAR, MAX_LASHING};
 
 /// Margins are clamped to this range (MODEL.md section 5).
@@ -120,14 +120,24 @@ fn tyre_slide_margin(cfg: &Config, eq: &Equilibrium) -> (f64, f64) {
 
 /// Margins of a bilateral solution (MODEL.md sections 5 and 10).
 pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
+    margins_with(ac, &ac.gear_set(cfg), cfg, eq)
+}
+
+/// [`margins`] with the configuration's contact points given (`ac.gear_set(cfg)`, or a [`Support`]'s).
+pub fn margins_with(ac: &Aircraft, gears: &GearSet, cfg: &Config, eq: &Equilibrium) -> Margins {
     let (slide, pressing_n) = if eq.active_lashing != 0 && eq.converged {
         tyre_slide_margin(cfg, eq)
     } else {
         (slide_margin(cfg, &eq.load_n), -eq.load_n.z)
     };
-    let gears = ac.gear_set(cfg);
-    let normals: [f64; MAX_GEAR] =
-        if eq.converged { std::array::from_fn(|i| eq.gear_force_n[i].z) } else { rigid_normal_loads(ac, &gears, eq) };
+    let mut normals = [0.0; MAX_GEAR];
+    if eq.converged {
+        for (n, f) in normals.iter_mut().zip(eq.gear_forces()) {
+            *n = f.z;
+        }
+    } else {
+        normals = rigid_normal_loads(ac, gears, eq);
+    }
     let mut liftoff = f64::INFINITY;
     let mut critical_gear = 0;
     for (i, g) in gears.as_slice().iter().enumerate() {
@@ -151,8 +161,13 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
 
 /// Slide and lift-off margins at the given deck state (one solve).
 pub fn margins_at(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Margins {
-    let eq = Prepared::new(ac, cfg, deck).solve();
-    margins(ac, cfg, &eq)
+    margins_at_with(ac, &Support::new(ac, cfg), cfg, deck)
+}
+
+/// [`margins_at`] on the configuration's support.
+pub fn margins_at_with(ac: &Aircraft, support: &Support, cfg: &Config, deck: &DeckState) -> Margins {
+    let eq = support.prepare(ac, cfg, deck).solve();
+    margins_with(ac, &support.gears, cfg, &eq)
 }
 
 /// Everything the FMU reports for one instant.
@@ -201,8 +216,14 @@ impl Assessment {
 
 /// Solves the instant and applies the criteria of MODEL.md section 5.
 pub fn assess(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Assessment {
-    let eq = Prepared::new(ac, cfg, deck).solve();
-    assess_solution(ac, cfg, deck, eq)
+    assess_with(ac, &Support::new(ac, cfg), cfg, deck)
+}
+
+/// [`assess`] on a support built for this configuration ([`Support::new`]`(ac, cfg)`, kept between calls):
+/// the same answer, bit for bit, without building the gear again.
+pub fn assess_with(ac: &Aircraft, support: &Support, cfg: &Config, deck: &DeckState) -> Assessment {
+    let eq = support.prepare(ac, cfg, deck).solve();
+    assess_solution_in(ac, cfg, deck, eq, Some(support))
 }
 
 /// `1 - max_j T_j / tb_j`, clamped (MODEL.md section 10).
@@ -216,7 +237,27 @@ fn securing_margin(ac: &Aircraft, cfg: &Config, tensions: &[f64]) -> f64 {
 
 /// The criteria applied to a bilateral solution already computed for `deck`.
 pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equilibrium) -> Assessment {
-    let margins = margins(ac, cfg, &eq);
+    assess_solution_in(ac, cfg, deck, eq, None)
+}
+
+/// [`assess_solution`] on the configuration's support when the caller has one (else the contact points are
+/// built here, and the support only where one-sided contact or the lift-off onset needs solves).
+fn assess_solution_in(
+    ac: &Aircraft,
+    cfg: &Config,
+    deck: &DeckState,
+    eq: Equilibrium,
+    support: Option<&Support>,
+) -> Assessment {
+    let own_gears;
+    let gears = match support {
+        Some(s) => &s.gears,
+        None => {
+            own_gears = ac.gear_set(cfg);
+            &own_gears
+        }
+    };
+    let margins = margins_with(ac, gears, cfg, &eq);
     let airborne = margins.pressing_n <= 0.0;
     let slide_active = margins.slide <= 0.0;
     let liftoff_active = margins.liftoff <= 0.0;
@@ -240,7 +281,10 @@ pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equili
     };
     if liftoff_active && eq.gear_count >= 4 {
         // one-sided contact while a stable support remains (MODEL.md section 10)
-        let (one_sided, supported) = Prepared::new(ac, cfg, deck).solve_one_sided(&eq);
+        let (one_sided, supported) = match support {
+            Some(s) => s.prepare(ac, cfg, deck).solve_one_sided(&eq),
+            None => Prepared::new(ac, cfg, deck).solve_one_sided(&eq),
+        };
         tipping = !supported || !eq.converged;
         out.gear_force_n = one_sided.gear_force_n;
         out.lashing_tension_n = one_sided.lashing_tension_n;
@@ -249,12 +293,16 @@ pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equili
         out.one_sided = Some(one_sided);
     } else if liftoff_active {
         let wheel = margins.critical_gear;
-        if let Some((roll, onset)) = onset(ac, cfg, deck, wheel) {
+        let found = match support {
+            Some(s) => onset_in(ac, s, cfg, deck, wheel),
+            None => onset(ac, cfg, deck, wheel),
+        };
+        if let Some((roll, onset)) = found {
             out.onset_roll_rad = Some(roll);
             out.rotation_rad = onset.rotation_rad;
             out.displacement_m = onset.displacement_m;
         }
-        out.gear_force_n = redistribute(ac, cfg, &eq, wheel);
+        out.gear_force_n = redistribute(ac, gears, &eq, wheel);
     }
     out.status = if airborne {
         Status::Airborne
@@ -281,8 +329,7 @@ pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equili
 /// Past lift-off with three contact points (MODEL.md section 5): the lifted wheel reports 0; the other two
 /// share the normal load by the lever rule along their support line, and the in-plane load in proportion
 /// to their normal loads.
-fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: usize) -> [Vector3<f64>; MAX_GEAR] {
-    let gears = ac.gear_set(cfg);
+fn redistribute(ac: &Aircraft, gears: &GearSet, eq: &Equilibrium, lifted: usize) -> [Vector3<f64>; MAX_GEAR] {
     let n_total = -eq.load_n.z;
     let mut out = [Vector3::zeros(); MAX_GEAR];
     if n_total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
@@ -291,7 +338,7 @@ fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: usize) ->
     // centre of the normal load in the deck plane; in-plane forces act in the contact plane, so it is
     // where the applied load's moment puts it
     let normals: [f64; MAX_GEAR] =
-        if eq.converged { std::array::from_fn(|i| eq.gear_force_n[i].z) } else { rigid_normal_loads(ac, &gears, eq) };
+        if eq.converged { std::array::from_fn(|i| eq.gear_force_n[i].z) } else { rigid_normal_loads(ac, gears, eq) };
     let centre =
         gears.as_slice().iter().zip(normals).fold(Vector2::zeros(), |acc, (g, n)| acc + g.point_m.xy() * n) / n_total;
     let (j, k) = match lifted {
@@ -315,10 +362,20 @@ fn redistribute(ac: &Aircraft, cfg: &Config, eq: &Equilibrium, lifted: usize) ->
 /// 3-wheel normal load crosses zero, with the 3-wheel solution there. `None` when the wheel is off at a
 /// level deck too (lift-off not caused by roll).
 pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: usize) -> Option<(f64, Equilibrium)> {
-    let share = ac.gear_set(cfg)[wheel].preload_n;
+    onset_in(ac, &Support::new(ac, cfg), cfg, deck, wheel)
+}
+
+fn onset_in(
+    ac: &Aircraft,
+    support: &Support,
+    cfg: &Config,
+    deck: &DeckState,
+    wheel: usize,
+) -> Option<(f64, Equilibrium)> {
+    let share = support.gears[wheel].preload_n;
     let at = |roll: f64| {
         let d = DeckState { roll_rad: roll, ..*deck };
-        let eq = Prepared::new(ac, cfg, &d).solve();
+        let eq = support.prepare(ac, cfg, &d).solve();
         let g = if eq.converged { eq.gear_force_n[wheel].z / share } else { -1.0 };
         (g, eq)
     };

@@ -127,7 +127,103 @@ impl Blocks {
     }
 }
 
-/// Everything about an instant that does not depend on the helicopter's rotation `r`.
+/// The contact points, lashings and stiffness blocks of one configuration (MODEL.md sections 4 and 10):
+/// everything of a [`Prepared`] that depends on the aircraft and the configuration (`tailWheel.locked`,
+/// lashed, heading) but not on the instant. Built once and borrowed by every solve of that configuration
+/// ([`Support::prepare`]): the FMU's stepping core keeps one per configuration, the limit search one per
+/// call. A solve from it equals one from [`Prepared::new`] bit for bit (the same functions of the same
+/// values).
+#[derive(Debug, Clone, Copy)]
+pub struct Support {
+    pub gears: GearSet,
+    /// The lashings in force (empty unless the configuration is lashed).
+    pub lashings: LashSet,
+    /// Every contact point and every lashing: where each solve starts.
+    pub blocks: Blocks,
+}
+
+impl Support {
+    pub fn new(ac: &Aircraft, cfg: &Config) -> Support {
+        let gears = ac.gear_set(cfg);
+        let lashings = ac.lashing_set(cfg.lashed, cfg.heading_rad);
+        let blocks = Blocks::new(&gears, gear::all(gears.len()), &lashings, gear::all(lashings.len()));
+        Support { gears, lashings, blocks }
+    }
+
+    /// The parts of the configuration a support depends on, for a cache: equal keys give equal supports
+    /// for the same aircraft.
+    pub fn key(cfg: &Config) -> (bool, bool, u64) {
+        (cfg.tail_wheel_locked, cfg.lashed, cfg.heading_rad.to_bits())
+    }
+
+    /// The instant `deck` on this support (`cfg` the configuration the support was built for): equal field
+    /// for field to [`Prepared::new`]`(ac, cfg, deck)`, borrowing the gear instead of building it.
+    pub fn prepare<'a>(&'a self, ac: &'a Aircraft, cfg: &Config, deck: &DeckState) -> PreparedRef<'a> {
+        let (inertial_force_n, inertial_moment_nm, aero, has_air) = instant_parts(ac, cfg, deck);
+        PreparedRef {
+            gears: &self.gears,
+            lashings: &self.lashings,
+            blocks: &self.blocks,
+            inertial_force_n,
+            inertial_moment_nm,
+            aero,
+            has_air,
+        }
+    }
+}
+
+/// The parts of an instant that depend on the deck state: gravity and inertia, the aerodynamic inputs, and
+/// whether there is air to iterate on.
+fn instant_parts<'a>(
+    ac: &'a Aircraft,
+    cfg: &Config,
+    deck: &DeckState,
+) -> (Vector3<f64>, Vector3<f64>, AeroInputs<'a>, bool) {
+    let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
+    let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, deck, &frame);
+    // Air velocity over the deck in E: v_E = -V (cos psi_WS, sin psi_WS, 0).
+    let (sw, cw) = deck.wind_direction_rad.sin_cos();
+    let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
+    let rotor = match cfg.rotor {
+        super::RotorState::Turning => RotorSet::Turning { rotor: &ac.turning, thrust_n: deck.rotor_thrust_n },
+        super::RotorState::Stopped => {
+            RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad }
+        }
+        super::RotorState::Folded => RotorSet::Folded { table: &ac.folded },
+    };
+    let thrust = matches!(cfg.rotor, super::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
+    let aero = AeroInputs {
+        fuselage_side_area_m2: ac.fuselage_side_area_m2,
+        fuselage_drag_area_m2: ac.fuselage_drag_area_m2,
+        fuselage_height_m: ac.fuselage_height_m,
+        fuselage_table: ac.fuselage_table.as_ref(),
+        density_kgpm3: ac.air_density_kgpm3,
+        rotor,
+        air_h_mps: frame.e_to_h * air_e,
+        up_h: frame.up_h(),
+        pitch_rate_radps: deck.pitch_rate_radps,
+    };
+    (inertial_force_n, inertial_moment_nm, aero, deck.wind_speed_mps != 0.0 || thrust)
+}
+
+/// The roll-dependent parts of an instant at another ship roll (frame, gravity and inertia, the air velocity
+/// and the vertical in H), by the same functions in the same order as [`instant_parts`].
+fn rolled_parts(
+    ac: &Aircraft,
+    cfg: &Config,
+    deck: &DeckState,
+    roll_rad: f64,
+) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
+    let deck = DeckState { roll_rad, ..*deck };
+    let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
+    let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, &deck, &frame);
+    let (sw, cw) = deck.wind_direction_rad.sin_cos();
+    let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
+    (inertial_force_n, inertial_moment_nm, frame.e_to_h * air_e, frame.up_h())
+}
+
+/// Everything about an instant that does not depend on the helicopter's rotation `r`, owning its gear
+/// (see [`Support`] and [`PreparedRef`] for the borrowing form the FMU's step and the limit search use).
 #[derive(Debug, Clone, Copy)]
 pub struct Prepared<'a> {
     pub gears: GearSet,
@@ -143,40 +239,21 @@ pub struct Prepared<'a> {
 
 impl<'a> Prepared<'a> {
     pub fn new(ac: &'a Aircraft, cfg: &Config, deck: &DeckState) -> Prepared<'a> {
-        let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
-        let gears = ac.gear_set(cfg);
-        let lashings = ac.lashing_set(cfg.lashed, cfg.heading_rad);
-        let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, deck, &frame);
-        // Air velocity over the deck in E: v_E = -V (cos psi_WS, sin psi_WS, 0).
-        let (sw, cw) = deck.wind_direction_rad.sin_cos();
-        let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
-        let rotor = match cfg.rotor {
-            super::RotorState::Turning => RotorSet::Turning { rotor: &ac.turning, thrust_n: deck.rotor_thrust_n },
-            super::RotorState::Stopped => {
-                RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad }
-            }
-            super::RotorState::Folded => RotorSet::Folded { table: &ac.folded },
-        };
-        let thrust = matches!(cfg.rotor, super::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
-        let blocks = Blocks::new(&gears, gear::all(gears.len()), &lashings, gear::all(lashings.len()));
-        Prepared {
-            gears,
-            lashings,
-            blocks,
-            inertial_force_n,
-            inertial_moment_nm,
-            aero: AeroInputs {
-                fuselage_side_area_m2: ac.fuselage_side_area_m2,
-                fuselage_drag_area_m2: ac.fuselage_drag_area_m2,
-                fuselage_height_m: ac.fuselage_height_m,
-                fuselage_table: ac.fuselage_table.as_ref(),
-                density_kgpm3: ac.air_density_kgpm3,
-                rotor,
-                air_h_mps: frame.e_to_h * air_e,
-                up_h: frame.up_h(),
-                pitch_rate_radps: deck.pitch_rate_radps,
-            },
-            has_air: deck.wind_speed_mps != 0.0 || thrust,
+        let Support { gears, lashings, blocks } = Support::new(ac, cfg);
+        let (inertial_force_n, inertial_moment_nm, aero, has_air) = instant_parts(ac, cfg, deck);
+        Prepared { gears, lashings, blocks, inertial_force_n, inertial_moment_nm, aero, has_air }
+    }
+
+    /// This instant, borrowed: what every solve runs on.
+    pub fn view(&self) -> PreparedRef<'_> {
+        PreparedRef {
+            gears: &self.gears,
+            lashings: &self.lashings,
+            blocks: &self.blocks,
+            inertial_force_n: self.inertial_force_n,
+            inertial_moment_nm: self.inertial_moment_nm,
+            aero: self.aero,
+            has_air: self.has_air,
         }
     }
 
@@ -185,16 +262,53 @@ impl<'a> Prepared<'a> {
     /// gravity and inertia, the air velocity and the vertical in H) are recomputed, by the same functions in
     /// the same order, so a solve from either is bit-identical. Used by the limit search (MODEL.md section 5).
     pub fn rolled(&self, ac: &'a Aircraft, cfg: &Config, deck: &DeckState, roll_rad: f64) -> Prepared<'a> {
-        let deck = DeckState { roll_rad, ..*deck };
-        let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
-        let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, &deck, &frame);
-        let (sw, cw) = deck.wind_direction_rad.sin_cos();
-        let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
+        let (inertial_force_n, inertial_moment_nm, air_h_mps, up_h) = rolled_parts(ac, cfg, deck, roll_rad);
         let mut out = *self;
         out.inertial_force_n = inertial_force_n;
         out.inertial_moment_nm = inertial_moment_nm;
-        out.aero.air_h_mps = frame.e_to_h * air_e;
-        out.aero.up_h = frame.up_h();
+        out.aero.air_h_mps = air_h_mps;
+        out.aero.up_h = up_h;
+        out
+    }
+
+    /// [`PreparedRef::solve`].
+    pub fn solve(&self) -> Equilibrium {
+        self.view().solve()
+    }
+
+    /// [`PreparedRef::solve_from`].
+    pub fn solve_from(&self, r0: Vector3<f64>, tolerance_rad: f64) -> Equilibrium {
+        self.view().solve_from(r0, tolerance_rad)
+    }
+
+    /// [`PreparedRef::solve_one_sided`].
+    pub fn solve_one_sided(&self, eq: &Equilibrium) -> (Equilibrium, bool) {
+        self.view().solve_one_sided(eq)
+    }
+}
+
+/// A [`Prepared`] instant that borrows its gear, lashings and stiffness blocks (from a [`Support`] or a
+/// [`Prepared`]): a few pointers and the instant's loads, cheap to build and to copy.
+#[derive(Debug, Clone, Copy)]
+pub struct PreparedRef<'a> {
+    pub gears: &'a GearSet,
+    pub lashings: &'a LashSet,
+    pub blocks: &'a Blocks,
+    pub inertial_force_n: Vector3<f64>,
+    pub inertial_moment_nm: Vector3<f64>,
+    pub aero: AeroInputs<'a>,
+    pub has_air: bool,
+}
+
+impl<'a> PreparedRef<'a> {
+    /// The same instant at another ship roll, as [`Prepared::rolled`] (bit-identical solves).
+    pub fn rolled(&self, ac: &'a Aircraft, cfg: &Config, deck: &DeckState, roll_rad: f64) -> PreparedRef<'a> {
+        let (inertial_force_n, inertial_moment_nm, air_h_mps, up_h) = rolled_parts(ac, cfg, deck, roll_rad);
+        let mut out = *self;
+        out.inertial_force_n = inertial_force_n;
+        out.inertial_moment_nm = inertial_moment_nm;
+        out.aero.air_h_mps = air_h_mps;
+        out.aero.up_h = up_h;
         out
     }
 
@@ -214,11 +328,14 @@ impl<'a> Prepared<'a> {
         self.solve_from(Vector3::zeros(), ROTATION_TOLERANCE_RAD)
     }
 
-    /// [`Prepared::solve`] with the fixed point started from `r0` instead of `r = 0` and stopped at
+    /// [`PreparedRef::solve`] with the fixed point started from `r0` instead of `r = 0` and stopped at
     /// `|delta r| < tolerance` (the limit search starts it near the answer and needs less than 1e-12 rad).
     pub fn solve_from(&self, r0: Vector3<f64>, tolerance_rad: f64) -> Equilibrium {
-        let eq = self.fixed_point(&self.blocks, r0, tolerance_rad);
-        self.slacken(eq, self.blocks, tolerance_rad)
+        let eq = self.fixed_point(self.blocks, r0, tolerance_rad);
+        if self.blocks.lashings == 0 {
+            return eq;
+        }
+        self.slacken(eq, *self.blocks, tolerance_rad)
     }
 
     /// Takes out, one at a time, the lashing whose tension is most negative and solves again, until every
@@ -231,7 +348,7 @@ impl<'a> Prepared<'a> {
                 .filter(|(_, t)| *t < 0.0)
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let Some((j, _)) = slack else { break };
-            blocks = Blocks::new(&self.gears, blocks.gears, &self.lashings, blocks.lashings & !(1 << j));
+            blocks = Blocks::new(self.gears, blocks.gears, self.lashings, blocks.lashings & !(1 << j));
             eq = self.fixed_point(&blocks, eq.rotation_rad, tolerance_rad);
         }
         eq
@@ -248,7 +365,7 @@ impl<'a> Prepared<'a> {
         if self.gears.len() < 4 || !eq.converged {
             return (eq, true);
         }
-        let mut blocks = Blocks::new(&self.gears, eq.active_gear, &self.lashings, eq.active_lashing);
+        let mut blocks = Blocks::new(self.gears, eq.active_gear, self.lashings, eq.active_lashing);
         loop {
             let lifted = (0..self.gears.len())
                 .filter(|i| blocks.gears & (1 << i) != 0)
@@ -257,17 +374,17 @@ impl<'a> Prepared<'a> {
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let Some((i, _)) = lifted else { return (eq, true) };
             let keep = blocks.gears & !(1 << i);
-            let Some(centre) = normal_centre(&self.gears, &eq) else { return (eq, false) };
+            let Some(centre) = normal_centre(self.gears, &eq) else { return (eq, false) };
             if !gear::stable_support(self.gears.as_slice(), keep, &centre) {
                 return (eq, false);
             }
-            blocks = Blocks::new(&self.gears, keep, &self.lashings, blocks.lashings);
+            blocks = Blocks::new(self.gears, keep, self.lashings, blocks.lashings);
             let next = self.fixed_point(&blocks, eq.rotation_rad, ROTATION_TOLERANCE_RAD);
             let next = self.slacken(next, blocks, ROTATION_TOLERANCE_RAD);
             if !next.converged {
                 return (eq, false);
             }
-            blocks = Blocks::new(&self.gears, next.active_gear, &self.lashings, next.active_lashing);
+            blocks = Blocks::new(self.gears, next.active_gear, self.lashings, next.active_lashing);
             eq = next;
         }
     }
@@ -385,7 +502,7 @@ type SchurSolution = ([Vector3<f64>; 3], Vector3<f64>, Vector3<f64>);
 /// in `F`. Evaluating it needs neither the frame nor the gear stiffness again; it equals a solve of
 /// [`Prepared::new`] at that roll to round-off (not bit for bit: `F` is summed in another order).
 #[derive(Debug, Clone, Copy)]
-pub struct RollSystem {
+pub struct RollSystem<'a> {
     /// `A`, `B`, `C`, N.
     pub force: [Vector3<f64>; 3],
     k11_inv: Vector3<f64>,
@@ -396,13 +513,13 @@ pub struct RollSystem {
     /// `e0 = p2 + M - H^T p1`: the right-hand side's part that does not depend on `F`.
     e0: Vector3<f64>,
     preload: Vector6<f64>,
-    gears: GearSet,
+    gears: &'a GearSet,
 }
 
-impl RollSystem {
+impl<'a> RollSystem<'a> {
     /// `None` when the instant has aerodynamics (wind or thrust: they depend on the roll otherwise) or
     /// lashings (which go slack as the roll changes).
-    pub fn new(ac: &Aircraft, cfg: &Config, deck: &DeckState, prepared: &Prepared) -> Option<RollSystem> {
+    pub fn new(ac: &Aircraft, cfg: &Config, deck: &DeckState, prepared: &PreparedRef<'a>) -> Option<RollSystem<'a>> {
         if prepared.has_air || !prepared.lashings.is_empty() {
             return None;
         }
@@ -418,7 +535,7 @@ impl RollSystem {
         let b = w * (frame.d_to_h * Vector3::new(0.0, -ct, 0.0));
         let c = w * (frame.d_to_h * Vector3::new(0.0, 0.0, -ct));
         let moment = -(ac.inertia_matrix() * (frame.d_to_h * alpha));
-        let blocks = &prepared.blocks;
+        let blocks = prepared.blocks;
         let h = Matrix3::from_fn(|i, j| blocks.k11_inv[i] * blocks.k12[(i, j)]);
         let p1 = blocks.preload.fixed_rows::<3>(0).into_owned();
         let p2 = blocks.preload.fixed_rows::<3>(3).into_owned();

@@ -52,8 +52,8 @@ use nalgebra::Vector3;
 
 use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
-use super::criteria::{MARGIN_FLOOR, Margins, margins, margins_at, slide_margin};
-use super::equilibrium::{Prepared, ROTATION_TOLERANCE_RAD, RollSystem};
+use super::criteria::{MARGIN_FLOOR, Margins, margins_at_with, margins_with, slide_margin};
+use super::equilibrium::{PreparedRef, ROTATION_TOLERANCE_RAD, RollSystem, Support};
 use super::gear::MAX_GEAR;
 
 /// Grid cell, rad (0.01 deg).
@@ -172,6 +172,7 @@ pub struct LimitAngles {
 /// Margin evaluations along one side's grid, cached so that both criteria share each solve.
 struct SideGrid<'a> {
     ac: &'a Aircraft,
+    support: &'a Support,
     cfg: &'a Config,
     deck: DeckState,
     sign: f64,
@@ -181,15 +182,15 @@ struct SideGrid<'a> {
 }
 
 impl<'a> SideGrid<'a> {
-    fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState, sign: f64) -> SideGrid<'a> {
+    fn new(ac: &'a Aircraft, support: &'a Support, cfg: &'a Config, deck: &DeckState, sign: f64) -> SideGrid<'a> {
         let dummy = Margins { slide: 0.0, liftoff: 0.0, critical_gear: 0, pressing_n: 0.0 };
-        SideGrid { ac, cfg, deck: *deck, sign, cache: [(u32::MAX, dummy); 48], used: 0, next: 0 }
+        SideGrid { ac, support, cfg, deck: *deck, sign, cache: [(u32::MAX, dummy); 48], used: 0, next: 0 }
     }
 
     /// Starboard and port grids sharing the level-deck solve.
-    fn pair(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> (SideGrid<'a>, SideGrid<'a>) {
-        let mut stbd = SideGrid::new(ac, cfg, deck, 1.0);
-        let mut port = SideGrid::new(ac, cfg, deck, -1.0);
+    fn pair(ac: &'a Aircraft, support: &'a Support, cfg: &'a Config, deck: &DeckState) -> (SideGrid<'a>, SideGrid<'a>) {
+        let mut stbd = SideGrid::new(ac, support, cfg, deck, 1.0);
+        let mut port = SideGrid::new(ac, support, cfg, deck, -1.0);
         let level = stbd.at(0);
         port.cache[0] = (0, level);
         port.used = 1;
@@ -202,7 +203,7 @@ impl<'a> SideGrid<'a> {
     }
 
     fn at_roll(&self, roll: f64) -> Margins {
-        margins_at(self.ac, self.cfg, &DeckState { roll_rad: roll, ..self.deck })
+        margins_at_with(self.ac, self.support, self.cfg, &DeckState { roll_rad: roll, ..self.deck })
     }
 
     fn at(&mut self, k: u32) -> Margins {
@@ -462,10 +463,11 @@ impl Model {
 /// model, the exact margins at +-60 deg once needed, and the fallback grids once needed.
 struct Search<'a> {
     ac: &'a Aircraft,
+    support: &'a Support,
     cfg: &'a Config,
     deck: DeckState,
-    base: Prepared<'a>,
-    sys: Option<RollSystem>,
+    base: PreparedRef<'a>,
+    sys: Option<RollSystem<'a>>,
     level: Sample,
     fit: [Sample; 2],
     model: Option<Model>,
@@ -482,9 +484,9 @@ fn side_sign(side: usize) -> f64 {
 }
 
 impl<'a> Search<'a> {
-    fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Search<'a> {
+    fn new(ac: &'a Aircraft, support: &'a Support, cfg: &'a Config, deck: &DeckState) -> Search<'a> {
         let deck = DeckState { roll_rad: 0.0, ..*deck };
-        let base = Prepared::new(ac, cfg, &deck);
+        let base = support.prepare(ac, cfg, &deck);
         let sys = RollSystem::new(ac, cfg, &deck, &base);
         // without aerodynamics the level deck is one evaluation of the roll system, as every other roll
         let level = sys
@@ -493,6 +495,7 @@ impl<'a> Search<'a> {
             .unwrap_or_else(|| sample_of(ac, cfg, &base, Vector3::zeros()));
         let mut s = Search {
             ac,
+            support,
             cfg,
             deck,
             base,
@@ -720,8 +723,9 @@ impl<'a> Search<'a> {
             Ok(root) => (root, root.map(|r| ((r.abs() / CELL_RAD) as u32).min(MAX_CELLS - 1))),
             Err(()) => {
                 self.fallbacks += 1;
-                let (ac, cfg, deck) = (self.ac, self.cfg, self.deck);
-                let (stbd, port) = &mut **self.grids.get_or_insert_with(|| Box::new(SideGrid::pair(ac, cfg, &deck)));
+                let (ac, support, cfg, deck) = (self.ac, self.support, self.cfg, self.deck);
+                let (stbd, port) =
+                    &mut **self.grids.get_or_insert_with(|| Box::new(SideGrid::pair(ac, support, cfg, &deck)));
                 let grid = if side == 0 { stbd } else { port };
                 let k = grid.first_cell(c, MAX_CELLS, seed);
                 (k.map(|k| grid.refine(c, k)), k)
@@ -763,7 +767,7 @@ fn tie(starboard: Option<f64>, port: Option<f64>) -> Option<f64> {
 }
 
 /// One evaluation of the roll system at `(sin phi, cos phi)` as a [`Sample`]; `None` where it is singular.
-fn calm_sample(sys: &RollSystem, cfg: &Config, base: &Prepared, s: f64, c: f64) -> Option<Sample> {
+fn calm_sample(sys: &RollSystem, cfg: &Config, base: &PreparedRef, s: f64, c: f64) -> Option<Sample> {
     let n = sys.normal_loads(s, c)?;
     let mut wheels = [0.0; MAX_GEAR];
     for (i, g) in base.gears.as_slice().iter().enumerate() {
@@ -776,7 +780,7 @@ fn calm_sample(sys: &RollSystem, cfg: &Config, base: &Prepared, s: f64, c: f64) 
 fn calm_sample_with_slopes(
     sys: &RollSystem,
     cfg: &Config,
-    base: &Prepared,
+    base: &PreparedRef,
     s: f64,
     c: f64,
 ) -> Option<(Sample, [f64; MAX_GEAR])> {
@@ -790,7 +794,7 @@ fn calm_sample_with_slopes(
 
 /// The calm [`Sample`] of an applied load and the wheels' loads over their shares: the slide margin of the
 /// load alone, the lift-off margin of the least loaded wheel.
-fn calm_margins(cfg: &Config, base: &Prepared, load_n: Vector3<f64>, wheels: [f64; MAX_GEAR]) -> Sample {
+fn calm_margins(cfg: &Config, base: &PreparedRef, load_n: Vector3<f64>, wheels: [f64; MAX_GEAR]) -> Sample {
     let liftoff = wheels[..base.gears.len()].iter().copied().fold(f64::INFINITY, f64::min);
     let margins = Margins {
         slide: slide_margin(cfg, &load_n),
@@ -892,9 +896,9 @@ fn first_sign_change(cf: [f64; 5], u0: f64, u1: f64, depth: u32) -> Result<Optio
     }
 }
 
-fn sample_of(ac: &Aircraft, cfg: &Config, p: &Prepared, r0: Vector3<f64>) -> Sample {
+fn sample_of(ac: &Aircraft, cfg: &Config, p: &PreparedRef, r0: Vector3<f64>) -> Sample {
     let eq = p.solve_from(r0, if r0 == Vector3::zeros() { ROTATION_TOLERANCE_RAD } else { SEARCH_TOLERANCE_RAD });
-    let margins = margins(ac, cfg, &eq);
+    let margins = margins_with(ac, p.gears, cfg, &eq);
     let mut wheels = [0.0; MAX_GEAR];
     for (i, w) in wheels[..p.gears.len()].iter_mut().enumerate() {
         *w = eq.gear_force_n[i].z / p.gears[i].preload_n;
@@ -904,13 +908,15 @@ fn sample_of(ac: &Aircraft, cfg: &Config, p: &Prepared, r0: Vector3<f64>) -> Sam
 
 /// The first root of one criterion on one side (or both, with the tie rule).
 pub fn first_root(ac: &Aircraft, cfg: &Config, deck: &DeckState, c: Criterion, side: Side) -> Option<f64> {
-    Search::new(ac, cfg, deck).pick(c, side)
+    let support = Support::new(ac, cfg);
+    Search::new(ac, &support, cfg, deck).pick(c, side)
 }
 
 /// The first roots of both criteria (slide, lift-off) on one side, sharing every solve between them; each
 /// equals [`first_root`] for that criterion and side.
 pub fn first_roots(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> [Option<f64>; 2] {
-    let mut s = Search::new(ac, cfg, deck);
+    let support = Support::new(ac, cfg);
+    let mut s = Search::new(ac, &support, cfg, deck);
     [s.pick(Criterion::Slide, side), s.pick(Criterion::Liftoff, side)]
 }
 
@@ -918,8 +924,20 @@ pub fn first_roots(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) ->
 /// 60 deg with the sign of the side whose margin is lower there. The seed (cells of the previous step) is
 /// used only by the grid fallback, where it changes the work, not the answer.
 pub fn limit_angles(ac: &Aircraft, cfg: &Config, deck: &DeckState, seed: Option<&LimitSeed>) -> LimitAngles {
+    limit_angles_with(ac, &Support::new(ac, cfg), cfg, deck, seed)
+}
+
+/// [`limit_angles`] on a support built for this configuration ([`Support::new`]`(ac, cfg)`, kept between
+/// calls): the same answer, bit for bit.
+pub fn limit_angles_with(
+    ac: &Aircraft,
+    support: &Support,
+    cfg: &Config,
+    deck: &DeckState,
+    seed: Option<&LimitSeed>,
+) -> LimitAngles {
     let seed = seed.copied().unwrap_or_default();
-    let mut s = Search::new(ac, cfg, deck);
+    let mut s = Search::new(ac, support, cfg, deck);
     let (slide, slide_cells) = s.both(Criterion::Slide, seed.slide);
     let (liftoff, liftoff_cells) = s.both(Criterion::Liftoff, seed.liftoff);
     let slide_roll_rad = slide.unwrap_or_else(|| s.no_root(Criterion::Slide));
@@ -937,7 +955,8 @@ pub fn limit_angles(ac: &Aircraft, cfg: &Config, deck: &DeckState, seed: Option<
 /// reference the fast path is tested against.
 #[doc(hidden)]
 pub fn limit_angles_by_grid(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> LimitAngles {
-    let (mut stbd, mut port) = SideGrid::pair(ac, cfg, deck);
+    let support = Support::new(ac, cfg);
+    let (mut stbd, mut port) = SideGrid::pair(ac, &support, cfg, deck);
     let mut one = |c: Criterion| {
         let kp = stbd.first_cell(c, MAX_CELLS, None);
         let km = port.first_cell(c, MAX_CELLS, None);

@@ -27,11 +27,13 @@ pub use aircraft::{
     STABILITY_WARNING_FRACTION, StabilityAxis, StabilityLimit, ThreeWheel, Tyre, Wheel,
 };
 pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
-pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, margins, margins_at, onset};
-pub use equilibrium::{Equilibrium, Prepared, solve};
+pub use criteria::{
+    Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, assess_with, margins, margins_at, onset,
+};
+pub use equilibrium::{Equilibrium, Prepared, PreparedRef, Support, solve};
 pub use frames::STANDARD_GRAVITY;
 pub use limits::{
     Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
-    limit_angles_by_grid,
+    limit_angles_by_grid, limit_angles_with,
 };
 pub use stepper::{AngleHistory, StepError, StepMemory, StepResult, StepSettings, Stepper};

@@ -8,8 +8,9 @@
 
 use super::aircraft::{Aircraft, DataError};
 use super::conditions::{Config, DeckState, Field, InputError};
-use super::criteria::{Assessment, assess};
-use super::limits::{LimitAngles, LimitSeed, limit_angles};
+use super::criteria::{Assessment, assess_with};
+use super::equilibrium::Support;
+use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
 
 /// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
 /// rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1}; rates 0 on the
@@ -133,12 +134,15 @@ pub struct Stepper {
     base: Aircraft,
     aircraft: Aircraft,
     memory: StepMemory,
+    /// The gear of the last configuration stepped, with its [`Support::key`] (a cache: the same answers
+    /// bit for bit, without building the gear stiffness every step); dropped with a mass change.
+    support: Option<((bool, bool, u64), Support)>,
 }
 
 impl Stepper {
     /// At the data file's mass, with an empty memory.
     pub fn new(base: Aircraft) -> Stepper {
-        Stepper { aircraft: base.clone(), base, memory: StepMemory::default() }
+        Stepper { aircraft: base.clone(), base, memory: StepMemory::default(), support: None }
     }
 
     pub fn aircraft(&self) -> &Aircraft {
@@ -157,6 +161,7 @@ impl Stepper {
             return Ok(());
         }
         self.aircraft = self.base.with_mass_kg(mass_kg)?;
+        self.support = None;
         Ok(())
     }
 
@@ -177,6 +182,7 @@ impl Stepper {
     /// The outputs for the inputs as they stand before the first step (Initialization Mode): derived rates
     /// and accelerations are 0 there. Only the limit seed is remembered.
     pub fn evaluate(&mut self, settings: &StepSettings, deck: &DeckState) -> Result<StepResult, StepError> {
+        self.keep_support(&settings.config);
         let (result, memory) = self.compute(settings, deck, None)?;
         self.memory.seed = memory.seed;
         Ok(result)
@@ -184,9 +190,19 @@ impl Stepper {
 
     /// One communication step of size `h` (s) with `deck` held over it.
     pub fn step(&mut self, settings: &StepSettings, deck: &DeckState, h: f64) -> Result<StepResult, StepError> {
+        self.keep_support(&settings.config);
         let (result, memory) = self.compute(settings, deck, Some(h))?;
         self.memory = memory;
         Ok(result)
+    }
+
+    /// Builds the gear of this configuration unless the cache holds it (any configuration: the support is
+    /// arithmetic on the aircraft's data and never fails; it is used only after the configuration is validated).
+    fn keep_support(&mut self, cfg: &Config) {
+        let key = Support::key(cfg);
+        if self.support.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.support = Some((key, Support::new(&self.aircraft, cfg)));
+        }
     }
 
     /// The answer and the memory after it, committing nothing.
@@ -225,8 +241,18 @@ impl Stepper {
         }
         deck.validate()?;
         let cfg = &settings.config;
-        let assessment = assess(&self.aircraft, cfg, &deck);
-        let limits = settings.limits.then(|| limit_angles(&self.aircraft, cfg, &deck, Some(&self.memory.seed)));
+        let key = Support::key(cfg);
+        let fresh;
+        let support = match &self.support {
+            Some((k, s)) if *k == key => s,
+            _ => {
+                fresh = Support::new(&self.aircraft, cfg);
+                &fresh
+            }
+        };
+        let assessment = assess_with(&self.aircraft, support, cfg, &deck);
+        let limits =
+            settings.limits.then(|| limit_angles_with(&self.aircraft, support, cfg, &deck, Some(&self.memory.seed)));
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }

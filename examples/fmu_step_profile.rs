@@ -1,0 +1,81 @@
+//! Profiling aid for one FMU step through the C ABI (not a benchmark): the cdylib `libhelideck.so` loaded with
+//! dlopen, as tests/bench/fmu_step.rs loads it, and N steps of one case driven in a loop, for callgrind's
+//! instruction counts, which are repeatable under load. The per-step figure is the difference of two runs
+//! (e.g. 1,000 and 3,000 steps) over the difference in steps, so loading and instantiation drop out.
+//!
+//! `cargo build --release && cargo build --release --example fmu_step_profile && valgrind --tool=callgrind
+//! target/release/examples/fmu_step_profile calm_on 3000` (cases as in tests/bench/fmu_step.rs: `calm_off`,
+//! `calm_on`, level deck in calm air, `set_roll(0)` + `doStep`; `wind_off`, `wind_on`, 30 kt port beam,
+//! rotor turning, the deck rolling 0.2 sin(0.1 k) rad; `master`, all 12 inputs set, one step, all 20 Real
+//! outputs read, limits off). The library is `target/release/libhelideck.so` (from `cargo build --release`),
+//! or the path given as the third argument.
+
+#[path = "../src/tools/fmu.rs"]
+#[allow(dead_code)]
+mod fmu;
+
+use helideck::fmi::types::fmi2OK;
+use helideck::fmi::variables::{Causality, VARIABLES, VarType, vr};
+use std::hint::black_box;
+use std::path::PathBuf;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let case = args.get(1).map_or("calm_on", |s| s.as_str());
+    let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(3000);
+    let lib_path = args.get(3).map(PathBuf::from).unwrap_or_else(|| {
+        let exe = std::env::current_exe().expect("executable path");
+        exe.parent().and_then(|d| d.parent()).expect("target/release").join("libhelideck.so")
+    });
+    let lib = fmu::Library::load(&lib_path).unwrap_or_else(|e| panic!("{e}"));
+    let dir = std::env::temp_dir().join(format!("helideck-fmu-step-profile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("resources folder");
+    std::fs::write(dir.join(helideck::model::RESOURCE_FILE_NAME), helideck::model::SH2F_TOML).expect("sh2f.toml");
+    let inst = fmu::Instance::new(&lib, case, helideck::fmi::GUID, &fmu::file_uri(&dir), false)
+        .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"));
+    let limits = case.ends_with("_on");
+    let wind = case.starts_with("wind");
+    assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
+    if wind {
+        assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[15.4, std::f64::consts::FRAC_PI_2]), fmi2OK);
+    }
+    assert_eq!(inst.initialize(), fmi2OK);
+    let h = 1.0 / 3.0;
+    let mut worst = fmi2OK;
+    let mut checksum = 0.0;
+    if case == "master" {
+        let inputs: Vec<u32> = VARIABLES.iter().filter(|v| v.causality == Causality::Input).map(|v| v.vr).collect();
+        let outputs: Vec<u32> = VARIABLES
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+            .map(|v| v.vr)
+            .collect();
+        let mut values = vec![0.0; inputs.len()];
+        let mut out = vec![0.0; outputs.len()];
+        let api = inst.api;
+        for k in 0..n {
+            values[0] = 0.2 * (0.1 * k as f64).sin();
+            values[9] = 15.4;
+            values[10] = std::f64::consts::FRAC_PI_2;
+            // SAFETY: live instance; the arrays hold as many values as references.
+            let s = unsafe {
+                (api.fmi2SetReal)(inst.c, inputs.as_ptr(), inputs.len(), values.as_ptr())
+                    .max((api.fmi2DoStep)(inst.c, k as f64 * h, h, 1))
+                    .max((api.fmi2GetReal)(inst.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()))
+            };
+            worst = worst.max(s);
+            checksum += out[0];
+        }
+    } else {
+        for k in 0..n {
+            let roll = if wind { 0.2 * (0.1 * k as f64).sin() } else { 0.0 };
+            let s = inst.set_real(&[vr::SHIP_ROLL], &[black_box(roll)]).max(inst.do_step(black_box(k as f64 * h), h));
+            worst = worst.max(s);
+        }
+        checksum = inst.real(vr::SHIP_ROLL);
+    }
+    drop(inst);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(worst, fmi2OK, "a step failed");
+    println!("{case}: {n} steps (checksum {checksum:e})");
+}
