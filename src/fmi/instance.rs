@@ -305,36 +305,47 @@ impl Instance {
         if !self.core.dirty {
             return Ok(());
         }
-        self.core.values = self.evaluate(None)?;
+        self.evaluate(None)?;
         self.core.dirty = false;
         Ok(())
     }
 
-    /// The values after the stepper's answer for the present values: `step = Some(h)` takes a step of
-    /// size h, `None` evaluates before the first step. Nothing is committed on a refusal.
-    fn evaluate(&mut self, step: Option<f64>) -> Result<Values, String> {
+    /// Writes the stepper's answer for the present values into the outputs: `step = Some(h)` takes a step
+    /// of size h, `None` evaluates before the first step. Nothing is committed on a refusal.
+    fn evaluate(&mut self, step: Option<f64>) -> Result<(), String> {
         let values = &self.core.values;
         let settings = binding::settings(values).map_err(|e| binding::describe_input(&e))?;
         let deck = binding::deck(values);
         let memory = self.stepper.memory();
-        let result: StepResult = match step {
+        let outcome: Result<StepResult, _> = match step {
             Some(h) => self.stepper.step(&settings, &deck, h),
             None => self.stepper.evaluate(&settings, &deck),
-        }
-        .map_err(|e| binding::describe_step(&e))?;
-        let mut out = *values;
-        binding::write_outputs(&mut out, &result, &self.table.layout);
+        };
+        // borrowed, not moved out: a step result is about 1.4 kB
+        let result = match &outcome {
+            Ok(r) => r,
+            Err(e) => return Err(binding::describe_step(e)),
+        };
+        let before = self.core.values;
+        binding::write_outputs(&mut self.core.values, result, &self.table.layout);
         // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
-        // this holds it to that before anything is committed.
-        if let Some(bad) = self.table.variables.iter().find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
-        {
-            self.stepper.set_memory(memory);
-            return Err(format!(
-                "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
-                bad.name, out.real[bad.slot]
-            ));
+        // this holds it to that before anything is committed. Every slot is checked first (the unused ones
+        // hold 0), the table's variables only when one is not finite.
+        let out = &self.core.values;
+        if !out.real.iter().all(|x| x.is_finite()) {
+            if let Some(bad) =
+                self.table.variables.iter().find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
+            {
+                let message = format!(
+                    "internal fault: the model returned {} = {} for these inputs; the step is refused and the previous outputs kept",
+                    bad.name, out.real[bad.slot]
+                );
+                self.core.values = before;
+                self.stepper.set_memory(memory);
+                return Err(message);
+            }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// fmi2DoStep(t, h): t must continue the last step (a few ulps of drift accepted).
@@ -362,11 +373,10 @@ impl Instance {
             return Err(format!("t + h = {t} + {h} is not finite"));
         }
         let before = binding::status(&self.core.values);
-        let values = self.evaluate(Some(h))?;
-        self.core.values = values;
+        self.evaluate(Some(h))?;
         self.core.last_step = Some((t, h));
         self.core.time = end;
-        let after = binding::status(&values);
+        let after = binding::status(&self.core.values);
         if after != before && self.log.enabled(variables::category::LOG_EVENTS) {
             const NAMES: [&str; 4] = ["secure", "sliding", "tipping", "airborne"];
             let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");

@@ -183,17 +183,23 @@ impl Stepper {
     /// and accelerations are 0 there. Only the limit seed is remembered.
     pub fn evaluate(&mut self, settings: &StepSettings, deck: &DeckState) -> Result<StepResult, StepError> {
         self.keep_support(&settings.config);
-        let (result, memory) = self.compute(settings, deck, None)?;
-        self.memory.seed = memory.seed;
-        Ok(result)
+        let mut memory = self.memory;
+        let result = self.compute(settings, deck, None, &mut memory);
+        if result.is_ok() {
+            self.memory.seed = memory.seed;
+        }
+        result
     }
 
     /// One communication step of size `h` (s) with `deck` held over it.
     pub fn step(&mut self, settings: &StepSettings, deck: &DeckState, h: f64) -> Result<StepResult, StepError> {
         self.keep_support(&settings.config);
-        let (result, memory) = self.compute(settings, deck, Some(h))?;
-        self.memory = memory;
-        Ok(result)
+        let mut memory = self.memory;
+        let result = self.compute(settings, deck, Some(h), &mut memory);
+        if result.is_ok() {
+            self.memory = memory;
+        }
+        result
     }
 
     /// Builds the gear of this configuration unless the cache holds it (any configuration: the support is
@@ -205,16 +211,18 @@ impl Stepper {
         }
     }
 
-    /// The answer and the memory after it, committing nothing.
+    /// The answer, and in `memory` (the present memory on entry) the memory after it; commits nothing.
+    /// (The answer is returned alone and the memory written in place: a step result is about 1.4 kB, and
+    /// every move of it is a copy.)
     fn compute(
         &self,
         settings: &StepSettings,
         deck: &DeckState,
         step: Option<f64>,
-    ) -> Result<(StepResult, StepMemory), StepError> {
+        memory: &mut StepMemory,
+    ) -> Result<StepResult, StepError> {
         settings.config.validate()?;
         let mut deck = *deck;
-        let mut memory = self.memory;
         if settings.differentiate_angles {
             let derived = match step {
                 Some(h) => {
@@ -256,7 +264,7 @@ impl Stepper {
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }
-        Ok((StepResult { deck, assessment, limits }, memory))
+        Ok(StepResult { deck, assessment, limits })
     }
 }
 
