@@ -332,7 +332,7 @@ impl Instance {
         // this holds it to that before anything is committed. Every slot is checked first (the unused ones
         // hold 0), the table's variables only when one is not finite.
         let out = &self.core.values;
-        if !out.real.iter().all(|x| x.is_finite()) {
+        if out.real.iter().fold(false, |bad, x| bad | !x.is_finite()) {
             if let Some(bad) =
                 self.table.variables.iter().find(|v| v.ty == VarType::Real && !out.real[v.slot].is_finite())
             {

@@ -191,7 +191,6 @@ fn instant_parts<'a>(
         }
         super::RotorState::Folded => RotorSet::Folded { table: &ac.folded },
     };
-    let thrust = matches!(cfg.rotor, super::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
     let aero = AeroInputs {
         fuselage_side_area_m2: ac.fuselage_side_area_m2,
         fuselage_drag_area_m2: ac.fuselage_drag_area_m2,
@@ -203,7 +202,13 @@ fn instant_parts<'a>(
         up_h: frame.up_h(),
         pitch_rate_radps: deck.pitch_rate_radps,
     };
-    (inertial_force_n, inertial_moment_nm, aero, deck.wind_speed_mps != 0.0 || thrust)
+    (inertial_force_n, inertial_moment_nm, aero, has_air(cfg, deck))
+}
+
+/// Whether an instant has aerodynamic loads to iterate on: wind over the deck, or thrust of a turning rotor.
+pub fn has_air(cfg: &Config, deck: &DeckState) -> bool {
+    let thrust = matches!(cfg.rotor, super::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
+    deck.wind_speed_mps != 0.0 || thrust
 }
 
 /// The roll-dependent parts of an instant at another ship roll (frame, gravity and inertia, the air velocity
@@ -519,8 +524,8 @@ pub struct RollSystem<'a> {
 impl<'a> RollSystem<'a> {
     /// `None` when the instant has aerodynamics (wind or thrust: they depend on the roll otherwise) or
     /// lashings (which go slack as the roll changes).
-    pub fn new(ac: &Aircraft, cfg: &Config, deck: &DeckState, prepared: &PreparedRef<'a>) -> Option<RollSystem<'a>> {
-        if prepared.has_air || !prepared.lashings.is_empty() {
+    pub fn new(ac: &Aircraft, cfg: &Config, deck: &DeckState, support: &'a Support) -> Option<RollSystem<'a>> {
+        if has_air(cfg, deck) || !support.lashings.is_empty() {
             return None;
         }
         let frame = DeckFrame::new(0.0, deck.pitch_rad, cfg.heading_rad);
@@ -535,7 +540,7 @@ impl<'a> RollSystem<'a> {
         let b = w * (frame.d_to_h * Vector3::new(0.0, -ct, 0.0));
         let c = w * (frame.d_to_h * Vector3::new(0.0, 0.0, -ct));
         let moment = -(ac.inertia_matrix() * (frame.d_to_h * alpha));
-        let blocks = prepared.blocks;
+        let blocks = &support.blocks;
         let h = Matrix3::from_fn(|i, j| blocks.k11_inv[i] * blocks.k12[(i, j)]);
         let p1 = blocks.preload.fixed_rows::<3>(0).into_owned();
         let p2 = blocks.preload.fixed_rows::<3>(3).into_owned();
@@ -546,7 +551,7 @@ impl<'a> RollSystem<'a> {
             s0: blocks.k22 - blocks.k12.transpose() * h,
             e0: p2 + moment - h.tr_mul(&p1),
             preload: blocks.preload,
-            gears: prepared.gears,
+            gears: &support.gears,
         })
     }
 

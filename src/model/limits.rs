@@ -54,7 +54,7 @@ use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
 use super::criteria::{MARGIN_FLOOR, Margins, margins_at_with, margins_with, slide_margin};
 use super::equilibrium::{PreparedRef, ROTATION_TOLERANCE_RAD, RollSystem, Support};
-use super::gear::MAX_GEAR;
+use super::gear::{GearSet, MAX_GEAR};
 
 /// Grid cell, rad (0.01 deg).
 pub const CELL_RAD: f64 = 0.01 * std::f64::consts::PI / 180.0;
@@ -466,7 +466,9 @@ struct Search<'a> {
     support: &'a Support,
     cfg: &'a Config,
     deck: DeckState,
-    base: PreparedRef<'a>,
+    /// The level-deck instant, which every solve rolls; `None` where the roll system answers instead (calm
+    /// air, no lashings: its loads are not needed).
+    base: Option<PreparedRef<'a>>,
     sys: Option<RollSystem<'a>>,
     level: Sample,
     fit: [Sample; 2],
@@ -486,50 +488,38 @@ fn side_sign(side: usize) -> f64 {
 impl<'a> Search<'a> {
     fn new(ac: &'a Aircraft, support: &'a Support, cfg: &'a Config, deck: &DeckState) -> Search<'a> {
         let deck = DeckState { roll_rad: 0.0, ..*deck };
-        let base = support.prepare(ac, cfg, &deck);
-        let sys = RollSystem::new(ac, cfg, &deck, &base);
+        let sys = RollSystem::new(ac, cfg, &deck, support);
+        let base = sys.is_none().then(|| support.prepare(ac, cfg, &deck));
+        let gears = &support.gears;
         // without aerodynamics the level deck is one evaluation of the roll system, as every other roll
-        let level = sys
-            .as_ref()
-            .and_then(|sys| calm_sample(sys, cfg, &base, 0.0, 1.0))
-            .unwrap_or_else(|| sample_of(ac, cfg, &base, Vector3::zeros()));
-        let mut s = Search {
-            ac,
-            support,
-            cfg,
-            deck,
-            base,
-            sys,
-            level,
-            fit: [level; 2],
-            model: None,
-            bound: [None; 2],
-            grids: None,
-            fallbacks: 0,
-            solves: std::cell::Cell::new(1),
-        };
+        let level = sys.as_ref().and_then(|sys| calm_sample(sys, cfg, gears, 0.0, 1.0)).unwrap_or_else(|| {
+            let level = base.unwrap_or_else(|| support.prepare(ac, cfg, &deck));
+            sample_of(ac, cfg, &level, Vector3::zeros())
+        });
         let (fs, fc) = FIT_SC;
         // without aerodynamics each wheel's slope comes with its load from the same solve
         let mut slopes = None;
-        if let Some(sys) = &s.sys {
-            s.solves.set(3);
-            let fit = |sg: f64| calm_sample_with_slopes(sys, cfg, &s.base, sg * fs, fc);
+        let fit = if let Some(sys) = &sys {
+            let fit = |sg: f64| calm_sample_with_slopes(sys, cfg, gears, sg * fs, fc);
             if let (Some((p, dp)), Some((m, dm))) = (fit(1.0), fit(-1.0)) {
-                s.fit = [p, m];
                 slopes = Some((dp, dm));
+                [p, m]
             } else {
-                s.fit = [Sample { converged: false, ..level }; 2];
+                [Sample { converged: false, ..level }; 2]
             }
         } else {
-            s.fit = [s.sample(FIT_RAD, fs, fc, false), s.sample(-FIT_RAD, -fs, fc, false)];
-        }
-        let [p, m] = s.fit;
-        let fits = [level, p, m].iter().all(|x| x.converged && x.load_n.iter().chain(&x.wheels).all(|v| v.is_finite()));
+            // what `sample` gives at +-FIT_RAD, not warm-started
+            let level_instant = base.unwrap_or_else(|| support.prepare(ac, cfg, &deck));
+            [FIT_RAD, -FIT_RAD]
+                .map(|roll| sample_of(ac, cfg, &level_instant.rolled(ac, cfg, &deck, roll), Vector3::zeros()))
+        };
+        let [p, m] = &fit;
+        let fits = finite_sample(&level) && finite_sample(p) && finite_sample(m);
         // lashings going slack bend the margins: no model, the grid answers (module doc)
-        if fits && s.base.lashings.is_empty() {
-            let wave = |f: &dyn Fn(&Sample) -> f64| Wave::fit(f(&level), f(&p), f(&m));
-            let gear_count = s.base.gears.len();
-            s.model = Some(Model {
+        let model = (fits && support.lashings.is_empty()).then(|| {
+            let wave = |f: &dyn Fn(&Sample) -> f64| Wave::fit(f(&level), f(p), f(m));
+            let gear_count = gears.len();
+            Model {
                 load: [wave(&|x| x.load_n.x), wave(&|x| x.load_n.y), wave(&|x| x.load_n.z)],
                 wheels: std::array::from_fn(|i| match &slopes {
                     _ if i >= gear_count => Wave { a: 0.0, b: 0.0, c: 0.0, d: 0.0, e: 0.0 },
@@ -539,9 +529,24 @@ impl<'a> Search<'a> {
                 second: slopes.is_some(),
                 gear_count,
                 eta_mu: cfg.friction_efficiency * cfg.friction,
-            });
+            }
+        });
+        // the level deck and the two fits
+        Search {
+            ac,
+            support,
+            cfg,
+            deck,
+            base,
+            sys,
+            level,
+            fit,
+            model,
+            bound: [None; 2],
+            grids: None,
+            fallbacks: 0,
+            solves: std::cell::Cell::new(3),
         }
-        s
     }
 
     /// One exact evaluation at `roll` (`s`, `c` its sine and cosine). Without aerodynamics, the
@@ -551,7 +556,8 @@ impl<'a> Search<'a> {
     fn sample(&self, roll: f64, s: f64, c: f64, warm: bool) -> Sample {
         self.solves.set(self.solves.get() + 1);
         if let Some(sys) = &self.sys {
-            return calm_sample(sys, self.cfg, &self.base, s, c).unwrap_or(Sample { converged: false, ..self.level });
+            return calm_sample(sys, self.cfg, &self.support.gears, s, c)
+                .unwrap_or(Sample { converged: false, ..self.level });
         }
         let r0 = if warm {
             let side = if s >= 0.0 { 0 } else { 1 };
@@ -560,7 +566,13 @@ impl<'a> Search<'a> {
         } else {
             Vector3::zeros()
         };
-        sample_of(self.ac, self.cfg, &self.base.rolled(self.ac, self.cfg, &self.deck, roll), r0)
+        // the rolled level instant, or (only where the roll system was singular) the instant prepared at this
+        // roll: equal field for field
+        let rolled = match &self.base {
+            Some(base) => base.rolled(self.ac, self.cfg, &self.deck, roll),
+            None => self.support.prepare(self.ac, self.cfg, &DeckState { roll_rad: roll, ..self.deck }),
+        };
+        sample_of(self.ac, self.cfg, &rolled, r0)
     }
 
     /// The exact margin of `c` at `roll`. Without aerodynamics the slide margin is that of the applied load
@@ -590,7 +602,7 @@ impl<'a> Search<'a> {
             return calm_slide_root(sys, self.cfg.friction_efficiency * self.cfg.friction, sign)
                 .map(|root| root.map(|r| sign * r));
         }
-        let model = self.model.ok_or(())?;
+        let model = self.model.as_ref().ok_or(())?;
         let mut vals = [0.0; 13];
         vals[0] = c.of(&self.level.margins);
         let mut first = None;
@@ -627,7 +639,7 @@ impl<'a> Search<'a> {
     /// [`ROOT_TOLERANCE_RAD`], which is then applied (its error is of the order of the square of the last
     /// correction). `err` gathers the model's error at the evaluated points.
     fn calm_liftoff_newton(&self, sys: &RollSystem, model: &Model, sign: f64, x0: f64, err: &mut f64) -> Option<f64> {
-        let gears = self.base.gears.as_slice();
+        let gears = self.support.gears.as_slice();
         let mut x = x0;
         for _ in 0..MAX_NEWTON_STEPS {
             let (s, co) = x.sin_cos();
@@ -766,36 +778,41 @@ fn tie(starboard: Option<f64>, port: Option<f64>) -> Option<f64> {
     }
 }
 
+/// A sample the model can be fitted through: converged, its load and every wheel finite.
+fn finite_sample(x: &Sample) -> bool {
+    x.converged && x.load_n.iter().all(|v| v.is_finite()) && x.wheels.iter().all(|v| v.is_finite())
+}
+
 /// One evaluation of the roll system at `(sin phi, cos phi)` as a [`Sample`]; `None` where it is singular.
-fn calm_sample(sys: &RollSystem, cfg: &Config, base: &PreparedRef, s: f64, c: f64) -> Option<Sample> {
+fn calm_sample(sys: &RollSystem, cfg: &Config, gears: &GearSet, s: f64, c: f64) -> Option<Sample> {
     let n = sys.normal_loads(s, c)?;
     let mut wheels = [0.0; MAX_GEAR];
-    for (i, g) in base.gears.as_slice().iter().enumerate() {
+    for (i, g) in gears.as_slice().iter().enumerate() {
         wheels[i] = n[i] / g.preload_n;
     }
-    Some(calm_margins(cfg, base, sys.load(s, c), wheels))
+    Some(calm_margins(cfg, gears, sys.load(s, c), wheels))
 }
 
 /// [`calm_sample`] with each wheel's slope (d/dphi of its load over its share).
 fn calm_sample_with_slopes(
     sys: &RollSystem,
     cfg: &Config,
-    base: &PreparedRef,
+    gears: &GearSet,
     s: f64,
     c: f64,
 ) -> Option<(Sample, [f64; MAX_GEAR])> {
     let (n, dn) = sys.normal_loads_and_slopes(s, c)?;
     let (mut wheels, mut slopes) = ([0.0; MAX_GEAR], [0.0; MAX_GEAR]);
-    for (i, g) in base.gears.as_slice().iter().enumerate() {
+    for (i, g) in gears.as_slice().iter().enumerate() {
         (wheels[i], slopes[i]) = (n[i] / g.preload_n, dn[i] / g.preload_n);
     }
-    Some((calm_margins(cfg, base, sys.load(s, c), wheels), slopes))
+    Some((calm_margins(cfg, gears, sys.load(s, c), wheels), slopes))
 }
 
 /// The calm [`Sample`] of an applied load and the wheels' loads over their shares: the slide margin of the
 /// load alone, the lift-off margin of the least loaded wheel.
-fn calm_margins(cfg: &Config, base: &PreparedRef, load_n: Vector3<f64>, wheels: [f64; MAX_GEAR]) -> Sample {
-    let liftoff = wheels[..base.gears.len()].iter().copied().fold(f64::INFINITY, f64::min);
+fn calm_margins(cfg: &Config, gears: &GearSet, load_n: Vector3<f64>, wheels: [f64; MAX_GEAR]) -> Sample {
+    let liftoff = wheels[..gears.len()].iter().copied().fold(f64::INFINITY, f64::min);
     let margins = Margins {
         slide: slide_margin(cfg, &load_n),
         liftoff: liftoff.clamp(MARGIN_FLOOR, 1.0),
