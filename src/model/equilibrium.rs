@@ -168,6 +168,7 @@ impl Support {
             inertial_moment_nm,
             aero,
             has_air,
+            air_e_mps: Some(air_e(deck)),
         }
     }
 }
@@ -181,9 +182,7 @@ fn instant_parts<'a>(
 ) -> (Vector3<f64>, Vector3<f64>, AeroInputs<'a>, bool) {
     let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
     let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, deck, &frame);
-    // Air velocity over the deck in E: v_E = -V (cos psi_WS, sin psi_WS, 0).
-    let (sw, cw) = deck.wind_direction_rad.sin_cos();
-    let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
+    let air_e = air_e(deck);
     let rotor = match cfg.rotor {
         super::RotorState::Turning => RotorSet::Turning { rotor: &ac.turning, thrust_n: deck.rotor_thrust_n },
         super::RotorState::Stopped => {
@@ -205,6 +204,12 @@ fn instant_parts<'a>(
     (inertial_force_n, inertial_moment_nm, aero, has_air(cfg, deck))
 }
 
+/// Air velocity over the deck in E: `v_E = -V (cos psi_WS, sin psi_WS, 0)` (roll-independent).
+fn air_e(deck: &DeckState) -> Vector3<f64> {
+    let (sw, cw) = deck.wind_direction_rad.sin_cos();
+    -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0)
+}
+
 /// Whether an instant has aerodynamic loads to iterate on: wind over the deck, or thrust of a turning rotor.
 pub fn has_air(cfg: &Config, deck: &DeckState) -> bool {
     let thrust = matches!(cfg.rotor, super::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
@@ -212,18 +217,18 @@ pub fn has_air(cfg: &Config, deck: &DeckState) -> bool {
 }
 
 /// The roll-dependent parts of an instant at another ship roll (frame, gravity and inertia, the air velocity
-/// and the vertical in H), by the same functions in the same order as [`instant_parts`].
+/// and the vertical in H), by the same functions in the same order as [`instant_parts`]; `air_e` is
+/// [`air_e`] of the deck state.
 fn rolled_parts(
     ac: &Aircraft,
     cfg: &Config,
     deck: &DeckState,
     roll_rad: f64,
+    air_e: &Vector3<f64>,
 ) -> (Vector3<f64>, Vector3<f64>, Vector3<f64>, Vector3<f64>) {
     let deck = DeckState { roll_rad, ..*deck };
     let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
     let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, &deck, &frame);
-    let (sw, cw) = deck.wind_direction_rad.sin_cos();
-    let air_e = -deck.wind_speed_mps * Vector3::new(cw, sw, 0.0);
     (inertial_force_n, inertial_moment_nm, frame.e_to_h * air_e, frame.up_h())
 }
 
@@ -259,6 +264,7 @@ impl<'a> Prepared<'a> {
             inertial_moment_nm: self.inertial_moment_nm,
             aero: self.aero,
             has_air: self.has_air,
+            air_e_mps: None,
         }
     }
 
@@ -267,7 +273,8 @@ impl<'a> Prepared<'a> {
     /// gravity and inertia, the air velocity and the vertical in H) are recomputed, by the same functions in
     /// the same order, so a solve from either is bit-identical. Used by the limit search (MODEL.md section 5).
     pub fn rolled(&self, ac: &'a Aircraft, cfg: &Config, deck: &DeckState, roll_rad: f64) -> Prepared<'a> {
-        let (inertial_force_n, inertial_moment_nm, air_h_mps, up_h) = rolled_parts(ac, cfg, deck, roll_rad);
+        let (inertial_force_n, inertial_moment_nm, air_h_mps, up_h) =
+            rolled_parts(ac, cfg, deck, roll_rad, &air_e(deck));
         let mut out = *self;
         out.inertial_force_n = inertial_force_n;
         out.inertial_moment_nm = inertial_moment_nm;
@@ -303,12 +310,16 @@ pub struct PreparedRef<'a> {
     pub inertial_moment_nm: Vector3<f64>,
     pub aero: AeroInputs<'a>,
     pub has_air: bool,
+    /// The air velocity over the deck in E ([`air_e`]), which does not change with the roll (known when
+    /// prepared from a [`Support`]).
+    air_e_mps: Option<Vector3<f64>>,
 }
 
 impl<'a> PreparedRef<'a> {
     /// The same instant at another ship roll, as [`Prepared::rolled`] (bit-identical solves).
     pub fn rolled(&self, ac: &'a Aircraft, cfg: &Config, deck: &DeckState, roll_rad: f64) -> PreparedRef<'a> {
-        let (inertial_force_n, inertial_moment_nm, air_h_mps, up_h) = rolled_parts(ac, cfg, deck, roll_rad);
+        let (inertial_force_n, inertial_moment_nm, air_h_mps, up_h) =
+            rolled_parts(ac, cfg, deck, roll_rad, &self.air_e_mps.unwrap_or_else(|| air_e(deck)));
         let mut out = *self;
         out.inertial_force_n = inertial_force_n;
         out.inertial_moment_nm = inertial_moment_nm;
@@ -336,11 +347,12 @@ impl<'a> PreparedRef<'a> {
     /// [`PreparedRef::solve`] with the fixed point started from `r0` instead of `r = 0` and stopped at
     /// `|delta r| < tolerance` (the limit search starts it near the answer and needs less than 1e-12 rad).
     pub fn solve_from(&self, r0: Vector3<f64>, tolerance_rad: f64) -> Equilibrium {
-        let eq = self.fixed_point(self.blocks, r0, tolerance_rad);
         if self.blocks.lashings == 0 {
-            return eq;
+            // (in tail position: the solution is built where the caller wants it, not copied)
+            self.fixed_point(self.blocks, r0, tolerance_rad)
+        } else {
+            self.slacken(self.fixed_point(self.blocks, r0, tolerance_rad), *self.blocks, tolerance_rad)
         }
-        self.slacken(eq, *self.blocks, tolerance_rad)
     }
 
     /// Takes out, one at a time, the lashing whose tension is most negative and solves again, until every
