@@ -320,4 +320,45 @@ mod tests {
             assert_eq!(derived.assessment.gear_force_n[w], given.assessment.gear_force_n[w]);
         }
     }
+
+    #[test]
+    fn the_kept_gear_answers_as_a_fresh_solve_through_configuration_and_mass_changes() {
+        // The stepper keeps the gear of the configuration it last stepped (a cache keyed on the tail-wheel lock,
+        // the lashing and the heading, dropped with a mass change): every step must equal a fresh `assess` and
+        // `limit_angles` of its configuration, bit for bit, whatever configuration came before.
+        for (name, toml) in crate::model::SHIPPED {
+            let ac = Aircraft::from_toml_str(toml).unwrap();
+            let mut s = Stepper::new(ac.clone());
+            let base = Config::reference(ac.friction_efficiency);
+            let deck =
+                DeckState { roll_rad: 0.08, wind_speed_mps: 12.0, wind_direction_rad: 1.2, ..Default::default() };
+            let heavier = 1.05 * ac.mass_kg();
+            let configs = [
+                (base, None),
+                (Config { tail_wheel_locked: false, ..base }, None),
+                (Config { lashed: true, ..base }, None),
+                (Config { lashed: true, heading_rad: 0.3, ..base }, None),
+                (Config { lashed: true, heading_rad: 0.3, ..base }, Some(heavier)),
+                (base, Some(heavier)),
+                (Config { lashed: true, ..base }, Some(ac.mass_kg())),
+                (base, None),
+            ];
+            for (k, (config, mass)) in configs.into_iter().enumerate() {
+                if let Some(m) = mass {
+                    s.set_mass_kg(m).unwrap();
+                }
+                let set = StepSettings { config, differentiate_angles: false, limits: true };
+                let seed = s.memory().seed;
+                let got = s.step(&set, &deck, 0.5).unwrap();
+                let at_mass = s.aircraft().clone();
+                assert_eq!(
+                    got.assessment,
+                    crate::model::assess(&at_mass, &config, &deck),
+                    "{name}, step {k}: assessment"
+                );
+                let limits = crate::model::limit_angles(&at_mass, &config, &deck, Some(&seed));
+                assert_eq!(got.limits, Some(limits), "{name}, step {k}: limit angles");
+            }
+        }
+    }
 }
