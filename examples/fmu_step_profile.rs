@@ -11,7 +11,6 @@
 //! or the path given as the third argument.
 
 #[path = "../src/tools/fmu.rs"]
-#[allow(dead_code)]
 mod fmu;
 
 use helideck::fmi::types::fmi2OK;

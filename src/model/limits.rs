@@ -622,8 +622,8 @@ impl<'a> Search<'a> {
         let guess = model.first_root(c, sign, &vals, k);
         let mut err: f64 = 0.0;
         let root = match (c, &self.sys) {
-            (Criterion::Liftoff, Some(sys)) => self.calm_liftoff_newton(sys, &model, sign, guess.0, &mut err),
-            _ => self.secant(c, &model, sign, guess, &mut err),
+            (Criterion::Liftoff, Some(sys)) => self.calm_liftoff_newton(sys, model, sign, guess.0, &mut err),
+            _ => self.secant(c, model, sign, guess, &mut err),
         };
         let root = root.ok_or(())?;
         if root.is_nan() || root <= 0.0 || (root - guess.0).abs() > MODEL_TRUST_RAD {
