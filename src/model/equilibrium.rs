@@ -606,7 +606,7 @@ impl<'a> RollSystem<'a> {
         for (n, g) in n.iter_mut().zip(self.gears.as_slice()) {
             *n = g.preload_n - g.stiffness_npm.z * (u.z + r.x * g.point_m.y - r.y * g.point_m.x);
         }
-        if n.iter().all(|v| v.is_finite()) { Some(n) } else { None }
+        if n.iter().fold(false, |bad, v| bad | !v.is_finite()) { None } else { Some(n) }
     }
 
     /// [`RollSystem::normal_loads`] and each load's derivative with respect to the roll, from the same
@@ -628,6 +628,7 @@ impl<'a> RollSystem<'a> {
             *n = g.preload_n - g.stiffness_npm.z * (u.z + r.x * g.point_m.y - r.y * g.point_m.x);
             *dn = -g.stiffness_npm.z * (du.z + dr.x * g.point_m.y - dr.y * g.point_m.x);
         }
-        if n.iter().chain(&dn).all(|v| v.is_finite()) { Some((n, dn)) } else { None }
+        // (no early exit: a fold the compiler keeps in registers)
+        if n.iter().chain(&dn).fold(false, |bad, v| bad | !v.is_finite()) { None } else { Some((n, dn)) }
     }
 }
