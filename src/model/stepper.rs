@@ -10,9 +10,10 @@
 
 use super::aircraft::{Aircraft, DataError};
 use super::conditions::{Config, DeckState, Field, InputError};
-use super::criteria::{Assessment, assess};
+use super::criteria::{Assessment, assess_with};
 use super::dynamic::{DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
-use super::limits::{LimitAngles, LimitSeed, limit_angles};
+use super::equilibrium::Support;
+use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
 
 /// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
 /// rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1}; rates 0 on the
@@ -181,12 +182,15 @@ pub struct Stepper {
     base: Aircraft,
     aircraft: Aircraft,
     memory: StepMemory,
+    /// The gear of the last configuration stepped, with its [`Support::key`] (a cache: the same answers
+    /// bit for bit, without building the gear stiffness every step); dropped with a mass change.
+    support: Option<((bool, bool, u64), Support)>,
 }
 
 impl Stepper {
     /// At the data file's mass, with an empty memory.
     pub fn new(base: Aircraft) -> Stepper {
-        Stepper { aircraft: base.clone(), base, memory: StepMemory::default() }
+        Stepper { aircraft: base.clone(), base, memory: StepMemory::default(), support: None }
     }
 
     pub fn aircraft(&self) -> &Aircraft {
@@ -205,6 +209,7 @@ impl Stepper {
             return Ok(());
         }
         self.aircraft = self.base.with_mass_kg(mass_kg)?;
+        self.support = None;
         Ok(())
     }
 
@@ -226,28 +231,47 @@ impl Stepper {
     /// and accelerations are 0 there; the dynamic mode reports the state it would start from. Only the limit
     /// seed is remembered.
     pub fn evaluate(&mut self, settings: &StepSettings, deck: &DeckState) -> Result<StepResult, StepError> {
-        let (result, memory) = self.compute(settings, deck, None)?;
-        self.memory.seed = memory.seed;
-        Ok(result)
+        self.keep_support(&settings.config);
+        let mut memory = self.memory;
+        let result = self.compute(settings, deck, None, &mut memory);
+        if result.is_ok() {
+            self.memory.seed = memory.seed;
+        }
+        result
     }
 
     /// One communication step of size `h` (s) with `deck` held over it.
     pub fn step(&mut self, settings: &StepSettings, deck: &DeckState, h: f64) -> Result<StepResult, StepError> {
-        let (result, memory) = self.compute(settings, deck, Some(h))?;
-        self.memory = memory;
-        Ok(result)
+        self.keep_support(&settings.config);
+        let mut memory = self.memory;
+        let result = self.compute(settings, deck, Some(h), &mut memory);
+        if result.is_ok() {
+            self.memory = memory;
+        }
+        result
     }
 
-    /// The answer and the memory after it, committing nothing.
+    /// Builds the gear of this configuration unless the cache holds it (any configuration: the support is
+    /// arithmetic on the aircraft's data and never fails; it is used only after the configuration is validated).
+    fn keep_support(&mut self, cfg: &Config) {
+        let key = Support::key(cfg);
+        if self.support.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.support = Some((key, Support::new(&self.aircraft, cfg)));
+        }
+    }
+
+    /// The answer, and in `memory` (the present memory on entry) the memory after it; commits nothing.
+    /// (The answer is returned alone and the memory written in place: a step result is about 1.4 kB, and
+    /// every move of it is a copy.)
     fn compute(
         &self,
         settings: &StepSettings,
         deck: &DeckState,
         step: Option<f64>,
-    ) -> Result<(StepResult, StepMemory), StepError> {
+        memory: &mut StepMemory,
+    ) -> Result<StepResult, StepError> {
         settings.config.validate()?;
         let mut deck = *deck;
-        let mut memory = self.memory;
         if settings.differentiate_angles {
             let derived = match step {
                 Some(h) => {
@@ -274,7 +298,16 @@ impl Stepper {
         }
         deck.validate()?;
         let cfg = &settings.config;
-        let assessment = assess(&self.aircraft, cfg, &deck);
+        let key = Support::key(cfg);
+        let fresh;
+        let support = match &self.support {
+            Some((k, s)) if *k == key => s,
+            _ => {
+                fresh = Support::new(&self.aircraft, cfg);
+                &fresh
+            }
+        };
+        let assessment = assess_with(&self.aircraft, support, cfg, &deck);
         let mut dynamic = None;
         let mut tipped_now = false;
         if let Mode::Dynamic(params) = &settings.mode {
@@ -291,11 +324,12 @@ impl Stepper {
             }
             dynamic = Some(plant.report(&self.aircraft, &state));
         }
-        let limits = settings.limits.then(|| limit_angles(&self.aircraft, cfg, &deck, Some(&self.memory.seed)));
+        let limits =
+            settings.limits.then(|| limit_angles_with(&self.aircraft, support, cfg, &deck, Some(&self.memory.seed)));
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }
-        Ok((StepResult { deck, assessment, limits, dynamic, tipped_now }, memory))
+        Ok(StepResult { deck, assessment, limits, dynamic, tipped_now })
     }
 }
 
@@ -354,6 +388,47 @@ mod tests {
         assert_eq!(derived.deck.roll_rate_radps, 0.2);
         for w in 0..3 {
             assert_eq!(derived.assessment.gear_force_n[w], given.assessment.gear_force_n[w]);
+        }
+    }
+
+    #[test]
+    fn the_kept_gear_answers_as_a_fresh_solve_through_configuration_and_mass_changes() {
+        // The stepper keeps the gear of the configuration it last stepped (a cache keyed on the tail-wheel lock,
+        // the lashing and the heading, dropped with a mass change): every step must equal a fresh `assess` and
+        // `limit_angles` of its configuration, bit for bit, whatever configuration came before.
+        for (name, toml) in crate::model::SHIPPED {
+            let ac = Aircraft::from_toml_str(toml).unwrap();
+            let mut s = Stepper::new(ac.clone());
+            let base = Config::reference(ac.friction_efficiency);
+            let deck =
+                DeckState { roll_rad: 0.08, wind_speed_mps: 12.0, wind_direction_rad: 1.2, ..Default::default() };
+            let heavier = 1.05 * ac.mass_kg();
+            let configs = [
+                (base, None),
+                (Config { tail_wheel_locked: false, ..base }, None),
+                (Config { lashed: true, ..base }, None),
+                (Config { lashed: true, heading_rad: 0.3, ..base }, None),
+                (Config { lashed: true, heading_rad: 0.3, ..base }, Some(heavier)),
+                (base, Some(heavier)),
+                (Config { lashed: true, ..base }, Some(ac.mass_kg())),
+                (base, None),
+            ];
+            for (k, (config, mass)) in configs.into_iter().enumerate() {
+                if let Some(m) = mass {
+                    s.set_mass_kg(m).unwrap();
+                }
+                let set = StepSettings { config, differentiate_angles: false, limits: true, mode: Mode::QuasiSteady };
+                let seed = s.memory().seed;
+                let got = s.step(&set, &deck, 0.5).unwrap();
+                let at_mass = s.aircraft().clone();
+                assert_eq!(
+                    got.assessment,
+                    crate::model::assess(&at_mass, &config, &deck),
+                    "{name}, step {k}: assessment"
+                );
+                let limits = crate::model::limit_angles(&at_mass, &config, &deck, Some(&seed));
+                assert_eq!(got.limits, Some(limits), "{name}, step {k}: limit angles");
+            }
         }
     }
 }
