@@ -33,10 +33,10 @@ def test_readme_has_one_snippet_per_importer():
     joined = "\n".join(found)
     for module in ("fmpy", "libcosimpy", "ecospy"):
         assert f"from {module}" in joined, f"no {module} snippet in the README"
-    assert len(found) == 3
+    assert len(found) == 4
 
 
-@pytest.mark.parametrize("index, importer", [(0, "fmpy"), (1, "libcosimpy"), (2, "ecospy")])
+@pytest.mark.parametrize("index, importer", [(0, "fmpy"), (1, "fmpy"), (2, "libcosimpy"), (3, "ecospy")])
 def test_readme_snippet_runs(fmu_path, index, importer, tmp_path):
     code = snippets()[index]
     assert f"from {importer}" in code
@@ -48,9 +48,13 @@ def test_readme_snippet_runs(fmu_path, index, importer, tmp_path):
                          timeout=300, stdin=subprocess.DEVNULL, env=dict(os.environ))
     assert run.returncode == 0, f"README {importer} snippet failed:\n{run.stdout}\n{run.stderr}"
     assert run.stdout.strip(), f"README {importer} snippet printed nothing"
-    if importer == "fmpy":
+    if importer == "fmpy" and index == 0:
         m = re.search(r"slides from ([\d.]+) deg, a wheel lifts from ([\d.]+) deg", run.stdout)
         assert m and float(m.group(1)) < float(m.group(2)), run.stdout
+    if importer == "fmpy" and index == 1:
+        # 20 deg is past the wet deck's slide roll (about 11.9 deg): the dynamic mode slides it
+        m = re.search(r"slid ([\d.]+) m, still sliding: (True|False)", run.stdout)
+        assert m and float(m.group(1)) > 0.1, run.stdout
     if importer == "libcosimpy":
         loads = [float(x) for x in re.search(r"\[([\d., ]+)\]", run.stdout).group(1).split(",")]
         assert loads[0] > loads[1] > 0 and abs(sum(loads) - h.WEIGHT_N) < 0.1 * h.WEIGHT_N, run.stdout
