@@ -10,7 +10,6 @@
 mod common;
 
 use helideck::analysis::calibration::{REFERENCE_TABLES_CSV, parse_reference};
-use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::model::dynamic::Plant;
 use helideck::model::{
     Aircraft, Config, Criterion, DeckState, DynamicParams, DynamicReport, DynamicState, GearLayout, Mode,
@@ -370,11 +369,9 @@ fn energy_is_conserved_without_friction_and_damping() {
     assert!(errors[0] / errors[2] > 8.0, "second order: {errors:?}");
 }
 
-/// 60 s of sea state 6 in beam seas with a wet deck (friction 0.3): it slides.
+/// Sea state 6 in beam seas at 10 Hz (on a wet deck, friction 0.3, it slides).
 fn sea_state_6(seconds: f64) -> Vec<DeckState> {
-    let sea = Seaway::sea_state(6, 90f64.to_radians()).expect("sea state 6");
-    let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
-    g.series(seconds, 0.1).iter().map(|m| m.deck_state()).collect()
+    common::beam_sea_record(6, seconds, 0.1)
 }
 
 fn slide_distance_over(record: &[DeckState], step_s: f64, friction: f64) -> (f64, f64) {

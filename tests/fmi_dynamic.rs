@@ -5,42 +5,15 @@
 
 mod common;
 
-use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::fmi::types::*;
 use helideck::fmi::variables::{VARIABLES, VarType, vr};
 use helideck::model::{Aircraft, Config, DeckState, DynamicParams, Mode, StepSettings, Stepper};
 
-const INPUTS: [u32; 9] = [
-    vr::SHIP_ROLL,
-    vr::SHIP_PITCH,
-    vr::SHIP_ROLL_RATE,
-    vr::SHIP_PITCH_RATE,
-    vr::SHIP_ROLL_ACCEL,
-    vr::SHIP_PITCH_ACCEL,
-    vr::SHIP_ACCEL_X,
-    vr::SHIP_ACCEL_Y,
-    vr::SHIP_ACCEL_Z,
-];
-
-fn deck_values(d: &DeckState) -> [f64; 9] {
-    [
-        d.roll_rad,
-        d.pitch_rad,
-        d.roll_rate_radps,
-        d.pitch_rate_radps,
-        d.roll_accel_radps2,
-        d.pitch_accel_radps2,
-        d.accel_deck_mps2.x,
-        d.accel_deck_mps2.y,
-        d.accel_deck_mps2.z,
-    ]
-}
+use common::{DECK_INPUTS as INPUTS, deck_values};
 
 /// 30 s of sea state 6 in beam seas at 10 Hz.
 fn record() -> Vec<DeckState> {
-    let sea = Seaway::sea_state(6, 90f64.to_radians()).expect("sea state 6");
-    let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
-    g.series(30.0, 0.1).iter().map(|m| m.deck_state()).collect()
+    common::beam_sea_record(6, 30.0, 0.1)
 }
 
 /// Every Real output's value reference.

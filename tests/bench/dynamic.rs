@@ -12,32 +12,15 @@
 mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::fmi::types::fmi2OK;
 use helideck::fmi::variables::vr;
-use helideck::model::{Aircraft, Config, DeckState, DynamicParams, Mode, StepSettings, Stepper};
+use helideck::model::{Aircraft, Config, DynamicParams, Mode, StepSettings, Stepper};
 use std::hint::black_box;
-
-fn sea_state_6(seconds: f64) -> Vec<DeckState> {
-    let sea = Seaway::sea_state(6, 90f64.to_radians()).expect("sea state 6");
-    let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
-    g.series(seconds, 1.0 / 3.0).iter().map(|m| m.deck_state()).collect()
-}
 
 fn bench(c: &mut Criterion) {
     let h = 1.0 / 3.0;
-    let record = sea_state_6(3600.0);
-    let inputs = [
-        vr::SHIP_ROLL,
-        vr::SHIP_PITCH,
-        vr::SHIP_ROLL_RATE,
-        vr::SHIP_PITCH_RATE,
-        vr::SHIP_ROLL_ACCEL,
-        vr::SHIP_PITCH_ACCEL,
-        vr::SHIP_ACCEL_X,
-        vr::SHIP_ACCEL_Y,
-        vr::SHIP_ACCEL_Z,
-    ];
+    let record = common::beam_sea_record(6, 3600.0, 1.0 / 3.0);
+    let inputs = common::DECK_INPUTS;
     for (name, limits) in [("limits_off", false), ("limits_on", true)] {
         let inst = common::instance(name);
         assert_eq!(inst.set_integer(&[vr::MODEL_MODE], &[2]), fmi2OK);
@@ -48,17 +31,7 @@ fn bench(c: &mut Criterion) {
         c.bench_function(&format!("dynamic/fmu_step_1_3s/{name}/set_deck+doStep"), |b| {
             b.iter(|| {
                 let d = &record[k % record.len()];
-                let v = [
-                    d.roll_rad,
-                    d.pitch_rad,
-                    d.roll_rate_radps,
-                    d.pitch_rate_radps,
-                    d.roll_accel_radps2,
-                    d.pitch_accel_radps2,
-                    d.accel_deck_mps2.x,
-                    d.accel_deck_mps2.y,
-                    d.accel_deck_mps2.z,
-                ];
+                let v = common::deck_values(d);
                 let s1 = inst.set_real(&inputs, &v);
                 let s2 = inst.do_step(black_box(k as f64 * h), h);
                 k += 1;

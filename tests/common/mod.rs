@@ -212,3 +212,42 @@ pub fn ship_instance(name: &str) -> Instance<'static> {
     Instance::new(shipmotion_library(), name, helideck::fmi::shipmotion::GUID, &resources_uri(), true)
         .unwrap_or_else(|e| panic!("fmi2Instantiate (shipmotion): {e}"))
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// Deck-motion records for the dynamic mode
+
+/// The helideck FMU's nine deck-motion inputs, in the order of [`deck_values`].
+pub const DECK_INPUTS: [u32; 9] = [
+    helideck::fmi::variables::vr::SHIP_ROLL,
+    helideck::fmi::variables::vr::SHIP_PITCH,
+    helideck::fmi::variables::vr::SHIP_ROLL_RATE,
+    helideck::fmi::variables::vr::SHIP_PITCH_RATE,
+    helideck::fmi::variables::vr::SHIP_ROLL_ACCEL,
+    helideck::fmi::variables::vr::SHIP_PITCH_ACCEL,
+    helideck::fmi::variables::vr::SHIP_ACCEL_X,
+    helideck::fmi::variables::vr::SHIP_ACCEL_Y,
+    helideck::fmi::variables::vr::SHIP_ACCEL_Z,
+];
+
+/// A deck state's values for [`DECK_INPUTS`].
+pub fn deck_values(d: &helideck::model::DeckState) -> [f64; 9] {
+    [
+        d.roll_rad,
+        d.pitch_rad,
+        d.roll_rate_radps,
+        d.pitch_rate_radps,
+        d.roll_accel_radps2,
+        d.pitch_accel_radps2,
+        d.accel_deck_mps2.x,
+        d.accel_deck_mps2.y,
+        d.accel_deck_mps2.z,
+    ]
+}
+
+/// `seconds` of a sea state in beam seas (frigate, 256 components, seed 3) sampled every `dt_s`.
+pub fn beam_sea_record(sea_state: u32, seconds: f64, dt_s: f64) -> Vec<helideck::model::DeckState> {
+    use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
+    let sea = Seaway::sea_state(sea_state, 90f64.to_radians()).expect("a tabulated sea state");
+    let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
+    g.series(seconds, dt_s).iter().map(|m| m.deck_state()).collect()
+}
