@@ -106,9 +106,12 @@ def test_simulate_csv_equals_the_fmu_stepped_by_fmpy_bit_for_bit(record, model_d
     assert all(int(r[header.index("limit.valid")]) == 1 for r in rows)
     distance = [float(r[header.index("slide.distance")]) for r in rows]
     if mode == 2:
-        # the dynamic run moves: the c.g. sways on the gear away from its start and tyres slip (partly)
+        # the dynamic run moves: the c.g. sways on the gear, a tyre slips partly, and slide.distance (the tyre
+        # patches' travel) records that slip only: millimetres, while the c.g. sways by centimetres
         slips = sum(int(r[i]) for r in rows for i, n in enumerate(header) if n.endswith(".slipping"))
-        assert max(distance) > 0.01 and slips > 0, (max(distance), slips)
+        sway = [float(r[header.index("helo.y")]) for r in rows]
+        assert slips > 0 and 0.0 < max(distance) < 0.05, (max(distance), slips)
+        assert max(sway) - min(sway) > 0.01, "the c.g. sways on the gear"
     else:
         assert max(distance) == 0.0
     if differentiate:
