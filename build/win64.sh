@@ -1,25 +1,30 @@
 #!/usr/bin/env bash
-# The FMU with a win64 binary beside linux64, built on Debian 12 (x86_64):
-#   bash build/win64.sh            # cross-builds helideck.dll, then packages target/fmu/helideck.fmu with both
-#   bash build/win64.sh --dll-only # cross-builds helideck.dll only (prints its path)
+# The FMUs with a win64 binary beside linux64, built on Debian 12 (x86_64):
+#   bash build/win64.sh            # cross-builds shipmotion.dll and helideck.dll, then packages
+#                                  # target/fmu/helideck.fmu and target/fmu/shipmotion.fmu with both platforms
+#                                  # and target/ssp/helideck-frigate.ssp of the two
+#   bash build/win64.sh --dll-only # cross-builds the two DLLs only
 #   bash build/win64.sh --test     # cross-builds the library's unit tests and runs them under wine64 (the
 #                                  # resource-URI forms with their Windows expectations, the model, the FMI layer)
 # Toolchain (FMI-NOTES.md "A win64 binary from this Linux machine"): Debian's rustc-web / cargo-web (Rust 1.96,
 # in /usr/bin) with the standard library's source (rust-web-src), which `-Z build-std` compiles for the
 # x86_64-pc-windows-gnu target, and mingw-w64's gcc as the linker:
 #   apt-get install --no-install-recommends rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64
-# Only the library is built, without default features: the FMU needs none of the tools crates (clap,
-# plotters, rayon, ...). Cargo's output is target/win64/x86_64-pc-windows-gnu/release/helideck.dll (its own
+# Only the libraries are built, without default features: the FMUs need none of the tools crates (clap,
+# plotters, rayon, ...). Cargo's output is target/win64/x86_64-pc-windows-gnu/release/<model>.dll (its own
 # target folder keeps it apart from the native build: another compiler, another fingerprint); the FMU gets
-# target/win64/helideck.dll, that DLL stripped of its symbol table.
+# target/win64/<model>.dll, that DLL stripped of its symbol table. The ship's DLL is built first: building
+# it also writes a helideck.dll, of the crate without its FMI exports (a dependency of the shipmotion
+# cdylib), which the helideck build after it replaces; each DLL is copied out right after its own build,
+# and checked for its 34 exports.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 TRIPLE=x86_64-pc-windows-gnu
 TARGET_DIR=${HELIDECK_WIN64_TARGET_DIR:-$PWD/target/win64}
-BUILT=$TARGET_DIR/$TRIPLE/release/helideck.dll
-# what the FMU ships: the same DLL without its COFF symbol table (the exports stay), about a third smaller
+# what an FMU ships: the DLL without its COFF symbol table (the exports stay), about a third smaller
 DLL=$TARGET_DIR/helideck.dll
+SHIP_DLL=$TARGET_DIR/shipmotion.dll
 CARGO=${HELIDECK_WIN64_CARGO:-/usr/bin/cargo}
 RUSTC=${HELIDECK_WIN64_RUSTC:-/usr/bin/rustc}
 LINKER=x86_64-w64-mingw32-gcc
@@ -61,16 +66,31 @@ if [[ ${1:-} == --test ]]; then
     exit
 fi
 
-t0=$EPOCHREALTIME
-env "${CROSS_ENV[@]}" "$CARGO" build --release --locked --lib --no-default-features --features exports \
-    -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
-t1=$EPOCHREALTIME
-test -s "$BUILT" || { echo "build/win64.sh: cargo wrote no $BUILT" >&2; exit 1; }
-x86_64-w64-mingw32-strip -o "$DLL" "$BUILT"
-awk -v a="$t0" -v b="$t1" -v f="$DLL" -v s="$(stat -c %s "$DLL")" \
-    'BEGIN { printf "win64 cross build: %.1f s; %s, %d bytes\n", b - a, f, s }'
+# build_dll PACKAGE FEATURE-ARGS...: cross-builds PACKAGE's cdylib, strips it into $TARGET_DIR/PACKAGE.dll
+# and checks that it exports the 34 FMI 2.0 functions
+build_dll() {
+    local package=$1
+    shift
+    local built=$TARGET_DIR/$TRIPLE/release/$package.dll out=$TARGET_DIR/$package.dll t0=$EPOCHREALTIME
+    env "${CROSS_ENV[@]}" "$CARGO" build --release --locked -p "$package" --lib --no-default-features "$@" \
+        -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
+    local t1=$EPOCHREALTIME
+    test -s "$built" || { echo "build/win64.sh: cargo wrote no $built" >&2; exit 1; }
+    x86_64-w64-mingw32-strip -o "$out" "$built"
+    local exports
+    exports=$(x86_64-w64-mingw32-objdump -p "$out" | grep -cE '\]\s+fmi2[A-Za-z]+$' || true)
+    if [[ $exports != 34 ]]; then
+        echo "build/win64.sh: $out exports $exports FMI 2.0 functions, not 34" >&2
+        exit 1
+    fi
+    awk -v a="$t0" -v b="$t1" -v f="$out" -v s="$(stat -c %s "$out")" \
+        'BEGIN { printf "win64 cross build: %.1f s; %s, %d bytes, 34 fmi2 exports\n", b - a, f, s }'
+}
+
+build_dll shipmotion
+build_dll helideck --features exports
 
 if [[ ${1:-} == --dll-only ]]; then
     exit 0
 fi
-cargo run --release --locked -- package --win64 "$DLL"
+cargo run --release --locked -- package --win64 "$DLL" --ship-win64 "$SHIP_DLL"

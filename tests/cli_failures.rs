@@ -201,11 +201,19 @@ fn a_full_small_disk_leaves_no_partial_file() {
     let csv = mnt.join("run.csv");
     let o = run(&["simulate", "--out", csv.to_str().unwrap()]);
     let left = files_in(&mnt);
+    // The FMU is about 1.8 MB: `package` fails part-way too, and leaves nothing.
+    let fmu = mnt.join("helideck.fmu");
+    let p = run(&["package", "--out", fmu.to_str().unwrap()]);
+    let left_by_package = files_in(&mnt);
     let _ = Command::new("umount").arg(&mnt).status();
     no_panic(&o, "simulate on a full tmpfs");
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(stderr(&o).contains("--out") && stderr(&o).contains("No space left"), "{}", stderr(&o));
     assert!(left.is_empty(), "partial files left on the full disk: {left:?}");
+    no_panic(&p, "package on a full tmpfs");
+    assert_eq!(p.status.code(), Some(1), "{}", stderr(&p));
+    assert!(stderr(&p).contains("--out") && stderr(&p).contains("No space left"), "{}", stderr(&p));
+    assert!(left_by_package.is_empty(), "package left a partial FMU on the full disk: {left_by_package:?}");
 }
 
 #[test]
@@ -223,6 +231,9 @@ fn output_paths_and_formats_are_checked_before_any_work() {
         (vec!["compare", "--out", "/nonexistent/c.png"], vec!["--out", "/nonexistent/c.png"]),
         (vec!["compare", "--aircraft", "nosuch.toml"], vec!["nosuch.toml"]),
         (vec!["simulate", "--motion", m, "--out", "/tmp"], vec!["--out", "/tmp", "folder"]),
+        (vec!["package", "--out", "/nonexistent/h.fmu"], vec!["--out", "/nonexistent/h.fmu", "does not exist"]),
+        (vec!["package", "--out", "h.fmu", "--ship-win64", "s.dll"], vec!["--ship-win64", "system"]),
+        (vec!["package", "--out", "h.fmu", "--win64", "nosuch.dll"], vec!["--win64", "nosuch.dll"]),
     ];
     for (args, names) in cases {
         let o = Command::new(BIN).args(&args).current_dir(&dir).output().unwrap();

@@ -56,3 +56,23 @@ fn readme_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() 
     assert!(html.contains("<code>gear.left.normalForce</code>"), "index.html carries the variable table");
     assert!(html.contains("glibc 2.35 or newer"), "index.html states the binary's glibc requirement");
 }
+
+#[test]
+fn each_fmus_documentation_lists_its_own_variables_modes_and_misuse_rows() {
+    use helideck::fmi::FmiModel;
+
+    let helo = fmu_docs::index_html(None);
+    // the dynamic mode is documented where an importer's user reads it
+    for needle in ["<code>model.mode</code>", "dynamic", "<code>slide.distance</code>", "<code>landing.sinkRate</code>"]
+    {
+        assert!(helo.contains(needle), "helideck's index.html lacks {needle:?}");
+    }
+    assert!(!helo.contains("The shipmotion FMU under misuse"), "helideck's page carries the ship's rows");
+    let ship = fmu_docs::shipmotion_index_html(Some("2.34"), true);
+    for v in helideck::fmi::shipmotion::ShipMotion::new().variables() {
+        assert!(ship.contains(&format!("<code>{}</code>", v.name)), "shipmotion's page lacks {}", v.name);
+    }
+    assert!(ship.contains(helideck::fmi::shipmotion::GUID) && ship.contains("glibc 2.34 or newer"));
+    assert!(ship.contains("<code>binaries/win64</code>") && ship.contains("not a shipmotion FMU state"));
+    assert!(!ship.contains("rotor.state") && !ship.contains("gear.right"), "helideck's rows on the ship's page");
+}

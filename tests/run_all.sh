@@ -120,9 +120,11 @@ for aircraft in sh60b nh90; do
 done
 
 section "win64"
-# cross-builds binaries/win64/helideck.dll (prints how long) and packages the FMU with both platforms
+# cross-builds binaries/win64/shipmotion.dll and helideck.dll (prints how long) and packages both FMUs with
+# both platforms, and the SSP system of the two
 bash build/win64.sh
 python3 -m zipfile -l target/fmu/helideck.fmu | grep -E 'binaries/(linux64|win64)/'
+python3 -m zipfile -l target/fmu/shipmotion.fmu | grep -E 'binaries/(linux64|win64)/'
 
 section "win64 tests"
 # the library's unit tests (resource-URI forms with their Windows expectations, model, FMI layer) built for

@@ -10,16 +10,20 @@
 //!   that file as `resources/aircraft.toml`);
 //! - `documentation/index.html`: what it models, its variables, limits and misuse behaviour.
 //!
+//! Every archive is made in memory and written through the output layer ([`super::output`]): staged
+//! beside its path and renamed into place once all of a run's archives are written, so a failed write
+//! (a full disk) leaves no partial FMU and no SSP holding an FMU older than the one beside it.
+//!
 //! `--aircraft FILE` writes `target/fmu/<file stem>.fmu` by default: the same binaries serve every
 //! aircraft (the instance builds the file's variable table at fmi2Instantiate).
 //!
 //! Without `--aircraft`, `--out` and `--library` it also writes the system (docs/INTERFACE.md, "Second
-//! FMU and the system"): `target/fmu/shipmotion.fmu` (modelDescription/shipmotion.xml and
+//! FMU and the system"): `target/fmu/shipmotion.fmu` (modelDescription/shipmotion.xml,
 //! `binaries/linux64/shipmotion.so`, the cdylib [`SHIPMOTION_BUILD`] builds in
-//! `target/shipmotion/release`) and `target/ssp/helideck-frigate.ssp` ([`super::ssp`]: SystemStructure.ssd and both FMUs).
+//! `target/shipmotion/release`, `binaries/win64/shipmotion.dll` with `--ship-win64 FILE`, and
+//! `documentation/index.html`) and `target/ssp/helideck-frigate.ssp` ([`super::ssp`]: SystemStructure.ssd and both FMUs).
 
-use std::fs::File;
-use std::io::Write;
+use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
 
 use helideck::fmi::shipmotion;
@@ -29,6 +33,7 @@ use zip::write::SimpleFileOptions;
 
 use super::ToolError;
 use super::fmu_docs;
+use super::output::{self, Format, Target, outln};
 use super::ssp;
 
 #[derive(clap::Args, Debug, Default)]
@@ -46,6 +51,10 @@ pub struct Args {
     /// Also ship this Windows x86_64 DLL as binaries/win64/helideck.dll (`bash build/win64.sh` cross-builds it)
     #[arg(long, value_name = "FILE")]
     pub win64: Option<PathBuf>,
+    /// Also ship this Windows x86_64 DLL as the shipmotion FMU's binaries/win64/shipmotion.dll (the system
+    /// packaging only: no --aircraft, --out or --library; `bash build/win64.sh` cross-builds it)
+    #[arg(long, value_name = "FILE")]
+    pub ship_win64: Option<PathBuf>,
 }
 
 /// How to add the win64 binary, for the messages of a linux64-only packaging.
@@ -160,6 +169,12 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         Some(p) => Content::for_file(p)?,
         None => Content::sh2f(),
     };
+    let system = args.aircraft.is_none() && args.out.is_none() && args.library.is_none();
+    if args.ship_win64.is_some() && !system {
+        return Err(ToolError::input(
+            "--ship-win64: the shipmotion FMU is packaged with the system only (no --aircraft, --out or --library)",
+        ));
+    }
     let library = match &args.library {
         Some(p) => p.clone(),
         None => locate_library()?,
@@ -168,73 +183,107 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         Some(p) => p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "aircraft".into()),
         None => MODEL_IDENTIFIER.to_string(),
     };
-    let system = args.aircraft.is_none() && args.out.is_none() && args.library.is_none();
-    // The ship's binary first: nothing is written when it is missing.
-    let ship_library = if system { Some(locate_shipmotion()?) } else { None };
-    let out = args.out.clone().unwrap_or_else(|| fmu_dir().join(format!("{stem}.fmu")));
-    package_content(&library, args.win64.as_deref(), &out, &content)?;
-    println!("wrote {}", out.display());
-    if let Some(ship_library) = ship_library {
-        let ship_fmu = fmu_dir().join(format!("{}.fmu", shipmotion::MODEL_IDENTIFIER));
-        package_shipmotion(&ship_library, &ship_fmu)?;
-        println!("wrote {}", ship_fmu.display());
-        let ssp = target_dir().join("ssp").join("helideck-frigate.ssp");
-        package_ssp(&out, &ship_fmu, &content.table, &ssp)?;
-        println!("wrote {}", ssp.display());
+    // Every input first (the ship's binary too): nothing is written when one is missing or wrong.
+    let out = match &args.out {
+        Some(p) => p.clone(),
+        None => default_path(fmu_dir().join(format!("{stem}.fmu")))?,
+    };
+    let helo = fmu_archive(&library, args.win64.as_deref(), &content)?;
+    let mut archives = vec![(if args.out.is_some() { "--out" } else { "package" }, out, helo)];
+    if system {
+        let ship_library = locate_shipmotion()?;
+        let ship = shipmotion_archive(&ship_library, args.ship_win64.as_deref())?;
+        let ssp = ssp_archive(&archives[0].2, &ship, &content.table)?;
+        archives.push(("package", fmu_dir().join(format!("{}.fmu", shipmotion::MODEL_IDENTIFIER)), ship));
+        archives.push(("package", default_path(target_dir().join("ssp").join("helideck-frigate.ssp"))?, ssp));
+    }
+    write_all(&archives)?;
+    for (_, path, _) in &archives {
+        outln!("wrote {}", path.display())?;
     }
     if args.win64.is_none() {
-        println!("{WIN64_HINT}");
+        outln!("{WIN64_HINT}")?;
     }
     Ok(())
 }
 
-/// Writes a zip archive of `(name, bytes)` entries (text files 0644, binaries 0755).
-fn write_zip(out: &Path, entries: &[(String, &[u8], bool)]) -> Result<(), ToolError> {
-    if let Some(dir) = out.parent() {
+/// `path`, a default output path under target/, with its folder made (a folder given with `--out` must
+/// exist, as for every command's outputs).
+fn default_path(path: PathBuf) -> Result<PathBuf, ToolError> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
     }
-    let file = File::create(out).map_err(|e| ToolError::new(format!("{}: {e}", out.display())))?;
-    let mut zip = zip::ZipWriter::new(file);
+    Ok(path)
+}
+
+/// Writes every `(option, path, bytes)` archive of a run through the output layer: all of them or none.
+fn write_all(archives: &[(&str, PathBuf, Vec<u8>)]) -> Result<(), ToolError> {
+    let mut targets = Vec::with_capacity(archives.len());
+    for (option, path, _) in archives {
+        targets.push(Target::new(option, path, Format::Text)?);
+    }
+    for (target, (_, _, bytes)) in targets.iter_mut().zip(archives) {
+        target.write_all(bytes)?;
+    }
+    output::commit(targets)
+}
+
+/// A zip archive of `(name, bytes, executable)` entries (text files 0644, binaries 0755), in memory.
+fn zip_archive(entries: &[(String, &[u8], bool)]) -> Result<Vec<u8>, ToolError> {
+    let mut zip = zip::ZipWriter::new(Cursor::new(Vec::new()));
     let text =
         SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
-    let fail = |e: &dyn std::fmt::Display| ToolError::new(format!("{}: {e}", out.display()));
+    let fail = |e: &dyn std::fmt::Display| ToolError::new(format!("zip archive: {e}"));
     for (name, bytes, executable) in entries {
         let options = if *executable { text.unix_permissions(0o755) } else { text };
         zip.start_file(name.as_str(), options).map_err(|e| fail(&e))?;
         zip.write_all(bytes).map_err(|e| fail(&e))?;
     }
-    zip.finish().map_err(|e| fail(&e))?;
-    Ok(())
+    Ok(zip.finish().map_err(|e| fail(&e))?.into_inner())
 }
 
-/// Writes `shipmotion.fmu`: modelDescription/shipmotion.xml as committed and the linux64 binary.
-pub fn package_shipmotion(library: &Path, out: &Path) -> Result<(), ToolError> {
+/// The bytes of an ELF shared library (the linux64 binary), or the reason it is refused (exit 2).
+fn read_elf(library: &Path) -> Result<Vec<u8>, ToolError> {
     let binary = std::fs::read(library).map_err(|e| ToolError::input(format!("{}: {e}", library.display())))?;
     if binary.get(..4) != Some(b"\x7fELF") {
         return Err(ToolError::input(format!("{}: not an ELF shared library", library.display())));
     }
-    write_zip(
-        out,
-        &[
-            ("modelDescription.xml".into(), shipmotion::MODEL_DESCRIPTION_XML.as_bytes(), false),
-            (format!("binaries/linux64/{}.so", shipmotion::MODEL_IDENTIFIER), &binary, true),
-        ],
-    )
+    Ok(binary)
 }
 
-/// Writes the SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/.
-pub fn package_ssp(helo_fmu: &Path, ship_fmu: &Path, helo_table: &Table, out: &Path) -> Result<(), ToolError> {
-    let read = |p: &Path| std::fs::read(p).map_err(|e| ToolError::new(format!("{}: {e}", p.display())));
-    let (helo, ship) = (read(helo_fmu)?, read(ship_fmu)?);
+/// The bytes of a Windows x86_64 DLL given to `option`, or the reason it is refused (exit 2).
+fn read_dll(option: &str, path: &Path) -> Result<Vec<u8>, ToolError> {
+    let dll = std::fs::read(path).map_err(|e| ToolError::input(format!("{option} {}: {e}", path.display())))?;
+    check_win64_dll(&dll).map_err(|e| ToolError::input(format!("{option} {}: {e}", path.display())))?;
+    Ok(dll)
+}
+
+/// The shipmotion FMU: modelDescription/shipmotion.xml as committed, the linux64 binary, the win64 one
+/// when given, and its documentation.
+pub fn shipmotion_archive(library: &Path, win64: Option<&Path>) -> Result<Vec<u8>, ToolError> {
+    let binary = read_elf(library)?;
+    let dll = win64.map(|p| read_dll("--ship-win64", p)).transpose()?;
+    let html = fmu_docs::shipmotion_index_html(glibc_requirement(&binary).as_deref(), dll.is_some());
+    let id = shipmotion::MODEL_IDENTIFIER;
+    let mut entries = vec![
+        ("modelDescription.xml".to_string(), shipmotion::MODEL_DESCRIPTION_XML.as_bytes(), false),
+        (format!("binaries/linux64/{id}.so"), &binary[..], true),
+    ];
+    if let Some(dll) = &dll {
+        entries.push((format!("binaries/win64/{id}.dll"), dll, true));
+    }
+    entries.push(("documentation/index.html".into(), html.as_bytes(), false));
+    zip_archive(&entries)
+}
+
+/// The SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/.
+pub fn ssp_archive(helo_fmu: &[u8], ship_fmu: &[u8], helo_table: &Table) -> Result<Vec<u8>, ToolError> {
     let ssd = ssp::system_structure(helo_table);
-    write_zip(
-        out,
-        &[
-            ("SystemStructure.ssd".into(), ssd.as_bytes(), false),
-            (ssp::SHIP_SOURCE.into(), &ship, false),
-            (ssp::HELO_SOURCE.into(), &helo, false),
-        ],
-    )
+    zip_archive(&[
+        ("SystemStructure.ssd".into(), ssd.as_bytes(), false),
+        (ssp::SHIP_SOURCE.into(), ship_fmu, false),
+        (ssp::HELO_SOURCE.into(), helo_fmu, false),
+    ])
 }
 
 /// Writes the FMU archive with the linux64 binary only.
@@ -249,48 +298,30 @@ pub fn package_with(library: &Path, win64: Option<&Path>, out: &Path) -> Result<
 
 /// Writes the FMU archive of `content`: the linux64 binary `library`, and the win64 one when given.
 pub fn package_content(library: &Path, win64: Option<&Path>, out: &Path, content: &Content) -> Result<(), ToolError> {
-    let binary = std::fs::read(library).map_err(|e| ToolError::input(format!("{}: {e}", library.display())))?;
-    if binary.get(..4) != Some(b"\x7fELF") {
-        return Err(ToolError::input(format!("{}: not an ELF shared library", library.display())));
-    }
-    let dll = match win64 {
-        Some(p) => {
-            let dll = std::fs::read(p).map_err(|e| ToolError::input(format!("--win64 {}: {e}", p.display())))?;
-            check_win64_dll(&dll).map_err(|e| ToolError::input(format!("--win64 {}: {e}", p.display())))?;
-            Some(dll)
-        }
-        None => None,
-    };
-    if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
-    }
-    let file = File::create(out).map_err(|e| ToolError::new(format!("{}: {e}", out.display())))?;
-    let mut zip = zip::ZipWriter::new(file);
-    let text =
-        SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated).unix_permissions(0o644);
-    let exe = text.unix_permissions(0o755);
+    let archive = fmu_archive(library, win64, content)?;
+    write_all(&[("package", default_path(out.to_path_buf())?, archive)])
+}
+
+/// The helideck FMU archive of `content`: the linux64 binary `library`, and the win64 one when given.
+pub fn fmu_archive(library: &Path, win64: Option<&Path>, content: &Content) -> Result<Vec<u8>, ToolError> {
+    let binary = read_elf(library)?;
+    let dll = win64.map(|p| read_dll("--win64", p)).transpose()?;
     let html = fmu_docs::index_html_for(
         &content.table,
         content.resource,
         glibc_requirement(&binary).as_deref(),
         dll.is_some(),
     );
-    let mut entries: Vec<(String, &[u8], SimpleFileOptions)> = vec![
-        ("modelDescription.xml".into(), content.model_description.as_bytes(), text),
-        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary, exe),
+    let mut entries = vec![
+        ("modelDescription.xml".to_string(), content.model_description.as_bytes(), false),
+        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary[..], true),
     ];
     if let Some(dll) = &dll {
-        entries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), dll, exe));
+        entries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), dll, true));
     }
-    entries.push((format!("resources/{}", content.resource), content.aircraft_file.as_bytes(), text));
-    entries.push(("documentation/index.html".into(), html.as_bytes(), text));
-    let fail = |e: &dyn std::fmt::Display| ToolError::new(format!("{}: {e}", out.display()));
-    for (name, bytes, options) in entries {
-        zip.start_file(name.as_str(), options).map_err(|e| fail(&e))?;
-        zip.write_all(bytes).map_err(|e| fail(&e))?;
-    }
-    zip.finish().map_err(|e| fail(&e))?;
-    Ok(())
+    entries.push((format!("resources/{}", content.resource), content.aircraft_file.as_bytes(), false));
+    entries.push(("documentation/index.html".into(), html.as_bytes(), false));
+    zip_archive(&entries)
 }
 
 /// A Windows x86_64 DLL (PE/COFF: `MZ`, the `PE` signature at the offset in 0x3c, machine 0x8664
@@ -347,7 +378,7 @@ pub fn extract(fmu: &Path, dir: &Path) -> Result<(), ToolError> {
     if dir.exists() {
         std::fs::remove_dir_all(dir).map_err(|e| ToolError::new(format!("{}: {e}", dir.display())))?;
     }
-    let file = File::open(fmu).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
+    let file = std::fs::File::open(fmu).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
     let mut archive = zip::ZipArchive::new(file).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
     archive.extract(dir).map_err(|e| ToolError::new(format!("{}: {e}", fmu.display())))?;
     Ok(())

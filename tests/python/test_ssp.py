@@ -315,20 +315,50 @@ def test_readme_system_snippet_runs_and_gives_the_masters_common_answer(ssp, run
     assert printed == runs[master]["helo.slide.margin"][STEPS - 1], done.stdout
 
 
-def test_operability_example_runs_two_co_simulations_on_a_local_cluster(ssp, tmp_path):
+def run_operability(ssp, tmp_path, *options):
     import sys
 
     out, figure = tmp_path / "operability.csv", tmp_path / "operability.png"
     done = subprocess.run([sys.executable, str(h.REPO / "examples" / "ssp_operability" / "operability.py"),
                            "--ssp", ssp, "--sea-states", "6", "--headings", "90", "180", "--duration", "60",
-                           "--workers", "1", "--out", str(out), "--figure", str(figure)],
+                           "--workers", "1", "--out", str(out), "--figure", str(figure), *options],
                           cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stdout + done.stderr
     with open(out) as f:
         rows = {float(r["heading_to_waves_deg"]): r for r in csv.DictReader(f)}
     assert set(rows) == {90.0, 180.0} and all(int(r["steps"]) == 600 for r in rows.values())
-    # beam seas roll the deck, head seas hardly: more roll, less slide margin abeam
+    assert figure.stat().st_size > 10_000
+    return rows
+
+
+def test_operability_example_runs_two_dynamic_co_simulations_on_a_local_cluster(ssp, tmp_path):
+    # a wet deck (friction 0.3) in sea state 6: abeam the helicopter slides, in head seas nothing moves
+    rows = run_operability(ssp, tmp_path, "--friction", "0.3")
     beam, head = rows[90.0], rows[180.0]
+    assert beam["mode"] == head["mode"] == "dynamic"
+    # beam seas roll the deck, head seas hardly: more roll, less slide margin abeam
     assert float(beam["max_abs_roll_deg"]) > 5 * float(head["max_abs_roll_deg"])
     assert float(beam["min_slide_margin"]) < float(head["min_slide_margin"])
-    assert figure.stat().st_size > 10_000
+    # the distance is the tyre patches' travel: metres per hour abeam, none with no slide
+    assert float(beam["slide_events_per_h"]) > 0 and float(beam["slide_m_per_h"]) > 1.0
+    assert float(head["slide_events_per_h"]) == 0 and float(head["slide_m_per_h"]) < 1e-3
+    # at most the largest speed the deck could give it, over the fraction of time at risk
+    assert float(beam["slide_m_per_h"]) < 3600 * 2.0 * float(beam["fraction_at_risk"])
+    assert beam["tipped_over_s"] == head["tipped_over_s"] == "", "a 0.3 deck slides, the SH-2F does not tip"
+
+
+def test_operability_example_quasi_steady_counts_events_without_a_distance(ssp, tmp_path):
+    rows = run_operability(ssp, tmp_path, "--mode", "quasi-steady", "--friction", "0.3")
+    beam, head = rows[90.0], rows[180.0]
+    assert beam["mode"] == "quasi-steady" and beam["slide_m_per_h"] == head["slide_m_per_h"] == ""
+    assert float(beam["slide_events_per_h"]) > 0 and float(head["slide_events_per_h"]) == 0
+
+
+def test_operability_example_refuses_a_friction_outside_the_fmus_range(ssp, tmp_path):
+    import sys
+
+    done = subprocess.run([sys.executable, str(h.REPO / "examples" / "ssp_operability" / "operability.py"),
+                           "--ssp", ssp, "--friction", "5"], cwd=tmp_path, capture_output=True, text=True,
+                          timeout=120)
+    assert done.returncode == 2 and "--friction 5" in done.stderr, done.stderr
+    assert not (tmp_path / "operability.csv").exists()

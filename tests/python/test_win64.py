@@ -285,3 +285,141 @@ def test_the_misuse_rows_answer_the_same_through_the_dll(built, guid):
         assert rows["nan_input_kept"][0] == pytest.approx(math.radians(20.0), rel=1e-15), platform
     # the NULL-instance message goes to stderr on both
     assert "NULL" in linux.stderr and "NULL" in wine.stderr
+
+
+# ---------------------------------------------------------------------------------------------
+# The shipmotion FMU: the same two platforms, the same harness (its ship-run and ship-misuse scenarios).
+
+SHIP_FMU = h.REPO / "target" / "fmu" / "shipmotion.fmu"
+SHIP_SSP = h.REPO / "target" / "ssp" / "helideck-frigate.ssp"
+
+
+@pytest.fixture(scope="module")
+def ship_fmu() -> Path:
+    if not SHIP_FMU.is_file() or "binaries/win64/shipmotion.dll" not in zipfile.ZipFile(SHIP_FMU).namelist():
+        pytest.fail(f"{SHIP_FMU} has no binaries/win64/shipmotion.dll: run `bash build/win64.sh`", pytrace=False)
+    return SHIP_FMU
+
+
+@pytest.fixture(scope="module")
+def ship_built(ship_fmu, built, tmp_path_factory) -> dict:
+    """The shipmotion FMU unzipped, with the shim beside its DLL; the harnesses are `built`'s."""
+    work = tmp_path_factory.mktemp("ship-win64")
+    unzipped = work / "shipmotion fmu"
+    zipfile.ZipFile(ship_fmu).extractall(unzipped)
+    shutil.copy(built["unzipped"] / "binaries" / "win64" / "bcryptprimitives.dll", unzipped / "binaries" / "win64")
+    xml = zipfile.ZipFile(ship_fmu).read("modelDescription.xml").decode()
+    return {"work": built["work"], "unzipped": unzipped, "guid": re.search(r'guid="([^"]+)"', xml).group(1)}
+
+
+def run_ship(ship_built, platform, mode) -> subprocess.CompletedProcess:
+    u, work, guid = ship_built["unzipped"], ship_built["work"], ship_built["guid"]
+    # shipmotion reads no resources; the location is given as importers give it (the folder need not exist)
+    if platform == "linux64":
+        return subprocess.run([str(work / "harness"), str(u / "binaries" / "linux64" / "shipmotion.so"),
+                               (u / "resources").resolve().as_uri(), guid, mode],
+                              capture_output=True, text=True, timeout=300)
+    uri = "file:///" + z_path(u / "resources").replace("\\", "/").replace(" ", "%20")
+    return subprocess.run([wine_binary(), str(work / "harness.exe"), z_path(u / "binaries" / "win64" / "shipmotion.dll"),
+                           uri, guid, mode], capture_output=True, text=True, timeout=600, env=wine_env())
+
+
+def test_the_harness_ship_value_references_are_shipmotion_xmls(ship_fmu):
+    from fmpy import read_model_description
+
+    vr = {v.name: v.valueReference for v in read_model_description(str(ship_fmu)).modelVariables}
+    src = (WINE_DIR / "harness.c").read_text()
+    out = [int(x) for x in re.search(r"SHIP_OUT\[\] = \{([^}]*)\}", src).group(1).split(",")]
+    assert out == [v.valueReference for v in read_model_description(str(ship_fmu)).modelVariables
+                   if v.causality == "output"]
+    enum = dict(re.findall(r"(\w+) = (\d+)", re.search(r"enum \{ SEA_STATE[^}]*\}", src).group(0)))
+    names = {"SEA_STATE": "sea.state", "SEA_SEED": "sea.seed", "HEADING_TO_WAVES": "ship.headingToWaves",
+             "SHIP_SPEED": "ship.speed", "WIND_TRUE_SPEED": "wind.trueSpeed"}
+    assert {k: int(v) for k, v in enum.items()} == {k: vr[n] for k, n in names.items()}
+
+
+def test_the_shipmotion_fmu_ships_both_platforms_its_documentation_and_passes_fmpy_validate(ship_fmu, tmp_path):
+    from fmpy import read_model_description
+    from fmpy.validation import validate_fmu
+
+    z = zipfile.ZipFile(ship_fmu)
+    names = set(z.namelist())
+    assert {"binaries/linux64/shipmotion.so", "binaries/win64/shipmotion.dll", "documentation/index.html"} <= names
+    assert not any("bcryptprimitives" in n for n in names), "the wine shim must never be in the FMU"
+    assert validate_fmu(str(ship_fmu)) == []
+    html = z.read("documentation/index.html").decode()
+    md = read_model_description(str(ship_fmu))
+    # the page lists every variable of the model description, and says what it models and on what
+    for v in md.modelVariables:
+        assert f"<code>{v.name}</code>" in html, v.name
+    assert "Bretschneider" in html and "<code>binaries/win64</code>" in html and md.guid in html
+    assert "not a shipmotion FMU state" in html, "the page carries the shipmotion misuse rows"
+    assert "rotor.state" not in html, "helideck's misuse rows are not the ship's"
+    # the DLL imports system DLLs only and exports the 34 functions
+    dll = tmp_path / "shipmotion.dll"
+    dll.write_bytes(z.read("binaries/win64/shipmotion.dll"))
+    dump = subprocess.run([need("objdump", "binutils"), "-p", str(dll)], capture_output=True, text=True,
+                          check=True).stdout
+    imports = sorted({m.lower() for m in re.findall(r"DLL Name: (\S+)", dump)})
+    assert [d for d in imports if d not in SYSTEM_DLLS and not d.startswith("api-ms-win-")] == [], imports
+    assert len(set(re.findall(r"\]\s+(fmi2\w+)", dump))) == 34
+    # the system carries the two-platform FMUs byte for byte
+    with zipfile.ZipFile(SHIP_SSP) as ssp:
+        assert ssp.read("resources/shipmotion.fmu") == ship_fmu.read_bytes()
+        assert ssp.read("resources/helideck.fmu") == h.FMU_PATH.read_bytes()
+    REPORT.parent.mkdir(parents=True, exist_ok=True)
+    with REPORT.open("a") as f:
+        f.write(f"shipmotion.dll: {dll.stat().st_size} bytes; imports {', '.join(imports)}\n")
+
+
+def test_the_shipmotion_dll_under_wine_gives_the_linux64_records(ship_built):
+    linux, wine = run_ship(ship_built, "linux64", "ship-run"), run_ship(ship_built, "win64", "ship-run")
+    assert linux.returncode == 0, linux.stderr[-2000:]
+    assert wine.returncode == 0, wine.stderr[-3000:]
+    a, b = parsed(linux.stdout), parsed(wine.stdout)
+    assert [r[:2] for r in a] == [r[:2] for r in b] and a[-1] == ["done"]
+    rows = {label: [r for r in a if r[0] == label] for label in ("ship", "restored", "deserialized")}
+    assert len(rows["ship"]) == 600 and len(rows["restored"]) == len(rows["deserialized"]) == 20
+    # each column against its own scale over the run (beam-free components are 1e-17 noise)
+    numeric = lambda rs: [[float(x) for x in r[2:]] for r in rs]  # noqa: E731
+    la, lb = numeric([r for r in a if len(r) > 2]), numeric([r for r in b if len(r) > 2])
+    scale = [max(abs(r[k]) for r in la) for k in range(len(la[0]))]
+    worst = max(abs(x - y) / s for ra, rb in zip(la, lb) for x, y, s in zip(ra, rb, scale) if s > 0)
+    assert worst <= REL_TOL, f"worst difference {worst:.3e} of the column's scale"
+    # the record means something: a sea state 6 quartering sea rolls and pitches the deck by degrees
+    roll, pitch = (max(abs(float(r[k])) for r in rows["ship"]) for k in (2, 3))
+    assert math.radians(2) < roll < math.radians(30) and math.radians(0.5) < pitch < math.radians(10)
+    # restored and deserialized states repeat the steps after t = 30 s exactly (the second instance had
+    # another seaway: the state carries the first one's)
+    ship = {r[1]: r[2:] for r in rows["ship"]}
+    for label in ("restored", "deserialized"):
+        assert all(r[2:] == ship[r[1]] for r in rows[label]), label
+    with REPORT.open("a") as f:
+        f.write(f"shipmotion wine vs linux64: {len(la) * len(la[0])} real outputs, worst difference "
+                f"{worst:.3e} of the column's scale\n")
+
+
+SHIP_MISUSE = {
+    "step_before_initialization": (3, "illegal call sequence"),
+    "sea_state_9": (3, "sea.state = 9"),
+    "sea_state_1_without_overrides": (3, "sea.significantWaveHeight must be > 0"),
+    "nan_true_wind": (3, "wind.trueSpeed = NaN"),
+    "fixed_after_initialization": (3, "only before fmi2ExitInitializationMode"),
+    "unknown_value_reference": (3, "999"),
+    "set_output": (3, "ship.roll"),
+    "start_beyond_time_range": (3, "time range"),
+    "deserialize_junk": (3, "not a shipmotion FMU state"),
+    "wrong_guid": (-1, "GUID"),
+    "model_exchange": (-1, "Model Exchange"),
+}
+
+
+def test_the_shipmotion_misuse_rows_answer_the_same_through_the_dll(ship_built):
+    for platform in ("linux64", "win64"):
+        done = run_ship(ship_built, platform, "ship-misuse")
+        assert done.returncode == 0, (platform, done.stderr[-2000:])
+        rows = misuse_rows(done.stdout)
+        assert set(rows) == set(SHIP_MISUSE), (platform, sorted(rows))
+        for name, (status, word) in SHIP_MISUSE.items():
+            got, message = rows[name]
+            assert got == status and word in message, f"{platform} {name}: status {got} ({message})"

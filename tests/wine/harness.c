@@ -1,9 +1,11 @@
-/* The helideck FMU through its FMI 2.0 C ABI, the way an importer drives it: one source for both binaries.
+/* The helideck and shipmotion FMUs through their FMI 2.0 C ABI, the way an importer drives them: one
+ * source for both binaries of both FMUs.
  *
  *   Linux:   gcc -O1 -o harness tests/wine/harness.c -ldl
  *            ./harness UNZIPPED/binaries/linux64/helideck.so file:///UNZIPPED/resources GUID run|misuse
  *   Windows: x86_64-w64-mingw32-gcc -O1 -o harness.exe tests/wine/harness.c
  *            wine harness.exe Z:\UNZIPPED\binaries\win64\helideck.dll file:///Z:/UNZIPPED/resources GUID run|misuse
+ *   shipmotion: the same with .../shipmotion.so or .dll, its GUID and ship-run|ship-misuse
  *
  * `run`: instantiate, setup, initialize, a deck roll ramp (1 deg/s) in a 30 kt port-beam wind, with the
  * FMU state got at t = 20 s, the ramp continued, the state set back and the same steps repeated, the state
@@ -12,6 +14,9 @@
  * number by number (tests/python/test_win64.py).
  * `misuse`: the rows of the README's misuse table that need no Python, one fresh instance each, printed
  * as `misuse NAME STATUS LAST-LOGGED-MESSAGE`.
+ * `ship-run`: the shipmotion FMU in sea state 6, heading to the waves 60 deg (from the port quarter),
+ * seed 3, a 10 m/s true wind: 60 s of 0.1 s steps, the state got at 30 s and set back, serialized into a
+ * second instance (of other parameters), the outputs printed like `run`'s. `ship-misuse`: the shipmotion rows of the README's misuse table.
  * The FMI 2.0 types are declared here from the standard's text (fmi2TypesPlatform.h, fmi2FunctionTypes.h).
  */
 #include <math.h>
@@ -118,6 +123,10 @@ static const fmi2ValueReference REAL_OUT[] = {24, 25, 26, 27, 28, 29, 30, 31, 32
 static const fmi2ValueReference BOOL_OUT[] = {39, 41, 46};
 static const fmi2ValueReference INT_OUT[] = {42, 47};
 #define N(a) (sizeof(a) / sizeof((a)[0]))
+
+/* shipmotion value references (modelDescription/shipmotion.xml) */
+enum { SEA_STATE = 0, SEA_SEED = 3, HEADING_TO_WAVES = 4, SHIP_SPEED = 5, WIND_TRUE_SPEED = 6 };
+static const fmi2ValueReference SHIP_OUT[] = {8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18};
 
 static const double PI = 3.14159265358979323846;
 static const double H = 0.1;           /* communication step, s */
@@ -329,6 +338,123 @@ static int misuse(const char *uri) {
     return 0;
 }
 
+static void print_ship(fmi2Component c, const char *label, double t) {
+    fmi2Real r[N(SHIP_OUT)];
+    CHECK(F.get_real(c, SHIP_OUT, N(SHIP_OUT), r));
+    printf("%s %.17g", label, t);
+    for (size_t k = 0; k < N(SHIP_OUT); k++) printf(" %.17g", r[k]);
+    printf("\n");
+}
+
+/* a shipmotion instance with the given seaway, initialized at t = 0 */
+static fmi2Component ship_ready(const char *name, const char *uri, int sea_state, int seed, double heading) {
+    fmi2Component c = instantiate(name, uri, 0);
+    const fmi2ValueReference ivr[] = {SEA_STATE, SEA_SEED};
+    const fmi2Integer iv[] = {sea_state, seed};
+    const fmi2ValueReference rvr[] = {HEADING_TO_WAVES, WIND_TRUE_SPEED};
+    const fmi2Real rv[] = {heading, 10.0};
+    CHECK(F.set_integer(c, ivr, N(ivr), iv));
+    CHECK(F.set_real(c, rvr, N(rvr), rv));
+    CHECK(F.setup(c, 0, 0.0, 0.0, 0, 0.0));
+    CHECK(F.enter_init(c));
+    CHECK(F.exit_init(c));
+    return c;
+}
+
+static int ship_run(const char *uri) {
+    enum { SHIP_STEPS = 600, SHIP_SAVE = 300, SHIP_REPEAT = 20 };
+    fmi2Component c = ship_ready("ship", uri, 6, 3, PI / 3);
+    print_ship(c, "init", 0.0);
+    fmi2FMUstate saved = NULL;
+    for (int k = 0; k < SHIP_STEPS; k++) {
+        if (k == SHIP_SAVE) CHECK(F.get_state(c, &saved));
+        CHECK(F.do_step(c, k * H, H, 1));
+        print_ship(c, "ship", (k + 1) * H);
+    }
+    CHECK(F.set_state(c, saved));
+    for (int k = SHIP_SAVE; k < SHIP_SAVE + SHIP_REPEAT; k++) {
+        CHECK(F.do_step(c, k * H, H, 1));
+        print_ship(c, "restored", (k + 1) * H);
+    }
+    size_t size = 0;
+    CHECK(F.state_size(c, saved, &size));
+    fmi2Byte *bytes = malloc(size);
+    CHECK(F.serialize(c, saved, bytes, size));
+    CHECK(F.free_state(c, &saved));
+    printf("serialized %zu\n", size);
+    /* a second instance of another seaway: the state carries the first one's */
+    fmi2Component c2 = ship_ready("ship-2", uri, 3, 1, 0.0);
+    fmi2FMUstate copy = NULL;
+    CHECK(F.deserialize(c2, bytes, size, &copy));
+    CHECK(F.set_state(c2, copy));
+    CHECK(F.free_state(c2, &copy));
+    free(bytes);
+    for (int k = SHIP_SAVE; k < SHIP_SAVE + SHIP_REPEAT; k++) {
+        CHECK(F.do_step(c2, k * H, H, 1));
+        print_ship(c2, "deserialized", (k + 1) * H);
+    }
+    CHECK(F.terminate(c));
+    CHECK(F.terminate(c2));
+    F.free_instance(c);
+    F.free_instance(c2);
+    printf("done\n");
+    return 0;
+}
+
+static int ship_misuse(const char *uri) {
+    fmi2Real v = 0, nan = NAN;
+    const fmi2ValueReference sea[] = {SEA_STATE}, speed[] = {SHIP_SPEED}, wind[] = {WIND_TRUE_SPEED};
+
+    fmi2Component c = instantiate("misuse", uri, 0);
+    report("step_before_initialization", F.do_step(c, 0.0, H, 1));
+    F.free_instance(c);
+
+    c = instantiate("misuse", uri, 0);
+    const fmi2Integer nine = 9, one = 1;
+    report("sea_state_9", F.set_integer(c, sea, 1, &nine));
+    F.free_instance(c);
+
+    c = instantiate("misuse", uri, 0);
+    report("sea_state_1_without_overrides", F.set_integer(c, sea, 1, &one));
+    F.free_instance(c);
+
+    c = ship_ready("misuse", uri, 5, 1, PI / 2);
+    report("nan_true_wind", F.set_real(c, wind, 1, &nan));
+    F.free_instance(c);
+
+    c = ship_ready("misuse", uri, 5, 1, PI / 2);
+    const fmi2Real three = 3.0;
+    report("fixed_after_initialization", F.set_real(c, speed, 1, &three));
+    F.free_instance(c);
+
+    c = ship_ready("misuse", uri, 5, 1, PI / 2);
+    const fmi2ValueReference unknown[] = {999}, roll[] = {SHIP_OUT[0]};
+    report("unknown_value_reference", F.get_real(c, unknown, 1, &v));
+    F.free_instance(c);
+
+    c = ship_ready("misuse", uri, 5, 1, PI / 2);
+    report("set_output", F.set_real(c, roll, 1, &v));
+    F.free_instance(c);
+
+    c = instantiate("misuse", uri, 0);
+    report("start_beyond_time_range", F.setup(c, 0, 0.0, 1e300, 0, 0.0));
+    F.free_instance(c);
+
+    c = ship_ready("misuse", uri, 5, 1, PI / 2);
+    fmi2FMUstate s = NULL;
+    fmi2Byte junk[64];
+    for (int k = 0; k < 64; k++) junk[k] = (fmi2Byte)(k * 37 + 11);
+    report("deserialize_junk", F.deserialize(c, junk, sizeof junk, &s));
+    F.free_instance(c);
+
+    c = F.instantiate("misuse", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", uri, &CALLBACKS, 0, 0);
+    report("wrong_guid", c == NULL ? -1 : 0);
+    c = F.instantiate("misuse", fmi2ModelExchange, FMU_GUID, uri, &CALLBACKS, 0, 0);
+    report("model_exchange", c == NULL ? -1 : 0);
+    printf("done\n");
+    return 0;
+}
+
 #define LOAD(field, name)                                                     \
     do {                                                                      \
         *(void **)&F.field = lib_sym(lib, name);                              \
@@ -339,8 +465,12 @@ static int misuse(const char *uri) {
     } while (0)
 
 int main(int argc, char **argv) {
-    if (argc != 5 || (strcmp(argv[4], "run") && strcmp(argv[4], "misuse"))) {
-        fprintf(stderr, "usage: %s FMU-BINARY RESOURCE-URI GUID run|misuse\n", argv[0]);
+    static const char *const MODES[] = {"run", "misuse", "ship-run", "ship-misuse"};
+    int mode = -1;
+    for (int k = 0; argc == 5 && k < (int)N(MODES); k++)
+        if (strcmp(argv[4], MODES[k]) == 0) mode = k;
+    if (mode < 0) {
+        fprintf(stderr, "usage: %s FMU-BINARY RESOURCE-URI GUID run|misuse|ship-run|ship-misuse\n", argv[0]);
         return 2;
     }
     FMU_GUID = argv[3];
@@ -369,7 +499,8 @@ int main(int argc, char **argv) {
     LOAD(deserialize, "fmi2DeSerializeFMUstate");
     LOAD(do_step, "fmi2DoStep");
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
-    int rc = strcmp(argv[4], "run") == 0 ? run(argv[2]) : misuse(argv[2]);
+    int (*const scenario[])(const char *) = {run, misuse, ship_run, ship_misuse};
+    int rc = scenario[mode](argv[2]);
     fflush(stdout);
     lib_close(lib);
     return rc;
