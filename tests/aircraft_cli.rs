@@ -113,3 +113,30 @@ fn compare_draws_free_and_lashed_curves_for_each_aircraft() {
         assert!(of("true").iter().zip(of("false")).all(|(l, f)| *l > f), "{a}");
     }
 }
+
+#[test]
+fn a_shipped_name_works_from_any_folder_for_simulate_out_columns_too() {
+    // `--aircraft nh90` outside the repository: no file of that name, the shipped data is read, and the
+    // CSV's columns are the NH90's gear (nose wheel) and lashings, not the SH-2F's
+    let dir = common::scratch_dir("aircraft-cli", "shipped-name");
+    let out = dir.join("nh90.csv");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_helideck"))
+        .args(["simulate", "--aircraft", "nh90", "--out", out.to_str().unwrap()])
+        .current_dir(&dir)
+        .output()
+        .expect("run helideck");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let header = std::fs::read_to_string(&out).unwrap().lines().next().unwrap_or_default().to_string();
+    for name in ["gear.nose.normalForce", "gear.right.normalForce", "lashing.fwd_port.tension"] {
+        assert!(header.split(',').any(|c| c == name), "{name} not among {header}");
+    }
+    assert!(!header.contains("gear.tail"), "the SH-2F's tail wheel in the NH90's columns: {header}");
+    // a name that is neither a file nor shipped is refused naming it
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_helideck"))
+        .args(["simulate", "--aircraft", "nh91"])
+        .current_dir(&dir)
+        .output()
+        .expect("run helideck");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("nh91"));
+}

@@ -2,7 +2,7 @@
 //! steps it (one quasi-steady assessment per sample, the limit search seeded by the previous step), and the summary
 //! an analyst reads (first slide, first lift-off, time at risk, minimum margins, events per hour).
 
-use crate::model::{Aircraft, DeckState, Status, StepError, StepResult, StepSettings, Stepper};
+use crate::model::{Aircraft, DeckState, Status, StepError, StepOutputs, StepResult, StepSettings, Stepper};
 
 /// One input sample: time and the FMU inputs held from it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,49 +26,15 @@ impl Record {
     }
 
     /// What the FMU reports for this step: the dynamic mode's motion where it ran, else the quasi-steady
-    /// verdict.
-    pub fn reported(&self) -> Reported {
-        match &self.result.dynamic {
-            Some(d) => Reported {
-                slide_active: d.slide_active,
-                liftoff_active: d.liftoff_active,
-                status: d.status,
-                slide_margin: d.slide_margin,
-                liftoff_margin: d.liftoff_margin,
-                securing_margin: d.securing_margin,
-            },
-            None => {
-                let a = &self.result.assessment;
-                Reported {
-                    slide_active: a.slide_active,
-                    liftoff_active: a.liftoff_active,
-                    status: a.status,
-                    slide_margin: a.margins.slide,
-                    liftoff_margin: a.margins.liftoff,
-                    securing_margin: a.securing_margin,
-                }
-            }
-        }
+    /// verdict (the model's one view of a step's outputs).
+    pub fn reported(&self) -> StepOutputs<'_> {
+        self.result.outputs()
     }
 
     /// The reported contact forces (deck on helicopter, H axes), file order.
     pub fn gear_forces(&self) -> &[nalgebra::Vector3<f64>] {
-        match &self.result.dynamic {
-            Some(d) => &d.gear_force_n[..d.gear_count],
-            None => self.result.assessment.gear_forces(),
-        }
+        self.result.outputs().gear_force_n
     }
-}
-
-/// The flags and margins an FMU step reports, whichever the mode.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Reported {
-    pub slide_active: bool,
-    pub liftoff_active: bool,
-    pub status: Status,
-    pub slide_margin: f64,
-    pub liftoff_margin: f64,
-    pub securing_margin: f64,
 }
 
 /// A sample the model refuses: its index in the record and the reason.

@@ -4,10 +4,9 @@
 //! unchanged (SI both sides). The tools use the same mapping, so `helideck simulate` writes exactly
 //! what the FMU reports.
 
-use crate::model::gear::Mask;
 use crate::model::{
-    Config, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError, StepResult,
-    StepSettings,
+    Config, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError, StepOutputs,
+    StepResult, StepSettings,
 };
 use nalgebra::Vector3;
 
@@ -155,45 +154,7 @@ pub fn validate(v: &Values) -> Result<(), InputError> {
 /// outputs (its [`super::table::Table`]'s). In the dynamic mode the motion's values replace the quasi-steady
 /// ones; `limit.*` stay the quasi-steady limit angles of the inputs (INTERFACE.md "Dynamic mode").
 pub fn write_outputs(v: &mut Values, result: &StepResult, layout: &Layout) {
-    let out = match &result.dynamic {
-        None => {
-            let a = &result.assessment;
-            Reported {
-                gear_force_n: a.gear_forces(),
-                tension_n: a.lashing_tensions(),
-                securing_margin: a.securing_margin,
-                attitude_rad: a.rotation_rad,
-                displacement_m: a.displacement_m,
-                velocity_mps: Vector3::zeros(),
-                slide_distance_m: 0.0,
-                slide_margin: a.margins.slide,
-                liftoff_margin: a.margins.liftoff,
-                slide_active: a.slide_active,
-                liftoff_active: a.liftoff_active,
-                // Quasi-steady mode: a tyre slips exactly when the lumped slide criterion is met (INTERFACE.md).
-                slipping: if a.slide_active { Mask::MAX } else { 0 },
-                liftoff_wheel: a.liftoff_wheel,
-                status: a.status as i32,
-            }
-        }
-        Some(d) => Reported {
-            gear_force_n: &d.gear_force_n[..d.gear_count],
-            tension_n: &d.tension_n[..d.lashing_count],
-            securing_margin: d.securing_margin,
-            attitude_rad: d.attitude_rpy_rad,
-            displacement_m: d.displacement_m,
-            velocity_mps: d.velocity_mps,
-            slide_distance_m: d.slide_distance_m,
-            slide_margin: d.slide_margin,
-            liftoff_margin: d.liftoff_margin,
-            slide_active: d.slide_active,
-            liftoff_active: d.liftoff_active,
-            slipping: d.slipping,
-            liftoff_wheel: d.liftoff_wheel,
-            status: d.status as i32,
-        },
-    };
-    out.write(v, layout);
+    write_step_outputs(v, &result.outputs(), layout);
     let limits = result.limits.as_ref();
     let (slide_roll, liftoff_roll) = limits.map_or((0.0, 0.0), |l| (l.slide_roll_rad, l.liftoff_roll_rad));
     v.real[slot::LIMIT_SLIDE_ROLL] = slide_roll;
@@ -201,61 +162,42 @@ pub fn write_outputs(v: &mut Values, result: &StepResult, layout: &Layout) {
     v.boolean[slot::LIMIT_VALID] = limits.is_some();
 }
 
-/// The outputs of one step, whichever mode computed them.
-struct Reported<'a> {
-    gear_force_n: &'a [Vector3<f64>],
-    tension_n: &'a [f64],
-    securing_margin: f64,
-    attitude_rad: Vector3<f64>,
-    displacement_m: Vector3<f64>,
-    velocity_mps: Vector3<f64>,
-    slide_distance_m: f64,
-    slide_margin: f64,
-    liftoff_margin: f64,
-    slide_active: bool,
-    liftoff_active: bool,
-    slipping: Mask,
-    liftoff_wheel: Option<usize>,
-    status: i32,
-}
-
-impl Reported<'_> {
-    fn write(&self, v: &mut Values, layout: &Layout) {
-        let r = &mut v.real;
-        // Every gear and lashing of the table is written: one the model does not report (a lashing not in
-        // force) reads 0, never a stale value.
-        for (i, slots) in layout.gear_force[..layout.gear_count].iter().enumerate() {
-            let f = self.gear_force_n.get(i).copied().unwrap_or_default();
-            r[slots[0]] = f.z;
-            r[slots[1]] = f.y;
-            r[slots[2]] = f.x;
-        }
-        for (j, s) in layout.lashing_tension[..layout.lashing_count].iter().enumerate() {
-            r[*s] = self.tension_n.get(j).copied().unwrap_or(0.0);
-        }
-        r[slot::SECURING_MARGIN] = self.securing_margin;
-        r[slot::HELO_ROLL] = self.attitude_rad.x;
-        r[slot::HELO_PITCH] = self.attitude_rad.y;
-        r[slot::HELO_YAW] = self.attitude_rad.z;
-        r[slot::HELO_X] = self.displacement_m.x;
-        r[slot::HELO_Y] = self.displacement_m.y;
-        r[slot::HELO_Z] = self.displacement_m.z;
-        r[slot::HELO_VX] = self.velocity_mps.x;
-        r[slot::HELO_VY] = self.velocity_mps.y;
-        r[slot::HELO_VZ] = self.velocity_mps.z;
-        r[slot::SLIDE_DISTANCE] = self.slide_distance_m;
-        r[slot::SLIDE_MARGIN] = self.slide_margin;
-        r[slot::LIFTOFF_MARGIN] = self.liftoff_margin;
-        let b = &mut v.boolean;
-        b[slot::SLIDE_ACTIVE] = self.slide_active;
-        b[slot::LIFTOFF_ACTIVE] = self.liftoff_active;
-        for (i, s) in layout.gear_slipping[..layout.gear_count].iter().enumerate() {
-            b[*s] = self.slipping & (1 << i) != 0;
-        }
-        let i = &mut v.integer;
-        i[slot::LIFTOFF_WHEEL] = self.liftoff_wheel.map_or(0, |w| w as i32 + 1);
-        i[slot::STATUS] = self.status;
+/// Writes a step's outputs into their slots.
+fn write_step_outputs(v: &mut Values, out: &StepOutputs, layout: &Layout) {
+    let r = &mut v.real;
+    // Every gear and lashing of the table is written: one the model does not report (a lashing not in
+    // force) reads 0, never a stale value.
+    for (i, slots) in layout.gear_force[..layout.gear_count].iter().enumerate() {
+        let f = out.gear_force_n.get(i).copied().unwrap_or_default();
+        r[slots[0]] = f.z;
+        r[slots[1]] = f.y;
+        r[slots[2]] = f.x;
     }
+    for (j, s) in layout.lashing_tension[..layout.lashing_count].iter().enumerate() {
+        r[*s] = out.tension_n.get(j).copied().unwrap_or(0.0);
+    }
+    r[slot::SECURING_MARGIN] = out.securing_margin;
+    r[slot::HELO_ROLL] = out.attitude_rad.x;
+    r[slot::HELO_PITCH] = out.attitude_rad.y;
+    r[slot::HELO_YAW] = out.attitude_rad.z;
+    r[slot::HELO_X] = out.displacement_m.x;
+    r[slot::HELO_Y] = out.displacement_m.y;
+    r[slot::HELO_Z] = out.displacement_m.z;
+    r[slot::HELO_VX] = out.velocity_mps.x;
+    r[slot::HELO_VY] = out.velocity_mps.y;
+    r[slot::HELO_VZ] = out.velocity_mps.z;
+    r[slot::SLIDE_DISTANCE] = out.slide_distance_m;
+    r[slot::SLIDE_MARGIN] = out.slide_margin;
+    r[slot::LIFTOFF_MARGIN] = out.liftoff_margin;
+    let b = &mut v.boolean;
+    b[slot::SLIDE_ACTIVE] = out.slide_active;
+    b[slot::LIFTOFF_ACTIVE] = out.liftoff_active;
+    for (i, s) in layout.gear_slipping[..layout.gear_count].iter().enumerate() {
+        b[*s] = out.slipping & (1 << i) != 0;
+    }
+    let i = &mut v.integer;
+    i[slot::LIFTOFF_WHEEL] = out.liftoff_wheel.map_or(0, |w| w as i32 + 1);
+    i[slot::STATUS] = out.status as i32;
 }
 
 /// The status output (0 secure .. 4 tipped over).

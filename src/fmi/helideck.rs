@@ -19,7 +19,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
 use super::binding;
 use super::instance::fnv1a;
 use super::log::Logger;
-use super::model::{FmiModel, TableVariable, ValueArrays};
+use super::model::{FmiModel, TableVariable};
 use super::snapshot;
 use super::table::Table;
 use super::uri;
@@ -74,34 +74,6 @@ pub fn load_aircraft(resource_location: &str) -> Result<(Aircraft, Table, u64, P
     let ac = Aircraft::from_toml_str(&text).map_err(|e| format!("aircraft data file {}: {e}", path.display()))?;
     let table = Table::new(&ac, text.as_bytes());
     Ok((ac, table, fnv1a(text.as_bytes()), path))
-}
-
-impl ValueArrays for Values {
-    fn zeroed() -> Values {
-        let mut v = Values::start();
-        v.real.fill(0.0);
-        v.integer.fill(0);
-        v.boolean.fill(false);
-        v
-    }
-    fn real(&self) -> &[f64] {
-        &self.real
-    }
-    fn real_mut(&mut self) -> &mut [f64] {
-        &mut self.real
-    }
-    fn integer(&self) -> &[i32] {
-        &self.integer
-    }
-    fn integer_mut(&mut self) -> &mut [i32] {
-        &mut self.integer
-    }
-    fn boolean(&self) -> &[bool] {
-        &self.boolean
-    }
-    fn boolean_mut(&mut self) -> &mut [bool] {
-        &mut self.boolean
-    }
 }
 
 /// Bytes of a [`StepMemory`] in an FMU state: the angle history (4 + 5 x 8), the limit seed (4 x (1 + 4))

@@ -30,6 +30,51 @@ pub trait ValueArrays: Copy + PartialEq + Debug {
     fn boolean_mut(&mut self) -> &mut [bool];
 }
 
+/// A model's values: `R` Real, `I` Integer and `B` Boolean slots, the one [`ValueArrays`] every model
+/// uses (a model names its sizes: `Slots<N_REAL, N_INTEGER, N_BOOLEAN>`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Slots<const R: usize, const I: usize, const B: usize> {
+    pub real: [f64; R],
+    pub integer: [i32; I],
+    pub boolean: [bool; B],
+}
+
+impl<const R: usize, const I: usize, const B: usize> Slots<R, I, B> {
+    /// The given start values in the first slots of each type, zero after them (outputs until computed,
+    /// slots a table does not use).
+    pub fn with_start(real: &[f64], integer: &[i32], boolean: &[bool]) -> Self {
+        let mut v = Self::zeroed();
+        v.real[..real.len()].copy_from_slice(real);
+        v.integer[..integer.len()].copy_from_slice(integer);
+        v.boolean[..boolean.len()].copy_from_slice(boolean);
+        v
+    }
+}
+
+impl<const R: usize, const I: usize, const B: usize> ValueArrays for Slots<R, I, B> {
+    fn zeroed() -> Self {
+        Slots { real: [0.0; R], integer: [0; I], boolean: [false; B] }
+    }
+    fn real(&self) -> &[f64] {
+        &self.real
+    }
+    fn real_mut(&mut self) -> &mut [f64] {
+        &mut self.real
+    }
+    fn integer(&self) -> &[i32] {
+        &self.integer
+    }
+    fn integer_mut(&mut self) -> &mut [i32] {
+        &mut self.integer
+    }
+    fn boolean(&self) -> &[bool] {
+        &self.boolean
+    }
+    fn boolean_mut(&mut self) -> &mut [bool] {
+        &mut self.boolean
+    }
+}
+
 /// One FMU's model over the generic layer. Every method that can refuse returns `Err(message)` in the
 /// FMU's words (variable names and values); the layer logs it, answers fmi2Error and enters the Error
 /// state. A method that refuses must leave the model as it was.

@@ -27,8 +27,8 @@ use crate::analysis::motion::{
 
 use super::instance::{Scalar, fnv1a};
 use super::log::Logger;
-use super::model::{FmiModel, TableVariable, ValueArrays};
-use super::variables::{Causality, VarType};
+use super::model::{FmiModel, Slots, TableVariable};
+use super::variables::{Causality, VarType, lookup_in, vr_index};
 
 // The generated table holds the XML's literals (pi/2 among them).
 #[allow(clippy::approx_constant, dead_code)]
@@ -45,42 +45,11 @@ pub const MODEL_DESCRIPTION_XML: &str =
     include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/shipmotion.xml"));
 
 /// Every variable's value, by type and slot.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ShipValues {
-    pub real: [f64; N_REAL],
-    pub integer: [i32; N_INTEGER],
-    pub boolean: [bool; N_BOOLEAN],
-}
+pub type ShipValues = Slots<N_REAL, N_INTEGER, N_BOOLEAN>;
 
-impl ShipValues {
-    /// The start values of modelDescription/shipmotion.xml (outputs zero until computed).
-    pub fn start() -> ShipValues {
-        ShipValues { real: generated::REAL_START, integer: generated::INTEGER_START, boolean: generated::BOOLEAN_START }
-    }
-}
-
-impl ValueArrays for ShipValues {
-    fn zeroed() -> ShipValues {
-        ShipValues { real: [0.0; N_REAL], integer: [0; N_INTEGER], boolean: [false; N_BOOLEAN] }
-    }
-    fn real(&self) -> &[f64] {
-        &self.real
-    }
-    fn real_mut(&mut self) -> &mut [f64] {
-        &mut self.real
-    }
-    fn integer(&self) -> &[i32] {
-        &self.integer
-    }
-    fn integer_mut(&mut self) -> &mut [i32] {
-        &mut self.integer
-    }
-    fn boolean(&self) -> &[bool] {
-        &self.boolean
-    }
-    fn boolean_mut(&mut self) -> &mut [bool] {
-        &mut self.boolean
-    }
+/// The start values of modelDescription/shipmotion.xml (outputs zero until computed).
+pub fn start_values() -> ShipValues {
+    ShipValues::with_start(&generated::REAL_START, &generated::INTEGER_START, &generated::BOOLEAN_START)
 }
 
 /// The fixed parameters that choose the record (bits of the Reals, so a cache hit is exact).
@@ -171,28 +140,8 @@ fn sample_time(end: f64, h: f64) -> f64 {
 
 impl ShipMotion {
     pub fn new() -> ShipMotion {
-        let variables: Vec<TableVariable> = VARIABLES
-            .iter()
-            .map(|v| TableVariable {
-                vr: v.vr,
-                name: v.name.to_string(),
-                ty: v.ty,
-                causality: v.causality,
-                variability: v.variability,
-                initial: v.initial,
-                start: v.start,
-                slot: v.slot,
-                unit: v.unit,
-                display_unit: v.display_unit,
-                min: v.min,
-                max: v.max,
-                description: v.description.to_string(),
-            })
-            .collect();
-        let mut index = vec![u16::MAX; variables.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0)];
-        for (i, v) in variables.iter().enumerate() {
-            index[v.vr as usize] = i as u16;
-        }
+        let variables: Vec<TableVariable> = VARIABLES.iter().map(|v| v.owned()).collect();
+        let index = vr_index(&variables);
         ShipMotion { base: ShipModel::frigate(), variables, index, generator: None }
     }
 
@@ -256,12 +205,11 @@ impl FmiModel for ShipMotion {
     }
 
     fn lookup(&self, vr: u32) -> Option<&TableVariable> {
-        let i = *self.index.get(usize::try_from(vr).ok()?)?;
-        self.variables.get(usize::from(i))
+        lookup_in(&self.variables, &self.index, vr)
     }
 
     fn start_values(&self) -> ShipValues {
-        ShipValues::start()
+        start_values()
     }
 
     fn reset(&mut self, _start: &ShipValues) -> Result<(), String> {

@@ -22,7 +22,7 @@ use crate::model::{Aircraft, GearLayout, MAX_GEAR, MAX_LASHING, STANDARD_GRAVITY
 
 use super::variables::{
     BOOLEAN_CAPACITY, Causality, N_BOOLEAN, N_REAL, REAL_CAPACITY, VARIABLES, Value, Values, VarType, Variable, factor,
-    vr,
+    lookup_in, vr, vr_index,
 };
 
 /// One row of an aircraft's table.
@@ -298,24 +298,6 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
     (v.start, v.max, None)
 }
 
-fn owned(v: &Variable) -> TableVariable {
-    Variable {
-        vr: v.vr,
-        name: v.name.to_string(),
-        ty: v.ty,
-        causality: v.causality,
-        variability: v.variability,
-        initial: v.initial,
-        start: v.start,
-        slot: v.slot,
-        unit: v.unit,
-        display_unit: v.display_unit,
-        min: v.min,
-        max: v.max,
-        description: v.description.to_string(),
-    }
-}
-
 impl Table {
     /// The table of the built-in SH-2F (the default FMU's).
     pub fn sh2f() -> Table {
@@ -343,7 +325,7 @@ impl Table {
         for (v, role) in VARIABLES.iter().zip(&roles) {
             match *role {
                 Role::Base => {
-                    let mut row = owned(v);
+                    let mut row = v.owned();
                     let (start, max, text) = base_override(ac, v, &gear_names);
                     row.start = start;
                     row.max = max;
@@ -355,7 +337,7 @@ impl Table {
                 Role::Gear(0, field) => {
                     for (i, name) in gear_names.iter().enumerate() {
                         let here = (i < default_gears.len()).then(|| default_row(Role::Gear(i, field))).flatten();
-                        let mut row = owned(v);
+                        let mut row = v.owned();
                         row.name = format!("gear.{name}.{}", field.suffix());
                         row.description = gear_description(ac, i, field);
                         match here {
@@ -379,7 +361,7 @@ impl Table {
                 }
                 Role::Lashing(0) => {
                     for (j, name) in lashing_names.iter().enumerate() {
-                        let mut row = owned(v);
+                        let mut row = v.owned();
                         row.name = format!("lashing.{name}.tension");
                         row.description = lashing_description(ac, j);
                         row.vr = LASHING_BLOCK_VR + j as u32;
@@ -398,11 +380,7 @@ impl Table {
             }
         }
         assert!(next_real <= REAL_CAPACITY && next_bool <= BOOLEAN_CAPACITY, "Values holds every aircraft's slots");
-        let max_vr = variables.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
-        let mut index = vec![u16::MAX; max_vr + 1];
-        for (i, v) in variables.iter().enumerate() {
-            index[v.vr as usize] = i as u16;
-        }
+        let index = vr_index(&variables);
         let mut start = Values::start();
         for v in &variables {
             match v.start {
@@ -433,8 +411,7 @@ impl Table {
 
     /// The variable with this value reference.
     pub fn lookup(&self, vr: u32) -> Option<&TableVariable> {
-        let i = *self.index.get(usize::try_from(vr).ok()?)?;
-        self.variables.get(usize::from(i))
+        lookup_in(&self.variables, &self.index, vr)
     }
 
     /// The variable with this name.
@@ -462,7 +439,7 @@ mod tests {
         let t = Table::sh2f();
         assert_eq!(t.variables.len(), VARIABLES.len());
         for (a, b) in t.variables.iter().zip(VARIABLES.iter()) {
-            assert_eq!(a, &owned(b), "{}", b.name);
+            assert_eq!(a, &b.owned(), "{}", b.name);
         }
         assert_eq!(t.guid, super::super::variables::GUID, "the committed GUID is the hash of sh2f.toml");
         assert_eq!(t.start_values(), Values::start());

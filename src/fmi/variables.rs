@@ -106,6 +106,42 @@ pub struct Variable<S = &'static str> {
     pub description: S,
 }
 
+impl Variable {
+    /// The row with owned names, for a runtime table.
+    pub fn owned(&self) -> Variable<String> {
+        Variable {
+            vr: self.vr,
+            name: self.name.to_string(),
+            ty: self.ty,
+            causality: self.causality,
+            variability: self.variability,
+            initial: self.initial,
+            start: self.start,
+            slot: self.slot,
+            unit: self.unit,
+            display_unit: self.display_unit,
+            min: self.min,
+            max: self.max,
+            description: self.description.to_string(),
+        }
+    }
+}
+
+/// Position in `variables` of each value reference (`u16::MAX`: none), for [`lookup_in`].
+pub fn vr_index<S>(variables: &[Variable<S>]) -> Vec<u16> {
+    let mut index = vec![u16::MAX; variables.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0)];
+    for (i, v) in variables.iter().enumerate() {
+        index[v.vr as usize] = i as u16;
+    }
+    index
+}
+
+/// The variable with value reference `vr`, through its table's [`vr_index`].
+pub fn lookup_in<'a, S>(variables: &'a [Variable<S>], index: &[u16], vr: u32) -> Option<&'a Variable<S>> {
+    let i = *index.get(usize::try_from(vr).ok()?)?;
+    variables.get(usize::from(i))
+}
+
 use crate::model::{MAX_GEAR, MAX_LASHING};
 
 /// A unit's display units: (name, factor, offset), display value = factor * SI value + offset.
@@ -180,21 +216,11 @@ pub const BOOLEAN_CAPACITY: usize = N_BOOLEAN + MAX_GEAR;
 
 /// Every variable's value, by type and slot. Plain arrays sized for any aircraft (no allocation per step):
 /// copying one is an FMU state.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Values {
-    pub real: [f64; REAL_CAPACITY],
-    pub integer: [i32; INTEGER_CAPACITY],
-    pub boolean: [bool; BOOLEAN_CAPACITY],
-}
+pub type Values = super::model::Slots<REAL_CAPACITY, INTEGER_CAPACITY, BOOLEAN_CAPACITY>;
 
 impl Values {
     /// The default table's start values; outputs and the slots it does not use are zero until computed.
     pub fn start() -> Values {
-        let mut v =
-            Values { real: [0.0; REAL_CAPACITY], integer: [0; INTEGER_CAPACITY], boolean: [false; BOOLEAN_CAPACITY] };
-        v.real[..N_REAL].copy_from_slice(&REAL_START);
-        v.integer[..N_INTEGER].copy_from_slice(&INTEGER_START);
-        v.boolean[..N_BOOLEAN].copy_from_slice(&BOOLEAN_START);
-        v
+        Values::with_start(&REAL_START, &INTEGER_START, &BOOLEAN_START)
     }
 }

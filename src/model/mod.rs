@@ -38,4 +38,4 @@ pub use limits::{
     Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
     limit_angles_by_grid, limit_angles_with,
 };
-pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepResult, StepSettings, Stepper};
+pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepOutputs, StepResult, StepSettings, Stepper};

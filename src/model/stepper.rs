@@ -8,11 +8,14 @@
 //! helicopter's motion over the step (MODEL.md section 9, [`super::dynamic`]), which starts at the first
 //! step from its inputs. A step that is refused changes nothing.
 
+use nalgebra::Vector3;
+
 use super::aircraft::{Aircraft, DataError};
 use super::conditions::{Config, DeckState, Field, InputError};
-use super::criteria::{Assessment, assess_with};
+use super::criteria::{Assessment, Status, assess_with};
 use super::dynamic::{DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
 use super::equilibrium::Support;
+use super::gear::Mask;
 use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
 
 /// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
@@ -125,6 +128,76 @@ pub struct StepResult {
     pub dynamic: Option<DynamicReport>,
     /// The helicopter tipped over during this step (dynamic mode; reported once).
     pub tipped_now: bool,
+}
+
+/// What one step reports, whichever the mode: the dynamic mode's motion where it ran, else the
+/// quasi-steady verdict (INTERFACE.md "Outputs" and "Dynamic mode"). The FMU writes it into its output
+/// slots; `helideck simulate` summarises it: both read this one view.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepOutputs<'a> {
+    /// Contact forces, deck on helicopter, H axes, file order.
+    pub gear_force_n: &'a [Vector3<f64>],
+    /// Lashing tensions, file order (zero when slack or not lashed).
+    pub tension_n: &'a [f64],
+    pub securing_margin: f64,
+    /// Helicopter attitude (roll, pitch, yaw) and c.g. displacement and velocity relative to the deck.
+    pub attitude_rad: Vector3<f64>,
+    pub displacement_m: Vector3<f64>,
+    pub velocity_mps: Vector3<f64>,
+    /// How far the tyre patches have slid (dynamic mode; 0 quasi-steady).
+    pub slide_distance_m: f64,
+    pub slide_margin: f64,
+    pub liftoff_margin: f64,
+    pub slide_active: bool,
+    pub liftoff_active: bool,
+    /// Tyres slipping, bit i for contact point i (quasi-steady: every tyre exactly when the lumped slide
+    /// criterion is met).
+    pub slipping: Mask,
+    pub liftoff_wheel: Option<usize>,
+    pub status: Status,
+}
+
+impl StepResult {
+    /// The step's outputs, whichever mode computed them.
+    pub fn outputs(&self) -> StepOutputs<'_> {
+        match &self.dynamic {
+            None => {
+                let a = &self.assessment;
+                StepOutputs {
+                    gear_force_n: a.gear_forces(),
+                    tension_n: a.lashing_tensions(),
+                    securing_margin: a.securing_margin,
+                    attitude_rad: a.rotation_rad,
+                    displacement_m: a.displacement_m,
+                    velocity_mps: Vector3::zeros(),
+                    slide_distance_m: 0.0,
+                    slide_margin: a.margins.slide,
+                    liftoff_margin: a.margins.liftoff,
+                    slide_active: a.slide_active,
+                    liftoff_active: a.liftoff_active,
+                    slipping: if a.slide_active { Mask::MAX } else { 0 },
+                    liftoff_wheel: a.liftoff_wheel,
+                    status: a.status,
+                }
+            }
+            Some(d) => StepOutputs {
+                gear_force_n: &d.gear_force_n[..d.gear_count],
+                tension_n: &d.tension_n[..d.lashing_count],
+                securing_margin: d.securing_margin,
+                attitude_rad: d.attitude_rpy_rad,
+                displacement_m: d.displacement_m,
+                velocity_mps: d.velocity_mps,
+                slide_distance_m: d.slide_distance_m,
+                slide_margin: d.slide_margin,
+                liftoff_margin: d.liftoff_margin,
+                slide_active: d.slide_active,
+                liftoff_active: d.liftoff_active,
+                slipping: d.slipping,
+                liftoff_wheel: d.liftoff_wheel,
+                status: d.status,
+            },
+        }
+    }
 }
 
 /// Why a step is refused.

@@ -58,33 +58,37 @@ impl From<std::io::Error> for ToolError {
     }
 }
 
+/// The text of an aircraft data file, or of the shipped data for a shipped name (`sh2f`, `sh60b`, `nh90`)
+/// that is not a file; a file that cannot be read, or is not UTF-8, is refused (exit 2) naming it.
+fn aircraft_text(p: &std::path::Path) -> Result<std::borrow::Cow<'static, str>, ToolError> {
+    if !p.exists() {
+        if let Some((_, text)) = helideck::model::SHIPPED.iter().find(|(n, _)| p.as_os_str() == *n) {
+            return Ok(std::borrow::Cow::Borrowed(text));
+        }
+    }
+    let bytes = std::fs::read(p).map_err(|e| ToolError::input(format!("{}: {e}", p.display())))?;
+    let text =
+        String::from_utf8(bytes).map_err(|e| ToolError::input(format!("{}: not UTF-8 text: {e}", p.display())))?;
+    Ok(std::borrow::Cow::Owned(text))
+}
+
 /// Reads an aircraft data file, or the built-in SH-2F when `path` is `None`; a shipped name (`sh2f`, `sh60b`,
 /// `nh90`) that is not a file reads the shipped data.
 pub fn load_aircraft(path: Option<&std::path::Path>) -> Result<helideck::model::Aircraft, ToolError> {
     match path {
         None => Ok(helideck::model::Aircraft::sh2f()),
-        Some(p) if !p.exists() && helideck::model::SHIPPED.iter().any(|(n, _)| p.as_os_str() == *n) => {
-            let text = helideck::model::SHIPPED.iter().find(|(n, _)| p.as_os_str() == *n).map_or("", |(_, t)| t);
-            helideck::model::Aircraft::from_toml_str(text)
-                .map_err(|e| ToolError::new(format!("shipped {}: {e}", p.display())))
-        }
-        Some(p) => {
-            let text = std::fs::read_to_string(p).map_err(|e| ToolError::input(format!("{}: {e}", p.display())))?;
-            helideck::model::Aircraft::from_toml_str(&text)
-                .map_err(|e| ToolError::input(format!("{}: {e}", p.display())))
-        }
+        Some(p) => helideck::model::Aircraft::from_toml_str(&aircraft_text(p)?)
+            .map_err(|e| ToolError::input(format!("{}: {e}", p.display()))),
     }
 }
 
-/// The variable table of the FMU for an aircraft data file, or the built-in SH-2F's when `path` is `None`
-/// (the columns of `helideck simulate --out`, the variables of `helideck package --aircraft`).
+/// The variable table of the FMU for an aircraft data file (or shipped name, as [`load_aircraft`]), or the
+/// built-in SH-2F's when `path` is `None` (the columns of `helideck simulate --out`).
 pub fn aircraft_table(path: Option<&std::path::Path>) -> Result<helideck::fmi::Table, ToolError> {
     match path {
         None => Ok(helideck::fmi::Table::sh2f()),
         Some(p) => {
-            let bytes = std::fs::read(p).map_err(|e| ToolError::input(format!("{}: {e}", p.display())))?;
-            let text = String::from_utf8(bytes)
-                .map_err(|e| ToolError::input(format!("{}: not UTF-8 text: {e}", p.display())))?;
+            let text = aircraft_text(p)?;
             let ac = helideck::model::Aircraft::from_toml_str(&text)
                 .map_err(|e| ToolError::input(format!("{}: {e}", p.display())))?;
             Ok(helideck::fmi::Table::new(&ac, text.as_bytes()))
