@@ -135,8 +135,10 @@ def test_the_harness_value_references_are_the_model_descriptions(fmu2):
     assert array("INT_OUT") == [vr[n] for n in h.INT_OUTPUTS]
     enum = dict(re.findall(r"(\w+) = (\d+)", re.search(r"enum \{ ROLL[^}]*\}", src).group(0)))
     names = {"ROLL": "ship.roll", "ROLL_RATE": "ship.rollRate", "WIND_SPEED": "wind.speed",
-             "WIND_DIRECTION": "wind.direction", "FRICTION": "deck.friction", "ROTOR_STATE": "rotor.state"}
+             "WIND_DIRECTION": "wind.direction", "FRICTION": "deck.friction", "ROTOR_STATE": "rotor.state",
+             "MODEL_MODE": "model.mode"}
     assert {k: int(v) for k, v in enum.items()} == {k: vr[n] for k, n in names.items()}
+    assert array("DYN_OUT") == [vr[n] for n in ("helo.vx", "helo.vy", "helo.vz", "slide.distance")]
 
 
 def test_the_fmu_ships_both_platforms_and_passes_fmpy_validate(fmu2):
@@ -234,6 +236,45 @@ def test_the_win64_binary_under_wine_gives_the_linux64_outputs(built, guid):
     with REPORT.open("a") as f:
         f.write(f"wine vs linux64: {values} real outputs over {len(a)} lines, worst relative difference "
                 f"{worst:.3e}{'' if where is None else f' at {where}'}\n")
+
+
+def test_the_win64_binary_in_the_dynamic_mode_gives_the_linux64_motion(built, guid):
+    """The same ramp with model.mode = 2: the helicopter's motion (tyres, slide, the dynamic FMU state)
+    through the DLL under wine equals the linux64 binary's to 1e-9 of each column's scale."""
+    linux = run_linux(built, guid, "dynamic-run")
+    assert linux.returncode == 0, linux.stderr[-2000:]
+    wine = run_wine(built, guid, "dynamic-run")
+    assert wine.returncode == 0, wine.stderr[-3000:]
+    a, b = parsed(linux.stdout), parsed(wine.stdout)
+    assert [r[:2] for r in a] == [r[:2] for r in b] and a[-1] == ["done"]
+    rows = [(ra, rb) for ra, rb in zip(a, b) if len(ra) > 2]
+    n_real = len(h.REAL_OUTPUTS) + 4  # helo.vx, helo.vy, helo.vz, slide.distance after the others
+    scale = [max(abs(float(ra[2 + k])) for ra, _ in rows) for k in range(n_real)]
+    worst = 0.0
+    for ra, rb in rows:
+        assert ra[2 + n_real:] == rb[2 + n_real:], ("flags and integers differ", ra, rb)
+        for k in range(n_real):
+            x, y = float(ra[2 + k]), float(rb[2 + k])
+            assert math.isfinite(x) and math.isfinite(y), (ra, rb)
+            if scale[k] > 0:
+                worst = max(worst, abs(x - y) / scale[k])
+    assert worst <= REL_TOL, f"worst difference {worst:.3e} of the column's scale"
+    # the motion means something: the slide starts where the quasi-steady criterion says (17.17 deg on
+    # this 1 deg/s ramp, README), and from then the patches' travel only grows
+    ramp = [r for r in a if r[0] == "ramp"]
+    slide_col = 2 + n_real
+    first = next(float(r[1]) for r in ramp if r[slide_col] == "1")
+    assert 16.5 < first < 18.5, first
+    distance = [float(r[2 + n_real - 1]) for r in ramp]
+    assert distance[int(first / 0.1) - 10] < 0.05 and distance[-1] > 10.0, (distance[:5], distance[-1])
+    assert all(d1 >= d0 for d0, d1 in zip(distance, distance[1:]))
+    for label in ("restored", "deserialized"):
+        repeat = [r for r in a if r[0] == label]
+        by_t = {r[1]: r for r in ramp}
+        assert len(repeat) == 30 and all(r[2:] == by_t[r[1]][2:] for r in repeat), label
+    with REPORT.open("a") as f:
+        f.write(f"dynamic mode, wine vs linux64: {len(rows) * n_real} real outputs, worst difference "
+                f"{worst:.3e} of the column's scale\n")
 
 
 #: README misuse table rows the harness exercises: status (fmi2Error = 3; -1 = fmi2Instantiate gave NULL)

@@ -12,6 +12,7 @@
  * serialized, deserialized into a second instance and stepped there; terminate, free. Every output after
  * every step is printed as `label t value...` with %.17g, so that the two platforms' lines can be compared
  * number by number (tests/python/test_win64.py).
+ * `dynamic-run`: the same in the dynamic mode (model.mode = 2), helo.vx/vy/vz and slide.distance added.
  * `misuse`: the rows of the README's misuse table that need no Python, one fresh instance each, printed
  * as `misuse NAME STATUS LAST-LOGGED-MESSAGE`.
  * `ship-run`: the shipmotion FMU in sea state 6, heading to the waves 60 deg (from the port quarter),
@@ -118,10 +119,14 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 static const fmi2CallbackFunctions CALLBACKS = {logger, calloc, free, NULL, NULL};
 
 /* value references (modelDescription.xml) */
-enum { ROLL = 0, ROLL_RATE = 2, WIND_SPEED = 9, WIND_DIRECTION = 10, FRICTION = 12, ROTOR_STATE = 16 };
+enum { ROLL = 0, ROLL_RATE = 2, WIND_SPEED = 9, WIND_DIRECTION = 10, FRICTION = 12, ROTOR_STATE = 16, MODEL_MODE = 50 };
 static const fmi2ValueReference REAL_OUT[] = {24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 40, 43, 44, 45};
 static const fmi2ValueReference BOOL_OUT[] = {39, 41, 46};
 static const fmi2ValueReference INT_OUT[] = {42, 47};
+/* the dynamic mode's own outputs: helo.vx, helo.vy, helo.vz, slide.distance */
+static const fmi2ValueReference DYN_OUT[] = {53, 54, 55, 56};
+/* `dynamic-run`: the `run` scenario with model.mode = 2 */
+static int DYNAMIC = 0;
 #define N(a) (sizeof(a) / sizeof((a)[0]))
 
 /* shipmotion value references (modelDescription/shipmotion.xml) */
@@ -154,6 +159,11 @@ static void print_outputs(fmi2Component c, const char *label, double t) {
     CHECK(F.get_integer(c, INT_OUT, N(INT_OUT), i));
     printf("%s %.17g", label, t);
     for (size_t k = 0; k < N(REAL_OUT); k++) printf(" %.17g", r[k]);
+    if (DYNAMIC) {
+        fmi2Real d[N(DYN_OUT)];
+        CHECK(F.get_real(c, DYN_OUT, N(DYN_OUT), d));
+        for (size_t k = 0; k < N(DYN_OUT); k++) printf(" %.17g", d[k]);
+    }
     for (size_t k = 0; k < N(BOOL_OUT); k++) printf(" %d", b[k]);
     for (size_t k = 0; k < N(INT_OUT); k++) printf(" %d", i[k]);
     printf("\n");
@@ -184,6 +194,11 @@ static void initialize(fmi2Component c) {
     const fmi2ValueReference vr[] = {FRICTION};
     const fmi2Real v[] = {0.5};
     CHECK(F.set_real(c, vr, 1, v));
+    if (DYNAMIC) {
+        const fmi2ValueReference mode[] = {MODEL_MODE};
+        const fmi2Integer two = 2;
+        CHECK(F.set_integer(c, mode, 1, &two));
+    }
     CHECK(F.exit_init(c));
 }
 
@@ -465,12 +480,13 @@ static int ship_misuse(const char *uri) {
     } while (0)
 
 int main(int argc, char **argv) {
-    static const char *const MODES[] = {"run", "misuse", "ship-run", "ship-misuse"};
+    static const char *const MODES[] = {"run", "misuse", "ship-run", "ship-misuse", "dynamic-run"};
     int mode = -1;
     for (int k = 0; argc == 5 && k < (int)N(MODES); k++)
         if (strcmp(argv[4], MODES[k]) == 0) mode = k;
     if (mode < 0) {
-        fprintf(stderr, "usage: %s FMU-BINARY RESOURCE-URI GUID run|misuse|ship-run|ship-misuse\n", argv[0]);
+        fprintf(stderr, "usage: %s FMU-BINARY RESOURCE-URI GUID run|misuse|dynamic-run|ship-run|ship-misuse\n",
+                argv[0]);
         return 2;
     }
     FMU_GUID = argv[3];
@@ -499,7 +515,8 @@ int main(int argc, char **argv) {
     LOAD(deserialize, "fmi2DeSerializeFMUstate");
     LOAD(do_step, "fmi2DoStep");
     setvbuf(stdout, NULL, _IOFBF, 1 << 16);
-    int (*const scenario[])(const char *) = {run, misuse, ship_run, ship_misuse};
+    int (*const scenario[])(const char *) = {run, misuse, ship_run, ship_misuse, run};
+    DYNAMIC = mode == 4;
     int rc = scenario[mode](argv[2]);
     fflush(stdout);
     lib_close(lib);
