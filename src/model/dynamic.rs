@@ -51,7 +51,7 @@ use super::aero::{AeroInputs, aero_load_rotated};
 use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
 use super::criteria::{MARGIN_FLOOR, Status};
-use super::equilibrium::Prepared;
+use super::equilibrium::{Prepared, Support, instant_parts};
 use super::frames::{DeckFrame, STANDARD_GRAVITY, skew};
 use super::gear::{self, MAX_GEAR, MAX_LASHING, Mask};
 
@@ -320,8 +320,14 @@ struct Eval {
 
 impl<'a> Plant<'a> {
     pub fn new(ac: &'a Aircraft, cfg: &Config, deck: &DeckState) -> Plant<'a> {
-        let prepared = Prepared::new(ac, cfg, deck);
-        let gears = &prepared.gears;
+        Plant::on(ac, cfg, &Support::new(ac, cfg), deck)
+    }
+
+    /// The plant on a gear already built for `cfg` (the stepping core keeps one per configuration): equal
+    /// field for field to [`Plant::new`].
+    pub fn on(ac: &'a Aircraft, cfg: &Config, support: &Support, deck: &DeckState) -> Plant<'a> {
+        let (_, _, aero, has_air) = instant_parts(ac, cfg, deck);
+        let gears = &support.gears;
         let n = gears.len();
         let mut contacts = [Contact {
             p: Vector3::zeros(),
@@ -370,7 +376,7 @@ impl<'a> Plant<'a> {
         let mass = ac.mass_kg();
         let inertia = ac.inertia_kgm2;
         let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
-        let (stiffness, omega_max, damping_max) = mode_bounds(&prepared, &contacts[..n], mass, &inertia);
+        let (stiffness, omega_max, damping_max) = mode_bounds(support, &contacts[..n], mass, &inertia);
         Plant {
             n,
             contacts,
@@ -388,9 +394,9 @@ impl<'a> Plant<'a> {
             omega_h: frame.d_to_h * Vector3::new(deck.roll_rate_radps, deck.pitch_rate_radps, 0.0),
             alpha_h: frame.d_to_h * Vector3::new(deck.roll_accel_radps2, deck.pitch_accel_radps2, 0.0),
             r_s_h: frame.d_to_h * cfg.spot_m + Vector3::new(0.0, 0.0, ac.cg_height_m()),
-            aero: prepared.aero,
-            wind_h: prepared.aero.air_h_mps,
-            has_air: prepared.has_air,
+            aero,
+            wind_h: aero.air_h_mps,
+            has_air,
             stiffness,
             omega_max,
             damping_max,
@@ -865,14 +871,14 @@ fn clamp(m: f64) -> f64 {
 /// Gershgorin bounds of the stiffest mode `w` (rad/s) of `M^-1/2 K M^-1/2` and of the damping rate
 /// `M^-1/2 C M^-1/2` (1/s), `M = diag(m, m, m, Ixx, Iyy, Izz)`, over every gear and lashing spring.
 fn mode_bounds(
-    prepared: &Prepared<'_>,
+    support: &Support,
     contacts: &[Contact],
     mass: f64,
     inertia: &Vector3<f64>,
 ) -> (Matrix6<f64>, f64, f64) {
-    let gears = prepared.gears.as_slice();
+    let gears = support.gears.as_slice();
     let mut k = gear::gear_stiffness(gears, gear::all(gears.len()));
-    gear::add_lashing_stiffness(&mut k, prepared.lashings.as_slice(), gear::all(prepared.lashings.len()));
+    gear::add_lashing_stiffness(&mut k, support.lashings.as_slice(), gear::all(support.lashings.len()));
     let mut c = Matrix6::zeros();
     for ct in contacts {
         let g = gear::Gear { point_m: ct.p, stiffness_npm: Vector3::new(ct.ct.x, ct.ct.y, ct.cz), preload_n: 0.0 };

@@ -175,7 +175,7 @@ impl Support {
 
 /// The parts of an instant that depend on the deck state: gravity and inertia, the aerodynamic inputs, and
 /// whether there is air to iterate on.
-fn instant_parts<'a>(
+pub(crate) fn instant_parts<'a>(
     ac: &'a Aircraft,
     cfg: &Config,
     deck: &DeckState,

@@ -385,7 +385,7 @@ impl Stepper {
         let mut tipped_now = false;
         if let Mode::Dynamic(params) = &settings.mode {
             params.validate()?;
-            let plant = Plant::new(&self.aircraft, cfg, &deck);
+            let plant = Plant::on(&self.aircraft, cfg, support, &deck);
             plant.check_step(params.step_s)?;
             let mut state =
                 if memory.dynamic.started { memory.dynamic } else { plant.start(&self.aircraft, cfg, &deck, params) };
