@@ -123,6 +123,22 @@ def parsed(out: str) -> list[list[str]]:
     return [line.split() for line in out.splitlines() if line.strip()]
 
 
+def worst_of_column_scale(a: list[list[str]], b: list[list[str]], columns: range) -> float:
+    """The largest |linux - win| over the rows of two harness outputs, each relative to its column's
+    largest magnitude over the run (values that are 1e-17 noise about zero are not relative errors);
+    every value must be finite."""
+    rows = [(ra, rb) for ra, rb in zip(a, b) if len(ra) > max(columns)]
+    scale = {k: max(abs(float(ra[k])) for ra, _ in rows) for k in columns}
+    worst = 0.0
+    for ra, rb in rows:
+        for k in columns:
+            x, y = float(ra[k]), float(rb[k])
+            assert math.isfinite(x) and math.isfinite(y), (ra, rb)
+            if scale[k] > 0:
+                worst = max(worst, abs(x - y) / scale[k])
+    return worst
+
+
 def test_the_harness_value_references_are_the_model_descriptions(fmu2):
     """tests/wine/harness.c names its value references by number: they must be modelDescription.xml's."""
     from fmpy import read_model_description
@@ -249,15 +265,8 @@ def test_the_win64_binary_in_the_dynamic_mode_gives_the_linux64_motion(built, gu
     assert [r[:2] for r in a] == [r[:2] for r in b] and a[-1] == ["done"]
     rows = [(ra, rb) for ra, rb in zip(a, b) if len(ra) > 2]
     n_real = len(h.REAL_OUTPUTS) + 4  # helo.vx, helo.vy, helo.vz, slide.distance after the others
-    scale = [max(abs(float(ra[2 + k])) for ra, _ in rows) for k in range(n_real)]
-    worst = 0.0
-    for ra, rb in rows:
-        assert ra[2 + n_real:] == rb[2 + n_real:], ("flags and integers differ", ra, rb)
-        for k in range(n_real):
-            x, y = float(ra[2 + k]), float(rb[2 + k])
-            assert math.isfinite(x) and math.isfinite(y), (ra, rb)
-            if scale[k] > 0:
-                worst = max(worst, abs(x - y) / scale[k])
+    assert all(ra[2 + n_real:] == rb[2 + n_real:] for ra, rb in rows), "flags and integers differ"
+    worst = worst_of_column_scale(a, b, range(2, 2 + n_real))
     assert worst <= REL_TOL, f"worst difference {worst:.3e} of the column's scale"
     # the motion means something: the slide starts where the quasi-steady criterion says (17.17 deg on
     # this 1 deg/s ramp, README), and from then the patches' travel only grows
@@ -421,11 +430,9 @@ def test_the_shipmotion_dll_under_wine_gives_the_linux64_records(ship_built):
     assert [r[:2] for r in a] == [r[:2] for r in b] and a[-1] == ["done"]
     rows = {label: [r for r in a if r[0] == label] for label in ("ship", "restored", "deserialized")}
     assert len(rows["ship"]) == 600 and len(rows["restored"]) == len(rows["deserialized"]) == 20
-    # each column against its own scale over the run (beam-free components are 1e-17 noise)
-    numeric = lambda rs: [[float(x) for x in r[2:]] for r in rs]  # noqa: E731
-    la, lb = numeric([r for r in a if len(r) > 2]), numeric([r for r in b if len(r) > 2])
-    scale = [max(abs(r[k]) for r in la) for k in range(len(la[0]))]
-    worst = max(abs(x - y) / s for ra, rb in zip(la, lb) for x, y, s in zip(ra, rb, scale) if s > 0)
+    # each column against its own scale over the run
+    n_out = len(rows["ship"][0]) - 2
+    worst = worst_of_column_scale(a, b, range(2, 2 + n_out))
     assert worst <= REL_TOL, f"worst difference {worst:.3e} of the column's scale"
     # the record means something: a sea state 6 quartering sea rolls and pitches the deck by degrees
     roll, pitch = (max(abs(float(r[k])) for r in rows["ship"]) for k in (2, 3))
@@ -436,7 +443,7 @@ def test_the_shipmotion_dll_under_wine_gives_the_linux64_records(ship_built):
     for label in ("restored", "deserialized"):
         assert all(r[2:] == ship[r[1]] for r in rows[label]), label
     with REPORT.open("a") as f:
-        f.write(f"shipmotion wine vs linux64: {len(la) * len(la[0])} real outputs, worst difference "
+        f.write(f"shipmotion wine vs linux64: {sum(len(r) > 2 for r in a) * n_out} real outputs, worst difference "
                 f"{worst:.3e} of the column's scale\n")
 
 

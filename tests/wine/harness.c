@@ -244,6 +244,20 @@ static void report(const char *name, int status) {
     last_message[0] = 0;
 }
 
+/* The rows both FMUs answer alike: junk bytes deserialized into the initialized instance `c` (freed here),
+ * and instantiation with a wrong GUID or for Model Exchange. */
+static void both_models_misuse(fmi2Component c, const char *uri) {
+    fmi2FMUstate s = NULL;
+    fmi2Byte junk[64];
+    for (int k = 0; k < 64; k++) junk[k] = (fmi2Byte)(k * 37 + 11);
+    report("deserialize_junk", F.deserialize(c, junk, sizeof junk, &s));
+    F.free_instance(c);
+    c = F.instantiate("misuse", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", uri, &CALLBACKS, 0, 0);
+    report("wrong_guid", c == NULL ? -1 : 0);
+    c = F.instantiate("misuse", fmi2ModelExchange, FMU_GUID, uri, &CALLBACKS, 0, 0);
+    report("model_exchange", c == NULL ? -1 : 0);
+}
+
 static fmi2Component ready(const char *uri) {
     fmi2Component c = instantiate("misuse", uri, 0);
     initialize(c);
@@ -332,19 +346,9 @@ static int misuse(const char *uri) {
     report("step_after_terminate", F.do_step(c, 0.0, H, 1));
     F.free_instance(c);
 
-    /* corrupted serialized state */
-    c = ready(uri);
-    fmi2FMUstate s = NULL;
-    fmi2Byte junk[64];
-    for (int k = 0; k < 64; k++) junk[k] = (fmi2Byte)(k * 37 + 11);
-    report("deserialize_junk", F.deserialize(c, junk, sizeof junk, &s));
-    F.free_instance(c);
-
-    /* instantiation refused: wrong GUID, Model Exchange, a non-file or remote resource location */
-    c = F.instantiate("misuse", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", uri, &CALLBACKS, 0, 0);
-    report("wrong_guid", c == NULL ? -1 : 0);
-    c = F.instantiate("misuse", fmi2ModelExchange, FMU_GUID, uri, &CALLBACKS, 0, 0);
-    report("model_exchange", c == NULL ? -1 : 0);
+    /* corrupted serialized state; instantiation refused: wrong GUID, Model Exchange */
+    both_models_misuse(ready(uri), uri);
+    /* a non-file or remote resource location */
     c = F.instantiate("misuse", fmi2CoSimulation, FMU_GUID, "http://example.org/resources", &CALLBACKS, 0, 0);
     report("http_resources", c == NULL ? -1 : 0);
     c = F.instantiate("misuse", fmi2CoSimulation, FMU_GUID, NULL, &CALLBACKS, 0, 0);
@@ -455,17 +459,7 @@ static int ship_misuse(const char *uri) {
     report("start_beyond_time_range", F.setup(c, 0, 0.0, 1e300, 0, 0.0));
     F.free_instance(c);
 
-    c = ship_ready("misuse", uri, 5, 1, PI / 2);
-    fmi2FMUstate s = NULL;
-    fmi2Byte junk[64];
-    for (int k = 0; k < 64; k++) junk[k] = (fmi2Byte)(k * 37 + 11);
-    report("deserialize_junk", F.deserialize(c, junk, sizeof junk, &s));
-    F.free_instance(c);
-
-    c = F.instantiate("misuse", fmi2CoSimulation, "{00000000-0000-0000-0000-000000000000}", uri, &CALLBACKS, 0, 0);
-    report("wrong_guid", c == NULL ? -1 : 0);
-    c = F.instantiate("misuse", fmi2ModelExchange, FMU_GUID, uri, &CALLBACKS, 0, 0);
-    report("model_exchange", c == NULL ? -1 : 0);
+    both_models_misuse(ship_ready("misuse", uri, 5, 1, PI / 2), uri);
     printf("done\n");
     return 0;
 }
