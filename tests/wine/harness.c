@@ -188,6 +188,22 @@ static fmi2Component instantiate(const char *name, const char *uri, int logging)
     return c;
 }
 
+/* `*saved` (got from c) serialized and freed, then deserialized into c2 and set there, as a master moves
+ * a state to another instance; prints the serialized size. */
+static void move_state(fmi2Component c, fmi2FMUstate *saved, fmi2Component c2) {
+    size_t size = 0;
+    CHECK(F.state_size(c, *saved, &size));
+    fmi2Byte *bytes = malloc(size);
+    CHECK(F.serialize(c, *saved, bytes, size));
+    CHECK(F.free_state(c, saved));
+    printf("serialized %zu\n", size);
+    fmi2FMUstate copy = NULL;
+    CHECK(F.deserialize(c2, bytes, size, &copy));
+    CHECK(F.set_state(c2, copy));
+    CHECK(F.free_state(c2, &copy));
+    free(bytes);
+}
+
 static void initialize(fmi2Component c) {
     CHECK(F.setup(c, 0, 0.0, 0.0, 0, 0.0));
     CHECK(F.enter_init(c));
@@ -215,20 +231,9 @@ static int run(const char *uri) {
     CHECK(F.set_state(c, saved));
     for (int k = SAVE_AT; k < SAVE_AT + REPEAT; k++) step(c, k, "restored");
 
-    size_t size = 0;
-    CHECK(F.state_size(c, saved, &size));
-    fmi2Byte *bytes = malloc(size);
-    CHECK(F.serialize(c, saved, bytes, size));
-    CHECK(F.free_state(c, &saved));
-    printf("serialized %zu\n", size);
-
     fmi2Component c2 = instantiate("harness-2", uri, 0);
     initialize(c2);
-    fmi2FMUstate copy = NULL;
-    CHECK(F.deserialize(c2, bytes, size, &copy));
-    CHECK(F.set_state(c2, copy));
-    CHECK(F.free_state(c2, &copy));
-    free(bytes);
+    move_state(c, &saved, c2);
     for (int k = SAVE_AT; k < SAVE_AT + REPEAT; k++) step(c2, k, "deserialized");
 
     CHECK(F.terminate(c));
@@ -395,19 +400,9 @@ static int ship_run(const char *uri) {
         CHECK(F.do_step(c, k * H, H, 1));
         print_ship(c, "restored", (k + 1) * H);
     }
-    size_t size = 0;
-    CHECK(F.state_size(c, saved, &size));
-    fmi2Byte *bytes = malloc(size);
-    CHECK(F.serialize(c, saved, bytes, size));
-    CHECK(F.free_state(c, &saved));
-    printf("serialized %zu\n", size);
     /* a second instance of another seaway: the state carries the first one's */
     fmi2Component c2 = ship_ready("ship-2", uri, 3, 1, 0.0);
-    fmi2FMUstate copy = NULL;
-    CHECK(F.deserialize(c2, bytes, size, &copy));
-    CHECK(F.set_state(c2, copy));
-    CHECK(F.free_state(c2, &copy));
-    free(bytes);
+    move_state(c, &saved, c2);
     for (int k = SHIP_SAVE; k < SHIP_SAVE + SHIP_REPEAT; k++) {
         CHECK(F.do_step(c2, k * H, H, 1));
         print_ship(c2, "deserialized", (k + 1) * H);
