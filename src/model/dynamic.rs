@@ -870,12 +870,7 @@ fn clamp(m: f64) -> f64 {
 
 /// Gershgorin bounds of the stiffest mode `w` (rad/s) of `M^-1/2 K M^-1/2` and of the damping rate
 /// `M^-1/2 C M^-1/2` (1/s), `M = diag(m, m, m, Ixx, Iyy, Izz)`, over every gear and lashing spring.
-fn mode_bounds(
-    support: &Support,
-    contacts: &[Contact],
-    mass: f64,
-    inertia: &Vector3<f64>,
-) -> (Matrix6<f64>, f64, f64) {
+fn mode_bounds(support: &Support, contacts: &[Contact], mass: f64, inertia: &Vector3<f64>) -> (Matrix6<f64>, f64, f64) {
     let gears = support.gears.as_slice();
     let mut k = gear::gear_stiffness(gears, gear::all(gears.len()));
     gear::add_lashing_stiffness(&mut k, support.lashings.as_slice(), gear::all(support.lashings.len()));
