@@ -4,35 +4,17 @@
 
 use helideck::analysis::dynamic::{Comparison, DynamicSummary};
 use helideck::analysis::simulate::{Record, intervals};
-use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use std::error::Error;
 
 use super::ToolError;
 use super::output::Target;
 use super::png::Area;
+use super::time_panels::{self, Chart, GEAR_COLOURS, LIFTOFF, PanelStyle, SLIDE, events, legend, range};
 use super::units::n_to_lbf;
 
-const SLIDE: RGBColor = RGBColor(230, 140, 0);
 const PARTIAL: RGBColor = RGBColor(230, 210, 0);
-const LIFTOFF: RGBColor = RGBColor(200, 0, 40);
 const DYN: RGBColor = RGBColor(0, 90, 200);
-const GEAR_COLOURS: [RGBColor; 8] = [
-    RGBColor(255, 0, 0),
-    RGBColor(0, 0, 255),
-    RGBColor(0, 140, 70),
-    RGBColor(150, 60, 200),
-    RGBColor(0, 160, 190),
-    RGBColor(140, 90, 40),
-    RGBColor(230, 0, 180),
-    RGBColor(90, 90, 90),
-];
-
-type Chart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
-
-fn events(n: usize) -> String {
-    if n == 1 { "1 event".into() } else { format!("{n} events") }
-}
 
 /// A tick label: whole numbers from 100 up, else two decimals; no negative zero.
 fn tick(v: f64) -> String {
@@ -40,14 +22,7 @@ fn tick(v: f64) -> String {
     if s.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') { s.trim_start_matches('-').into() } else { s }
 }
 
-fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    if !lo.is_finite() || !hi.is_finite() {
-        return (-1.0, 1.0);
-    }
-    let span = (hi - lo).max(1e-6);
-    (lo - pad * span, hi + pad * span)
-}
+const STYLE: PanelStyle = PanelStyle { y_label_px: 80, tick };
 
 fn chart<'a, 'b>(
     area: &'a Area<'b>,
@@ -56,34 +31,12 @@ fn chart<'a, 'b>(
     x_desc: &str,
     y_desc: &str,
 ) -> Result<Chart<'a, 'b>, Box<dyn Error>> {
-    let mut c = ChartBuilder::on(area)
-        .margin(12)
-        .x_label_area_size(30)
-        .y_label_area_size(80)
-        .build_cartesian_2d(x.0..x.1, y.0..y.1)?;
-    c.configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()?;
-    Ok(c)
+    time_panels::chart(area, STYLE, x, y, x_desc, y_desc)
 }
 
-fn legend<'a, 'b: 'a>(c: &mut Chart<'a, 'b>, pos: SeriesLabelPosition) -> Result<(), Box<dyn Error>> {
-    c.configure_series_labels().position(pos).background_style(WHITE.mix(0.85)).border_style(BLACK).draw()?;
-    Ok(())
-}
-
-/// Shades intervals `[a, b]` (an instant gets a visible sliver) from `y0` to `y1`.
+/// Shades intervals (an instant gets a visible sliver, 1/500 of the time axis).
 fn shade(c: &mut Chart<'_, '_>, iv: &[(f64, f64)], colour: RGBColor, y: (f64, f64)) -> Result<(), Box<dyn Error>> {
-    let xr = c.x_range();
-    let sliver = (xr.end - xr.start) / 500.0;
-    c.draw_series(iv.iter().map(|&(a, b)| {
-        let (a, b) = if b - a < sliver { (a - 0.5 * sliver, a + 0.5 * sliver) } else { (a, b) };
-        Rectangle::new([(a, y.0), (b, y.1)], colour.mix(0.3).filled())
-    }))?;
-    Ok(())
+    time_panels::shade(c, iv, colour, y, 500.0)
 }
 
 fn title(root: &Area<'_>, line1: &str, line2: &str) -> Result<(), Box<dyn Error>> {

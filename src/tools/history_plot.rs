@@ -8,26 +8,10 @@ use std::error::Error;
 use super::ToolError;
 use super::output::Target;
 use super::png::Area;
-
+use super::time_panels::{
+    Chart, GEAR_COLOURS, LIFTOFF, PanelStyle, SLIDE, chart as panel, events, legend, range, shade,
+};
 use super::units::n_to_lbf;
-
-const SLIDE: RGBColor = RGBColor(230, 140, 0);
-const LIFTOFF: RGBColor = RGBColor(200, 0, 40);
-/// Wheel-load line colours, by gear in file order (the SH-2F's right, left, tail as before).
-const GEAR_COLOURS: [RGBColor; 8] = [
-    RGBColor(255, 0, 0),
-    RGBColor(0, 0, 255),
-    RGBColor(0, 140, 70),
-    RGBColor(150, 60, 200),
-    RGBColor(0, 160, 190),
-    RGBColor(140, 90, 40),
-    RGBColor(230, 0, 180),
-    RGBColor(90, 90, 90),
-];
-
-fn events(n: usize) -> String {
-    if n == 1 { "1 event".into() } else { format!("{n} events") }
-}
 
 /// A tick label with one decimal and no negative zero.
 fn tick(v: f64) -> String {
@@ -35,14 +19,7 @@ fn tick(v: f64) -> String {
     if s == "-0.0" { "0.0".into() } else { s }
 }
 
-fn range(values: impl Iterator<Item = f64>, pad: f64) -> (f64, f64) {
-    let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
-    if !lo.is_finite() || !hi.is_finite() {
-        return (-1.0, 1.0);
-    }
-    let span = (hi - lo).max(1e-9);
-    (lo - pad * span, hi + pad * span)
-}
+const STYLE: PanelStyle = PanelStyle { y_label_px: 70, tick };
 
 /// Draws the three-panel figure (1400 x 1050 px) to `target` (PNG); `gears` names the aircraft's gears
 /// in file order (one wheel-load line each, labelled with its FMU variable).
@@ -97,19 +74,8 @@ fn panels(
 
     // Panel 1: deck roll, samples in an event marked.
     let (r0, r1) = range(outputs.iter().map(|o| o.ship_roll_rad().to_degrees()), 0.1);
-    let mut chart = ChartBuilder::on(&panels[0])
-        .margin(12)
-        .x_label_area_size(30)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t0..t1, r0..r1)?;
-    chart
-        .configure_mesh()
-        .y_desc("ship roll, deg (+ stbd down)")
-        .x_desc("time, s")
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()?;
-    shade(&mut chart, &slides, &lifts, r0, r1)?;
+    let mut chart = panel(&panels[0], STYLE, (t0, t1), (r0, r1), "time, s", "ship roll, deg (+ stbd down)")?;
+    shade_events(&mut chart, &slides, &lifts, (r0, r1))?;
     chart
         .draw_series(LineSeries::new(
             outputs.iter().map(|o| (o.time_s, o.ship_roll_rad().to_degrees())),
@@ -139,43 +105,22 @@ fn panels(
     let top = r1 - 0.04 * (r1 - r0);
     chart.draw_series(slides.iter().map(|(a, _)| TriangleMarker::new((*a, top), 7, SLIDE.filled())))?;
     chart.draw_series(lifts.iter().map(|(a, _)| TriangleMarker::new((*a, top), 7, LIFTOFF.filled())))?;
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
 
     // Panel 2: wheel normal loads.
     let loads = |o: &Record, i: usize| n_to_lbf(o.result.assessment.gear_force_n[i].z);
     let n = gears.len().min(GEAR_COLOURS.len());
     let (l0, l1) = range(outputs.iter().flat_map(|o| (0..n).map(move |i| loads(o, i))), 0.08);
     let (l0, l1) = (l0.min(0.0), l1);
-    let mut chart = ChartBuilder::on(&panels[1])
-        .margin(12)
-        .x_label_area_size(30)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t0..t1, l0..l1)?;
-    chart
-        .configure_mesh()
-        .y_desc("wheel normal load, lbf")
-        .x_desc("time, s")
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()?;
-    shade(&mut chart, &slides, &lifts, l0, l1)?;
+    let mut chart = panel(&panels[1], STYLE, (t0, t1), (l0, l1), "time, s", "wheel normal load, lbf")?;
+    shade_events(&mut chart, &slides, &lifts, (l0, l1))?;
     for (i, (gear, colour)) in gears.iter().zip(GEAR_COLOURS).enumerate() {
         chart
             .draw_series(LineSeries::new(outputs.iter().map(|o| (o.time_s, loads(o, i))), colour.stroke_width(1)))?
             .label(format!("gear.{gear}.normalForce"))
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
 
     // Panel 3: margins (shown down to -1; the model clamps them at -1000).
     let m0 = outputs
@@ -184,19 +129,8 @@ fn panels(
         .fold(1.0, f64::min)
         .max(-1.0)
         - 0.05;
-    let mut chart = ChartBuilder::on(&panels[2])
-        .margin(12)
-        .x_label_area_size(30)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t0..t1, m0..1.05)?;
-    chart
-        .configure_mesh()
-        .y_desc("margin (0 = at the limit)")
-        .x_desc("time, s")
-        .y_label_formatter(&|v| tick(*v))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()?;
-    shade(&mut chart, &slides, &lifts, m0, 1.05)?;
+    let mut chart = panel(&panels[2], STYLE, (t0, t1), (m0, 1.05), "time, s", "margin (0 = at the limit)")?;
+    shade_events(&mut chart, &slides, &lifts, (m0, 1.05))?;
     chart.draw_series(LineSeries::new([(t0, 0.0), (t1, 0.0)], BLACK.stroke_width(1)))?;
     for (name, colour, f) in [
         ("slide.margin", SLIDE, (|o: &Record| o.result.assessment.margins.slide) as fn(&Record) -> f64),
@@ -207,39 +141,19 @@ fn panels(
             .label(name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .draw()?;
+    legend(&mut chart, SeriesLabelPosition::LowerRight)?;
     root.present()?;
     Ok(())
 }
 
-/// Shades the sliding and lift-off intervals across a panel (an instant gets a visible sliver).
-fn shade<DB: DrawingBackend>(
-    chart: &mut ChartContext<
-        '_,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
+/// Shades the sliding and lift-off intervals across a panel (an instant gets a visible sliver, 1/400 of
+/// the time axis).
+fn shade_events(
+    chart: &mut Chart<'_, '_>,
     slides: &[(f64, f64)],
     lifts: &[(f64, f64)],
-    y0: f64,
-    y1: f64,
-) -> Result<(), Box<dyn Error>>
-where
-    DB::ErrorType: 'static,
-{
-    let xr = chart.x_range();
-    let (x0, x1) = (xr.start, xr.end);
-    let sliver = (x1 - x0) / 400.0;
-    let rect = |(a, b): &(f64, f64), c: RGBColor| {
-        let (a, b) = if b - a < sliver { (a - 0.5 * sliver, a + 0.5 * sliver) } else { (*a, *b) };
-        Rectangle::new([(a, y0), (b, y1)], c.mix(0.3).filled())
-    };
-    chart.draw_series(slides.iter().map(|i| rect(i, SLIDE)))?;
-    chart.draw_series(lifts.iter().map(|i| rect(i, LIFTOFF)))?;
-    Ok(())
+    y: (f64, f64),
+) -> Result<(), Box<dyn Error>> {
+    shade(chart, slides, SLIDE, y, 400.0)?;
+    shade(chart, lifts, LIFTOFF, y, 400.0)
 }

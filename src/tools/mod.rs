@@ -18,6 +18,7 @@ pub mod report;
 pub mod simulate;
 pub mod ssp;
 pub mod thresholds;
+pub mod time_panels;
 pub mod timeseries;
 pub mod units;
 
