@@ -3,28 +3,14 @@
 //! integrates from the CSV, a touchdown loads the gear beyond its static load, the comparison's columns
 //! are those of the two separate runs, and bad options are refused naming them before any work.
 
-use std::path::{Path, PathBuf};
-use std::process::Output;
+use std::path::PathBuf;
 
 mod common;
 
-use common::{helideck, read_numeric_csv};
+use common::{helideck, json, ok, read_numeric_csv, s};
 
 fn scratch(name: &str) -> PathBuf {
     common::scratch_file("dynamic-cli", name)
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn ok(o: &Output) -> String {
-    assert!(o.status.success(), "helideck failed: {}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    serde_json::from_str(&ok(o)).expect("JSON summary")
 }
 
 fn col(header: &[String], name: &str) -> usize {

@@ -7,28 +7,14 @@ use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{Sample, run, run_parallel};
 use helideck::model::{Aircraft, Config, DeckState, StepSettings, assess};
 use nalgebra::Vector3;
-use std::path::{Path, PathBuf};
-use std::process::Output;
+use std::path::PathBuf;
 
 mod common;
 
-use common::helideck;
+use common::{helideck, json, ok, s};
 
 fn scratch(name: &str) -> PathBuf {
     common::scratch_file("simulate", name)
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
-}
-
-fn ok(o: &Output) -> String {
-    assert!(o.status.success(), "helideck failed: {}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    serde_json::from_str(&ok(o)).expect("JSON summary")
 }
 
 fn interface_outputs() -> Vec<String> {

@@ -79,6 +79,22 @@ pub fn helideck(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_helideck")).args(args).output().expect("run helideck")
 }
 
+/// The standard output of a run that must have succeeded (else the test fails with its standard error).
+pub fn ok(o: &Output) -> String {
+    assert!(o.status.success(), "helideck failed: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// The JSON summary a successful run printed (`--json`).
+pub fn json(o: &Output) -> serde_json::Value {
+    serde_json::from_str(&ok(o)).expect("JSON summary")
+}
+
+/// A path as the command line takes it.
+pub fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
 /// A fresh, empty scratch folder `helideck-tests-<group>-<pid>/<name>` in the system's temporary folder.
 pub fn scratch_dir(group: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("helideck-tests-{group}-{}", std::process::id())).join(name);
