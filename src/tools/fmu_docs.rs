@@ -222,14 +222,10 @@ fn variables_html(variables: &[TableVariable]) -> String {
     s
 }
 
-/// `documentation/index.html`; `glibc` is the binary's newest glibc symbol version, when known.
+/// The default FMU's `documentation/index.html` (linux64 only); `glibc` is the binary's newest glibc symbol
+/// version, when known.
 pub fn index_html(glibc: Option<&str>) -> String {
-    index_html_platforms(glibc, false)
-}
-
-/// The default FMU's `documentation/index.html`, for an FMU that also ships `binaries/win64` when `win64`.
-pub fn index_html_platforms(glibc: Option<&str>, win64: bool) -> String {
-    index_html_for(&Table::sh2f(), DEFAULT_RESOURCE, glibc, win64)
+    index_html_for(&Table::sh2f(), DEFAULT_RESOURCE, glibc, false)
 }
 
 /// The binary line of "Limits": Linux with its glibc (when known), and Windows when the FMU ships it.

@@ -261,19 +261,9 @@ fn read_dll(option: &str, path: &Path) -> Result<Vec<u8>, ToolError> {
 /// The shipmotion FMU: modelDescription/shipmotion.xml as committed, the linux64 binary, the win64 one
 /// when given, and its documentation.
 pub fn shipmotion_archive(library: &Path, win64: Option<&Path>) -> Result<Vec<u8>, ToolError> {
-    let binary = read_elf(library)?;
-    let dll = win64.map(|p| read_dll("--ship-win64", p)).transpose()?;
-    let html = fmu_docs::shipmotion_index_html(glibc_requirement(&binary).as_deref(), dll.is_some());
-    let id = shipmotion::MODEL_IDENTIFIER;
-    let mut entries = vec![
-        ("modelDescription.xml".to_string(), shipmotion::MODEL_DESCRIPTION_XML.as_bytes(), false),
-        (format!("binaries/linux64/{id}.so"), &binary[..], true),
-    ];
-    if let Some(dll) = &dll {
-        entries.push((format!("binaries/win64/{id}.dll"), dll, true));
-    }
-    entries.push(("documentation/index.html".into(), html.as_bytes(), false));
-    zip_archive(&entries)
+    let doc = fmu_docs::shipmotion_index_html;
+    let win64 = win64.map(|p| ("--ship-win64", p));
+    fmu_zip(shipmotion::MODEL_IDENTIFIER, shipmotion::MODEL_DESCRIPTION_XML, library, win64, None, doc)
 }
 
 /// The SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/.
@@ -286,40 +276,45 @@ pub fn ssp_archive(helo_fmu: &[u8], ship_fmu: &[u8], helo_table: &Table) -> Resu
     ])
 }
 
-/// Writes the FMU archive with the linux64 binary only.
+/// Writes the default FMU archive (the built-in SH-2F) with the linux64 binary only.
 pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
-    package_with(library, None, out)
-}
-
-/// Writes the default FMU archive: the linux64 binary `library`, and the win64 one when given.
-pub fn package_with(library: &Path, win64: Option<&Path>, out: &Path) -> Result<(), ToolError> {
-    package_content(library, win64, out, &Content::sh2f())
-}
-
-/// Writes the FMU archive of `content`: the linux64 binary `library`, and the win64 one when given.
-pub fn package_content(library: &Path, win64: Option<&Path>, out: &Path, content: &Content) -> Result<(), ToolError> {
-    let archive = fmu_archive(library, win64, content)?;
+    let archive = fmu_archive(library, None, &Content::sh2f())?;
     write_all(&[("package", default_path(out.to_path_buf())?, archive)])
 }
 
 /// The helideck FMU archive of `content`: the linux64 binary `library`, and the win64 one when given.
 pub fn fmu_archive(library: &Path, win64: Option<&Path>, content: &Content) -> Result<Vec<u8>, ToolError> {
+    let resource = (format!("resources/{}", content.resource), content.aircraft_file.as_bytes());
+    let doc =
+        |glibc: Option<&str>, win64: bool| fmu_docs::index_html_for(&content.table, content.resource, glibc, win64);
+    let win64 = win64.map(|p| ("--win64", p));
+    fmu_zip(MODEL_IDENTIFIER, &content.model_description, library, win64, Some(resource), doc)
+}
+
+/// An FMU archive (FMI 2.0 section 2.4) of model `id`: `model_description`, the linux64 binary `library`
+/// and the win64 DLL (given with its option) as binaries/<platform>/<id>, the resource file, and
+/// documentation/index.html, which `doc` writes from the binary's glibc requirement and whether win64 ships.
+fn fmu_zip(
+    id: &str,
+    model_description: &str,
+    library: &Path,
+    win64: Option<(&str, &Path)>,
+    resource: Option<(String, &[u8])>,
+    doc: impl FnOnce(Option<&str>, bool) -> String,
+) -> Result<Vec<u8>, ToolError> {
     let binary = read_elf(library)?;
-    let dll = win64.map(|p| read_dll("--win64", p)).transpose()?;
-    let html = fmu_docs::index_html_for(
-        &content.table,
-        content.resource,
-        glibc_requirement(&binary).as_deref(),
-        dll.is_some(),
-    );
+    let dll = win64.map(|(option, p)| read_dll(option, p)).transpose()?;
+    let html = doc(glibc_requirement(&binary).as_deref(), dll.is_some());
     let mut entries = vec![
-        ("modelDescription.xml".to_string(), content.model_description.as_bytes(), false),
-        (format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary[..], true),
+        ("modelDescription.xml".to_string(), model_description.as_bytes(), false),
+        (format!("binaries/linux64/{id}.so"), &binary[..], true),
     ];
     if let Some(dll) = &dll {
-        entries.push((format!("binaries/win64/{MODEL_IDENTIFIER}.dll"), dll, true));
+        entries.push((format!("binaries/win64/{id}.dll"), dll, true));
     }
-    entries.push((format!("resources/{}", content.resource), content.aircraft_file.as_bytes(), false));
+    if let Some((name, bytes)) = resource {
+        entries.push((name, bytes, false));
+    }
     entries.push(("documentation/index.html".into(), html.as_bytes(), false));
     zip_archive(&entries)
 }
