@@ -188,6 +188,16 @@ static fmi2Component instantiate(const char *name, const char *uri, int logging)
     return c;
 }
 
+/* The end of a run scenario: both instances terminated and freed. */
+static int finish(fmi2Component c, fmi2Component c2) {
+    CHECK(F.terminate(c));
+    CHECK(F.terminate(c2));
+    F.free_instance(c);
+    F.free_instance(c2);
+    printf("done\n");
+    return 0;
+}
+
 /* `*saved` (got from c) serialized and freed, then deserialized into c2 and set there, as a master moves
  * a state to another instance; prints the serialized size. */
 static void move_state(fmi2Component c, fmi2FMUstate *saved, fmi2Component c2) {
@@ -236,12 +246,7 @@ static int run(const char *uri) {
     move_state(c, &saved, c2);
     for (int k = SAVE_AT; k < SAVE_AT + REPEAT; k++) step(c2, k, "deserialized");
 
-    CHECK(F.terminate(c));
-    CHECK(F.terminate(c2));
-    F.free_instance(c);
-    F.free_instance(c2);
-    printf("done\n");
-    return 0;
+    return finish(c, c2);
 }
 
 static void report(const char *name, int status) {
@@ -407,12 +412,7 @@ static int ship_run(const char *uri) {
         CHECK(F.do_step(c2, k * H, H, 1));
         print_ship(c2, "deserialized", (k + 1) * H);
     }
-    CHECK(F.terminate(c));
-    CHECK(F.terminate(c2));
-    F.free_instance(c);
-    F.free_instance(c2);
-    printf("done\n");
-    return 0;
+    return finish(c, c2);
 }
 
 static int ship_misuse(const char *uri) {
