@@ -167,121 +167,123 @@
     <!-- index 28 --><ScalarVariable name="landing.sinkRate" valueReference="52" causality="parameter" variability="fixed" initial="exact"
       description="Dynamic mode: > 0 starts a touchdown (wheels just touching the deck, springs unloaded, level with the deck, the c.g. closing on the deck at this speed); 0 starts at rest in the quasi-steady equilibrium of the initial inputs. Declared range 0 to 10 m/s">
       <Real unit="m/s" start="0" min="0" max="10"/></ScalarVariable>
+    <!-- index 29 --><ScalarVariable name="slide.criterion" valueReference="57" causality="parameter" variability="tunable" initial="exact"
+      description="1 lumped: slide when the total in-plane load reaches eta mu N (MODEL.md section 5; the reference analysis's criterion, on which the SH-2F's eta was fitted); 2 tyres: slide when no set of tyre forces within each tyre's own capacity and law (braked any direction, locked sideways only, castoring none) holds the in-plane load and yaw moment (MODEL.md section 10). Start: the aircraft data file's [friction] slide_criterion (schema 1 lumped, schema 2 tyres)">
+      <Integer start="1" min="1" max="2"/></ScalarVariable>
 
     <!-- Outputs: the quasi-steady equilibrium for the inputs held over the last step -->
-    <!-- index 29 --><ScalarVariable name="gear.right.normalForce" valueReference="24" causality="output" variability="continuous" initial="calculated"
+    <!-- index 30 --><ScalarVariable name="gear.right.normalForce" valueReference="24" causality="output" variability="continuous" initial="calculated"
       description="Deck force on the helicopter at the right main wheel, normal to the deck (H z); positive = pushing up; >= 0">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 30 --><ScalarVariable name="gear.left.normalForce" valueReference="25" causality="output" variability="continuous" initial="calculated"
+    <!-- index 31 --><ScalarVariable name="gear.left.normalForce" valueReference="25" causality="output" variability="continuous" initial="calculated"
       description="Deck force on the helicopter at the left main wheel, normal to the deck (H z); positive = pushing up; >= 0">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 31 --><ScalarVariable name="gear.tail.normalForce" valueReference="26" causality="output" variability="continuous" initial="calculated"
+    <!-- index 32 --><ScalarVariable name="gear.tail.normalForce" valueReference="26" causality="output" variability="continuous" initial="calculated"
       description="Deck force on the helicopter at the tail wheel, normal to the deck (H z); positive = pushing up; >= 0">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 32 --><ScalarVariable name="gear.right.sideForce" valueReference="27" causality="output" variability="continuous" initial="calculated"
+    <!-- index 33 --><ScalarVariable name="gear.right.sideForce" valueReference="27" causality="output" variability="continuous" initial="calculated"
       description="Tyre force on the helicopter at the right main wheel along the helicopter's y axis; positive = to port">
       <Real unit="N" displayUnit="lbf"/></ScalarVariable>
-    <!-- index 33 --><ScalarVariable name="gear.left.sideForce" valueReference="28" causality="output" variability="continuous" initial="calculated"
+    <!-- index 34 --><ScalarVariable name="gear.left.sideForce" valueReference="28" causality="output" variability="continuous" initial="calculated"
       description="Tyre force on the helicopter at the left main wheel along the helicopter's y axis; positive = to port">
       <Real unit="N" displayUnit="lbf"/></ScalarVariable>
-    <!-- index 34 --><ScalarVariable name="gear.tail.sideForce" valueReference="29" causality="output" variability="continuous" initial="calculated"
+    <!-- index 35 --><ScalarVariable name="gear.tail.sideForce" valueReference="29" causality="output" variability="continuous" initial="calculated"
       description="Tyre force on the helicopter at the tail wheel along the helicopter's y axis; positive = to port (0 when castoring)">
       <Real unit="N" displayUnit="lbf"/></ScalarVariable>
-    <!-- index 35 --><ScalarVariable name="gear.right.dragForce" valueReference="30" causality="output" variability="continuous" initial="calculated"
+    <!-- index 36 --><ScalarVariable name="gear.right.dragForce" valueReference="30" causality="output" variability="continuous" initial="calculated"
       description="Tyre force on the helicopter at the right main wheel along the helicopter's x axis; positive = forward">
       <Real unit="N" displayUnit="lbf"/></ScalarVariable>
-    <!-- index 36 --><ScalarVariable name="gear.left.dragForce" valueReference="31" causality="output" variability="continuous" initial="calculated"
+    <!-- index 37 --><ScalarVariable name="gear.left.dragForce" valueReference="31" causality="output" variability="continuous" initial="calculated"
       description="Tyre force on the helicopter at the left main wheel along the helicopter's x axis; positive = forward">
       <Real unit="N" displayUnit="lbf"/></ScalarVariable>
-    <!-- index 37 --><ScalarVariable name="gear.tail.dragForce" valueReference="32" causality="output" variability="continuous" initial="calculated"
+    <!-- index 38 --><ScalarVariable name="gear.tail.dragForce" valueReference="32" causality="output" variability="continuous" initial="calculated"
       description="Tyre force on the helicopter at the tail wheel along the helicopter's x axis; positive = forward (0: the tail wheel rolls fore-aft)">
       <Real unit="N" displayUnit="lbf"/></ScalarVariable>
-    <!-- index 38 --><ScalarVariable name="helo.roll" valueReference="33" causality="output" variability="continuous" initial="calculated"
+    <!-- index 39 --><ScalarVariable name="helo.roll" valueReference="33" causality="output" variability="continuous" initial="calculated"
       description="Helicopter roll on its gear relative to the deck (r_x, H axes); positive = right side down; once tipping, the value at lift-off onset">
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
-    <!-- index 39 --><ScalarVariable name="helo.pitch" valueReference="34" causality="output" variability="continuous" initial="calculated"
+    <!-- index 40 --><ScalarVariable name="helo.pitch" valueReference="34" causality="output" variability="continuous" initial="calculated"
       description="Helicopter pitch on its gear relative to the deck (r_y, H axes); positive = nose down; once tipping, the value at lift-off onset">
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
-    <!-- index 40 --><ScalarVariable name="helo.yaw" valueReference="35" causality="output" variability="continuous" initial="calculated"
+    <!-- index 41 --><ScalarVariable name="helo.yaw" valueReference="35" causality="output" variability="continuous" initial="calculated"
       description="Helicopter yaw on its gear relative to the deck (r_z, H axes); positive = nose to port; once tipping, the value at lift-off onset">
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
-    <!-- index 41 --><ScalarVariable name="helo.x" valueReference="36" causality="output" variability="continuous" initial="calculated"
+    <!-- index 42 --><ScalarVariable name="helo.x" valueReference="36" causality="output" variability="continuous" initial="calculated"
       description="C.g. displacement from its level-deck position along the helicopter's x axis (H); positive = forward; once tipping, the value at lift-off onset">
       <Real unit="m"/></ScalarVariable>
-    <!-- index 42 --><ScalarVariable name="helo.y" valueReference="37" causality="output" variability="continuous" initial="calculated"
+    <!-- index 43 --><ScalarVariable name="helo.y" valueReference="37" causality="output" variability="continuous" initial="calculated"
       description="C.g. displacement from its level-deck position along the helicopter's y axis (H); positive = to port; once tipping, the value at lift-off onset">
       <Real unit="m"/></ScalarVariable>
-    <!-- index 43 --><ScalarVariable name="helo.z" valueReference="38" causality="output" variability="continuous" initial="calculated"
+    <!-- index 44 --><ScalarVariable name="helo.z" valueReference="38" causality="output" variability="continuous" initial="calculated"
       description="C.g. displacement from its level-deck position normal to the deck (H z); positive = up; once tipping, the value at lift-off onset">
       <Real unit="m"/></ScalarVariable>
-    <!-- index 44 --><ScalarVariable name="slide.active" valueReference="39" causality="output" variability="discrete" initial="calculated"
+    <!-- index 45 --><ScalarVariable name="slide.active" valueReference="39" causality="output" variability="discrete" initial="calculated"
       description="Gross sliding criterion met: |F_xy| >= eta mu N (exactly slide.margin &lt;= 0); evaluated at every step">
       <Boolean/></ScalarVariable>
-    <!-- index 45 --><ScalarVariable name="slide.margin" valueReference="40" causality="output" variability="continuous" initial="calculated"
+    <!-- index 46 --><ScalarVariable name="slide.margin" valueReference="40" causality="output" variability="continuous" initial="calculated"
       description="Slide margin 1 - |F_xy| / (eta mu N), clamped to [-1000, 1]: 1 on a level still deck in calm air, 0 at the slide limit, negative beyond">
       <Real unit="1" min="-1000" max="1"/></ScalarVariable>
-    <!-- index 46 --><ScalarVariable name="liftoff.active" valueReference="41" causality="output" variability="discrete" initial="calculated"
+    <!-- index 47 --><ScalarVariable name="liftoff.active" valueReference="41" causality="output" variability="discrete" initial="calculated"
       description="A wheel has lost contact (tip-off onset; exactly liftoff.margin &lt;= 0)">
       <Boolean/></ScalarVariable>
-    <!-- index 47 --><ScalarVariable name="liftoff.wheel" valueReference="42" causality="output" variability="discrete" initial="calculated"
+    <!-- index 48 --><ScalarVariable name="liftoff.wheel" valueReference="42" causality="output" variability="discrete" initial="calculated"
       description="The lifted wheel, by gear in file order: 0 none, 1 right, 2 left, 3 tail">
       <Integer min="0" max="3"/></ScalarVariable>
-    <!-- index 48 --><ScalarVariable name="liftoff.margin" valueReference="43" causality="output" variability="continuous" initial="calculated"
+    <!-- index 49 --><ScalarVariable name="liftoff.margin" valueReference="43" causality="output" variability="continuous" initial="calculated"
       description="Lift-off margin: smallest wheel load over its level-deck load in the 3-wheel solution, clamped to [-1000, 1]: 1 on a level still deck, 0 at lift-off, negative beyond">
       <Real unit="1" min="-1000" max="1"/></ScalarVariable>
-    <!-- index 49 --><ScalarVariable name="limit.slideRoll" valueReference="44" causality="output" variability="continuous" initial="calculated"
+    <!-- index 50 --><ScalarVariable name="limit.slideRoll" valueReference="44" causality="output" variability="continuous" initial="calculated"
       description="Signed ship roll of smallest magnitude within 60 deg at which sliding would start now, every other input held; positive = starboard side down; +-60 deg (sign of the worse side) when none; 0 when limit.valid is false">
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
-    <!-- index 50 --><ScalarVariable name="limit.liftoffRoll" valueReference="45" causality="output" variability="continuous" initial="calculated"
+    <!-- index 51 --><ScalarVariable name="limit.liftoffRoll" valueReference="45" causality="output" variability="continuous" initial="calculated"
       description="Signed ship roll of smallest magnitude within 60 deg at which a wheel would lift off now, every other input held; positive = starboard side down; +-60 deg (sign of the worse side) when none; 0 when limit.valid is false">
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
-    <!-- index 51 --><ScalarVariable name="limit.valid" valueReference="46" causality="output" variability="discrete" initial="calculated"
+    <!-- index 52 --><ScalarVariable name="limit.valid" valueReference="46" causality="output" variability="discrete" initial="calculated"
       description="true when limit.slideRoll and limit.liftoffRoll were computed for the last step (output.limits true); false: they read 0 and mean nothing">
       <Boolean/></ScalarVariable>
-    <!-- index 52 --><ScalarVariable name="status" valueReference="47" causality="output" variability="discrete" initial="calculated"
+    <!-- index 53 --><ScalarVariable name="status" valueReference="47" causality="output" variability="discrete" initial="calculated"
       description="0 secure, 1 sliding, 2 tipping (a wheel off), 3 airborne, 4 tipped over (dynamic mode: the c.g. has passed over the line of the wheels still on the deck; latched); the highest that applies">
       <Integer min="0" max="4"/></ScalarVariable>
-    <!-- index 53 --><ScalarVariable name="gear.right.slipping" valueReference="103" causality="output" variability="discrete" initial="calculated"
+    <!-- index 54 --><ScalarVariable name="gear.right.slipping" valueReference="103" causality="output" variability="discrete" initial="calculated"
       description="The tyre at the right main wheel slips over the deck (quasi-steady mode: equal to slide.active, the slide criterion being lumped over the gear)">
       <Boolean/></ScalarVariable>
-    <!-- index 54 --><ScalarVariable name="gear.left.slipping" valueReference="113" causality="output" variability="discrete" initial="calculated"
+    <!-- index 55 --><ScalarVariable name="gear.left.slipping" valueReference="113" causality="output" variability="discrete" initial="calculated"
       description="The tyre at the left main wheel slips over the deck (quasi-steady mode: equal to slide.active, the slide criterion being lumped over the gear)">
       <Boolean/></ScalarVariable>
-    <!-- index 55 --><ScalarVariable name="gear.tail.slipping" valueReference="123" causality="output" variability="discrete" initial="calculated"
+    <!-- index 56 --><ScalarVariable name="gear.tail.slipping" valueReference="123" causality="output" variability="discrete" initial="calculated"
       description="The tyre at the tail wheel slips over the deck (quasi-steady mode: equal to slide.active, the slide criterion being lumped over the gear)">
       <Boolean/></ScalarVariable>
-    <!-- index 56 --><ScalarVariable name="lashing.fwd_port.tension" valueReference="200" causality="output" variability="continuous" initial="calculated"
+    <!-- index 57 --><ScalarVariable name="lashing.fwd_port.tension" valueReference="200" causality="output" variability="continuous" initial="calculated"
       description="Tension in lashing fwd_port (no. 1 of the aircraft file), pulling the helicopter toward its deck point; >= 0: 0 when slack or when securing.lashed is false (pretension 1000 N, breaking load 44482.22 N)">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 57 --><ScalarVariable name="lashing.fwd_stbd.tension" valueReference="201" causality="output" variability="continuous" initial="calculated"
+    <!-- index 58 --><ScalarVariable name="lashing.fwd_stbd.tension" valueReference="201" causality="output" variability="continuous" initial="calculated"
       description="Tension in lashing fwd_stbd (no. 2 of the aircraft file), pulling the helicopter toward its deck point; >= 0: 0 when slack or when securing.lashed is false (pretension 1000 N, breaking load 44482.22 N)">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 58 --><ScalarVariable name="lashing.aft_port.tension" valueReference="202" causality="output" variability="continuous" initial="calculated"
+    <!-- index 59 --><ScalarVariable name="lashing.aft_port.tension" valueReference="202" causality="output" variability="continuous" initial="calculated"
       description="Tension in lashing aft_port (no. 3 of the aircraft file), pulling the helicopter toward its deck point; >= 0: 0 when slack or when securing.lashed is false (pretension 1000 N, breaking load 44482.22 N)">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 59 --><ScalarVariable name="lashing.aft_stbd.tension" valueReference="203" causality="output" variability="continuous" initial="calculated"
+    <!-- index 60 --><ScalarVariable name="lashing.aft_stbd.tension" valueReference="203" causality="output" variability="continuous" initial="calculated"
       description="Tension in lashing aft_stbd (no. 4 of the aircraft file), pulling the helicopter toward its deck point; >= 0: 0 when slack or when securing.lashed is false (pretension 1000 N, breaking load 44482.22 N)">
       <Real unit="N" displayUnit="lbf" min="0"/></ScalarVariable>
-    <!-- index 60 --><ScalarVariable name="securing.margin" valueReference="49" causality="output" variability="continuous" initial="calculated"
+    <!-- index 61 --><ScalarVariable name="securing.margin" valueReference="49" causality="output" variability="continuous" initial="calculated"
       description="Securing margin 1 - max_j T_j / tb_j over the aircraft file's lashings (tension over breaking load), clamped to [-1000, 1]: 0 when a lashing reaches its breaking load, negative beyond; 1 when securing.lashed is false or the file lists no lashings">
       <Real unit="1" min="-1000" max="1"/></ScalarVariable>
-    <!-- index 61 --><ScalarVariable name="helo.vx" valueReference="53" causality="output" variability="continuous" initial="calculated"
+    <!-- index 62 --><ScalarVariable name="helo.vx" valueReference="53" causality="output" variability="continuous" initial="calculated"
       description="Dynamic mode: c.g. velocity over the deck along H x (forward); 0 in quasi-steady mode">
       <Real unit="m/s"/></ScalarVariable>
-    <!-- index 62 --><ScalarVariable name="helo.vy" valueReference="54" causality="output" variability="continuous" initial="calculated"
+    <!-- index 63 --><ScalarVariable name="helo.vy" valueReference="54" causality="output" variability="continuous" initial="calculated"
       description="Dynamic mode: c.g. velocity over the deck along H y (to port); 0 in quasi-steady mode">
       <Real unit="m/s"/></ScalarVariable>
-    <!-- index 63 --><ScalarVariable name="helo.vz" valueReference="55" causality="output" variability="continuous" initial="calculated"
+    <!-- index 64 --><ScalarVariable name="helo.vz" valueReference="55" causality="output" variability="continuous" initial="calculated"
       description="Dynamic mode: c.g. velocity normal to the deck (H z, up); 0 in quasi-steady mode">
       <Real unit="m/s"/></ScalarVariable>
-    <!-- index 64 --><ScalarVariable name="slide.distance" valueReference="56" causality="output" variability="continuous" initial="calculated"
+    <!-- index 65 --><ScalarVariable name="slide.distance" valueReference="56" causality="output" variability="continuous" initial="calculated"
       description="Dynamic mode: how far the helicopter has slid over the deck from where it started, measured by its tyre patches (the elastic rocking of the c.g. on the gear does not count); 0 in quasi-steady mode">
       <Real unit="m" min="0"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -317,9 +319,9 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -355,6 +357,7 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="65"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,7 +6,8 @@
 mod common;
 
 use helideck::model::{
-    Aircraft, Config, Criterion, DeckState, Prepared, RotorState, Side, Status, assess, first_root, limit_angles,
+    Aircraft, Config, Criterion, DeckState, Prepared, RotorState, Side, SlideCriterion, Status, assess, first_root,
+    limit_angles,
 };
 use nalgebra::Vector3;
 
@@ -102,10 +103,54 @@ fn a_symmetric_nose_wheel_tricycle_matches_its_closed_form_to_1e_6() {
     let past = assess(&ac, &cfg, &rolled(lo + 0.01));
     assert_eq!(past.liftoff_wheel, Some(2), "the uphill main lifts");
     assert_eq!(past.status, Status::Tipping, "three contacts: lift-off is tipping");
-    // slide at tan(phi) = eta mu
-    let slide = first_root(&ac, &cfg, &DeckState::default(), Criterion::Slide, Side::Starboard).unwrap();
+    // lumped criterion: slide at tan(phi) = eta mu
+    let lumped = Config { slide_criterion: Some(SlideCriterion::Lumped), ..cfg };
+    let slide = first_root(&ac, &lumped, &DeckState::default(), Criterion::Slide, Side::Starboard).unwrap();
     let want = (cfg.friction_efficiency * cfg.friction).atan();
     assert!((slide - want).abs() < 1e-6 * want, "slide {} vs {}", slide.to_degrees(), want.to_degrees());
+    // per-tyre criterion (schema 2's default): the castoring nose holds nothing, so the mains carry the side
+    // load W sin(phi) and, 1 + b behind the c.g., its yaw moment by opposite fore-aft forces +-k F,
+    // k = b / (2 t); the most side force they hold is the F with
+    // F = sqrt(c_R^2 - (k F)^2) + sqrt(c_L^2 - (k F)^2), c = eta mu N, or k F = c_L if that comes first
+    assert_eq!(ac.slide_criterion_in(&cfg), SlideCriterion::Tyres);
+    let eta_mu = cfg.friction_efficiency * cfg.friction;
+    let k = b / (2.0 * TRI.2);
+    let held = |phi: f64| {
+        let [_, r, l] = tricycle_closed_form(&ac, phi).0;
+        let (cr, cl) = (eta_mu * r.max(0.0), eta_mu * l.max(0.0));
+        let g = |f: f64| (cr * cr - k * k * f * f).max(0.0).sqrt() + (cl * cl - k * k * f * f).max(0.0).sqrt() - f;
+        let (mut lo, mut hi) = (0.0, cr.min(cl) / k);
+        if g(hi) >= 0.0 {
+            return hi;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if g(mid) > 0.0 { lo = mid } else { hi = mid }
+        }
+        lo
+    };
+    for deg in [3.0, 6.0, 9.0, 12.0] {
+        let phi = f64::to_radians(deg);
+        let out = assess(&ac, &cfg, &rolled(phi));
+        let want = 1.0 - ac.weight_n * phi.sin() / held(phi);
+        assert!(
+            (out.margins.slide - want).abs() < 1e-6,
+            "{deg} deg: tyre margin {} vs closed form {want}",
+            out.margins.slide
+        );
+    }
+    let (mut lo, mut hi) = (0.0, want);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if held(mid) > ac.weight_n * mid.sin() { lo = mid } else { hi = mid }
+    }
+    let slide = first_root(&ac, &cfg, &DeckState::default(), Criterion::Slide, Side::Starboard).unwrap();
+    assert!((slide - lo).abs() < 2e-4 * lo, "tyre slide {} vs closed form {} deg", slide.to_degrees(), lo.to_degrees());
+    assert!(
+        slide < 0.75 * want,
+        "the castoring nose costs a quarter of the lumped slide roll or more: {}",
+        slide.to_degrees()
+    );
 }
 
 // ---------------------------------------------------------------------------------------------------------

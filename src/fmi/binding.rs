@@ -5,8 +5,8 @@
 //! what the FMU reports.
 
 use crate::model::{
-    Config, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError, StepOutputs,
-    StepResult, StepSettings,
+    Config, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, SlideCriterion, StepError,
+    StepOutputs, StepResult, StepSettings,
 };
 use nalgebra::Vector3;
 
@@ -40,6 +40,7 @@ pub fn variable(field: Field) -> &'static Variable {
         Field::ModelMode => vr::MODEL_MODE,
         Field::DynamicStepSize => vr::DYNAMIC_STEP_SIZE,
         Field::SinkRate => vr::LANDING_SINK_RATE,
+        Field::SlideCriterion => vr::SLIDE_CRITERION,
     };
     lookup(r).expect("every model field has its generated FMU variable")
 }
@@ -72,6 +73,12 @@ pub fn config(v: &Values) -> Result<Config, InputError> {
         value: f64::from(code),
         expected: "1 (turning), 2 (stopped) or 3 (folded)",
     })?;
+    let code = v.integer[slot::SLIDE_CRITERION];
+    let slide_criterion = SlideCriterion::from_code(code).ok_or(InputError {
+        field: Field::SlideCriterion,
+        value: f64::from(code),
+        expected: "1 (lumped) or 2 (tyres)",
+    })?;
     let cfg = Config {
         friction: v.real[slot::DECK_FRICTION],
         friction_efficiency: v.real[slot::DECK_FRICTION_EFFICIENCY],
@@ -81,6 +88,7 @@ pub fn config(v: &Values) -> Result<Config, InputError> {
         tail_wheel_locked: v.boolean[slot::TAIL_WHEEL_LOCKED],
         spot_m: Vector3::new(v.real[slot::SPOT_X], v.real[slot::SPOT_Y], v.real[slot::SPOT_Z]),
         lashed: v.boolean[slot::SECURING_LASHED],
+        slide_criterion: Some(slide_criterion),
     };
     cfg.validate()?;
     Ok(cfg)

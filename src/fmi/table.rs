@@ -279,6 +279,9 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
         );
         return (Some(Value::Real(eta)), v.max, Some(text));
     }
+    if v.vr == vr::SLIDE_CRITERION {
+        return (Some(Value::Integer(ac.slide_criterion as i32)), v.max, None);
+    }
     if v.vr == vr::LIFTOFF_WHEEL {
         let list: Vec<String> = gears.iter().enumerate().map(|(i, g)| format!("{} {g}", i + 1)).collect();
         let text = format!("The lifted wheel, by gear in file order: 0 none, {}", list.join(", "));

@@ -11,6 +11,7 @@ use super::aero::{AeroTable, TableFrame, TurningRotor};
 use super::conditions::Config;
 use super::frames::STANDARD_GRAVITY;
 pub use super::gear::{Gear, GearSet, LashSet, Lashing, MAX_GEAR, MAX_LASHING, Tyre};
+use super::slide::SlideCriterion;
 
 /// The built-in Kaman SH-2F data file; also shipped in the FMU's `resources/`.
 pub const SH2F_TOML: &str = include_str!("data/sh2f.toml");
@@ -98,6 +99,9 @@ struct FileGear {
 #[serde(deny_unknown_fields)]
 struct FileFriction {
     efficiency: Quantity<f64>,
+    /// `"lumped"` or `"tyres"` (MODEL.md section 10, "Slide per tyre"); absent: schema 1 lumped, schema 2
+    /// tyres.
+    slide_criterion: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -398,6 +402,9 @@ pub struct Aircraft {
     /// The securing set (in force when the configuration says the helicopter is lashed).
     pub lashings: Vec<LashingPoint>,
     pub friction_efficiency: f64,
+    /// The slide criterion this aircraft's verdicts use unless the configuration says otherwise
+    /// (`[friction] slide_criterion`; schema 1 lumped, schema 2 tyres by default).
+    pub slide_criterion: SlideCriterion,
     pub air_density_kgpm3: f64,
     pub fuselage_side_area_m2: f64,
     pub fuselage_drag_area_m2: f64,
@@ -657,6 +664,16 @@ impl Aircraft {
         if !(eta > 0.0 && eta <= 1.0) {
             return Err(err("friction.efficiency", format!("value {eta} must lie in (0, 1]")));
         }
+        let slide_criterion = match file.friction.slide_criterion.as_deref() {
+            None if file.schema == 1 => SlideCriterion::Lumped,
+            None => SlideCriterion::Tyres,
+            Some(s) => SlideCriterion::parse(s).ok_or_else(|| {
+                err(
+                    "friction.slide_criterion",
+                    format!("\"{s}\" is not a criterion (expected \"lumped\" or \"tyres\")"),
+                )
+            })?,
+        };
         let rho = positive(&file.air.density, "air.density", "kg/m^3")?;
         let f = &file.fuselage;
         let t = &file.rotor.turning;
@@ -671,6 +688,7 @@ impl Aircraft {
             layout,
             lashings: lashing_points(&file)?,
             friction_efficiency: eta,
+            slide_criterion,
             air_density_kgpm3: rho,
             fuselage_side_area_m2: non_negative(&f.side_area, "fuselage.side_area", "m^2")?,
             fuselage_drag_area_m2: non_negative(&f.drag_area, "fuselage.drag_area", "m^2")?,
@@ -805,6 +823,12 @@ impl Aircraft {
             GearLayout::ThreeWheel(tw) => tw.tail_damping_nspm.is_some(),
             GearLayout::Points(p) => p.points[i].damping_nspm.is_some(),
         }
+    }
+
+    /// The slide criterion in force under `cfg`: the configuration's `slide.criterion` when set, else this
+    /// file's.
+    pub fn slide_criterion_in(&self, cfg: &Config) -> SlideCriterion {
+        cfg.slide_criterion.unwrap_or(self.slide_criterion)
     }
 
     /// The tyre law of contact point `i` (schema 1: braked mains, a locked tail wheel).

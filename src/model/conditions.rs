@@ -6,6 +6,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 use std::fmt;
 
 use super::aero::RotorState;
+use super::slide::SlideCriterion;
 
 use super::frames::STANDARD_GRAVITY as G;
 
@@ -102,6 +103,9 @@ pub struct Config {
     pub spot_m: Vector3<f64>,
     /// The aircraft file's lashings are in force (MODEL.md section 10); false: the helicopter stands free.
     pub lashed: bool,
+    /// The slide criterion (the FMU's `slide.criterion`); `None`: the aircraft file's
+    /// ([`super::Aircraft::slide_criterion`]).
+    pub slide_criterion: Option<SlideCriterion>,
 }
 
 impl Config {
@@ -117,6 +121,7 @@ impl Config {
             tail_wheel_locked: true,
             spot_m: Vector3::zeros(),
             lashed: false,
+            slide_criterion: None,
         }
     }
 
@@ -213,6 +218,8 @@ pub enum Field {
     ModelMode,
     DynamicStepSize,
     SinkRate,
+    /// The FMU's `slide.criterion` (1 lumped, 2 tyres).
+    SlideCriterion,
 }
 
 impl Field {
@@ -256,6 +263,7 @@ impl Field {
             Field::ModelMode => "model mode",
             Field::DynamicStepSize => "dynamic-mode internal step (s)",
             Field::SinkRate => "touchdown sink rate (m/s)",
+            Field::SlideCriterion => "slide criterion",
         }
     }
 }

@@ -9,6 +9,7 @@ use super::aircraft::{Aircraft, GearLayout};
 use super::conditions::{Config, DeckState};
 use super::equilibrium::{Equilibrium, Prepared, Support};
 use super::gear::{GearSet, MAX_GEAR, MAX_LASHING};
+use super::slide::{self, SlideCriterion, TyreHold};
 
 /// Margins are clamped to this range (MODEL.md section 5).
 pub const MARGIN_FLOOR: f64 = -1000.0;
@@ -122,6 +123,28 @@ fn tyre_slide_margin(cfg: &Config, eq: &Equilibrium) -> (f64, f64) {
     (slide_margin(cfg, &(-t)), t.z)
 }
 
+/// The per-tyre slide margin of a converged solution (MODEL.md section 10, "Slide per tyre";
+/// [`super::slide`]): the spring solution's tyre forces and yaw moment about the c.g.'s deck point against
+/// each tyre's capacity `eta mu N_i` along the axes its law holds (those with stiffness after the law), not
+/// clamped.
+fn per_tyre_slide_margin(cfg: &Config, gears: &GearSet, eq: &Equilibrium) -> f64 {
+    let eta_mu = cfg.friction_efficiency * cfg.friction;
+    let mut tyres = [TyreHold { point_m: Vector2::zeros(), capacity_n: 0.0, holds_x: false, holds_y: false }; MAX_GEAR];
+    let (mut force, mut moment) = (Vector2::zeros(), 0.0);
+    for (i, (g, f)) in gears.as_slice().iter().zip(eq.gear_forces()).enumerate() {
+        let p = g.point_m.xy();
+        force += f.xy();
+        moment += p.x * f.y - p.y * f.x;
+        tyres[i] = TyreHold {
+            point_m: p,
+            capacity_n: (eta_mu * f.z).max(0.0),
+            holds_x: g.stiffness_npm.x > 0.0,
+            holds_y: g.stiffness_npm.y > 0.0,
+        };
+    }
+    slide::tyre_margin(&tyres[..gears.len()], force, moment)
+}
+
 /// Margins of a bilateral solution (MODEL.md sections 5 and 10).
 pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
     margins_with(ac, &ac.gear_set(cfg), cfg, eq)
@@ -129,11 +152,19 @@ pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
 
 /// [`margins`] with the configuration's contact points given (`ac.gear_set(cfg)`, or a [`Support`]'s).
 pub fn margins_with(ac: &Aircraft, gears: &GearSet, cfg: &Config, eq: &Equilibrium) -> Margins {
-    let (slide, pressing_n) = if eq.active_lashing != 0 && eq.converged {
+    let (mut slide, pressing_n) = if eq.active_lashing != 0 && eq.converged {
         tyre_slide_margin(cfg, eq)
     } else {
         (slide_margin(cfg, &eq.load_n), -eq.load_n.z)
     };
+    if eq.converged && ac.slide_criterion_in(cfg) == SlideCriterion::Tyres {
+        slide = per_tyre_slide_margin(cfg, gears, eq);
+        if pressing_n.is_nan() || pressing_n <= 0.0 {
+            // airborne: as `slide_margin` says
+            slide = slide.min(0.0);
+        }
+        slide = clamp_margin(slide);
+    }
     let mut normals = [0.0; MAX_GEAR];
     if eq.converged {
         for (n, f) in normals.iter_mut().zip(eq.gear_forces()) {

@@ -55,6 +55,7 @@ use super::conditions::{Config, DeckState};
 use super::criteria::{MARGIN_FLOOR, Margins, margins_at_with, margins_with, slide_margin};
 use super::equilibrium::{PreparedRef, ROTATION_TOLERANCE_RAD, RollSystem, Support};
 use super::gear::{GearSet, MAX_GEAR};
+use super::slide::SlideCriterion;
 
 /// Grid cell, rad (0.01 deg).
 pub const CELL_RAD: f64 = 0.01 * std::f64::consts::PI / 180.0;
@@ -479,6 +480,9 @@ struct Search<'a> {
     grids: Option<Box<(SideGrid<'a>, SideGrid<'a>)>>,
     fallbacks: u8,
     solves: std::cell::Cell<u32>,
+    /// The per-tyre slide criterion is in force: its margin depends on the tyre forces, not on the load
+    /// alone, so the slide search is the grid's (module doc).
+    tyres: bool,
 }
 
 fn side_sign(side: usize) -> f64 {
@@ -546,6 +550,7 @@ impl<'a> Search<'a> {
             grids: None,
             fallbacks: 0,
             solves: std::cell::Cell::new(3),
+            tyres: ac.slide_criterion_in(cfg) == SlideCriterion::Tyres,
         }
     }
 
@@ -727,14 +732,16 @@ impl<'a> Search<'a> {
 
     /// The first root of `c` on one side, as a signed roll, and its grid cell (the seed for the next step).
     fn side(&mut self, c: Criterion, side: usize, seed: Option<u32>) -> (Option<f64>, Option<u32>) {
+        // the per-tyre slide margin goes to the grid by design (not a fallback), which tests the level deck
+        let by_grid = c == Criterion::Slide && self.tyres;
         let level = c.of(&self.level.margins);
-        if level.is_nan() || level <= 0.0 {
+        if !by_grid && (level.is_nan() || level <= 0.0) {
             return (Some(0.0), Some(0));
         }
-        match self.fast(c, side) {
+        match if by_grid { Err(()) } else { self.fast(c, side) } {
             Ok(root) => (root, root.map(|r| ((r.abs() / CELL_RAD) as u32).min(MAX_CELLS - 1))),
             Err(()) => {
-                self.fallbacks += 1;
+                self.fallbacks += u8::from(!by_grid);
                 let (ac, support, cfg, deck) = (self.ac, self.support, self.cfg, self.deck);
                 let (stbd, port) =
                     &mut **self.grids.get_or_insert_with(|| Box::new(SideGrid::pair(ac, support, cfg, &deck)));
@@ -763,8 +770,14 @@ impl<'a> Search<'a> {
 
     /// 60 deg with the sign of the side whose margin is lower there.
     fn no_root(&mut self, c: Criterion) -> f64 {
-        let ms = c.of(&self.bound_margins(0));
-        let mp = c.of(&self.bound_margins(1));
+        let (ms, mp) = if c == Criterion::Slide && self.tyres {
+            let at = |roll: f64| {
+                margins_at_with(self.ac, self.support, self.cfg, &DeckState { roll_rad: roll, ..self.deck })
+            };
+            (c.of(&at(SEARCH_BOUND_RAD)), c.of(&at(-SEARCH_BOUND_RAD)))
+        } else {
+            (c.of(&self.bound_margins(0)), c.of(&self.bound_margins(1)))
+        };
         if mp < ms { -SEARCH_BOUND_RAD } else { SEARCH_BOUND_RAD }
     }
 }

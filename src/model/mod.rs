@@ -19,6 +19,7 @@ pub mod equilibrium;
 pub mod frames;
 pub mod gear;
 pub mod limits;
+pub mod slide;
 pub mod stepper;
 
 pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
@@ -38,4 +39,5 @@ pub use limits::{
     Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
     limit_angles_by_grid, limit_angles_with,
 };
+pub use slide::SlideCriterion;
 pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepOutputs, StepResult, StepSettings, Stepper};

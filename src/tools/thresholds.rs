@@ -2,7 +2,7 @@
 
 use clap::ValueEnum;
 use helideck::analysis::thresholds::{ThresholdPoint, thresholds};
-use helideck::model::{Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side};
+use helideck::model::{Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side, SlideCriterion};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
@@ -33,6 +33,24 @@ pub enum SideArg {
     Starboard,
     Port,
     Both,
+}
+
+/// The slide criterion (MODEL.md sections 5 and 10) [FMU: slide.criterion].
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum SlideCriterionArg {
+    /// The total in-plane load against eta mu N (the reference analysis's; schema 1's default).
+    Lumped,
+    /// Each tyre within its own capacity and law (schema 2's default).
+    Tyres,
+}
+
+impl From<SlideCriterionArg> for SlideCriterion {
+    fn from(c: SlideCriterionArg) -> SlideCriterion {
+        match c {
+            SlideCriterionArg::Lumped => SlideCriterion::Lumped,
+            SlideCriterionArg::Tyres => SlideCriterion::Tyres,
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -71,6 +89,9 @@ pub struct ConditionArgs {
     /// Lash the helicopter down with the aircraft file's lashings (MODEL.md section 10).
     #[arg(long)]
     pub lashed: bool,
+    /// Slide criterion [default: the aircraft file's `[friction] slide_criterion`] [FMU: slide.criterion].
+    #[arg(long, value_enum)]
+    pub slide_criterion: Option<SlideCriterionArg>,
     /// Gross weight, lbf [default: the aircraft file's].
     #[arg(long, allow_hyphen_values = true)]
     pub weight_lbf: Option<f64>,
@@ -166,6 +187,7 @@ impl ConditionArgs {
             tail_wheel_locked: matches!(self.tail_wheel, TailWheelArg::Locked),
             spot_m: Vector3::zeros(),
             lashed: self.lashed,
+            slide_criterion: self.slide_criterion.map(SlideCriterion::from),
         };
         if self.lashed && ac.lashings.is_empty() {
             return Err(ToolError::input(format!("--lashed: the aircraft file ({}) lists no [[lashing]]", ac.name)));
@@ -249,6 +271,10 @@ pub fn check_wind(speed_kt: Option<f64>, dir_deg: Option<f64>) -> Result<(), Too
     Ok(())
 }
 
+/// Where the two slide criteria's rolls differ by more than this, deg, `thresholds` prints both (issue 19's
+/// threshold: below it the difference is within the dynamic mode's own onset spread).
+const OTHER_CRITERION_DEG: f64 = 0.5;
+
 /// A threshold at 0.00 deg: the criterion is met on a level deck already.
 fn at_level(p: &ThresholdPoint) -> bool {
     p.ship_roll_rad.to_degrees().abs() < 0.005
@@ -265,8 +291,29 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         SideArg::Both => Side::Both,
     };
     let t = thresholds(&ac, &cfg, &deck, side);
+    // the other slide criterion, shown where the two differ by more than OTHER_CRITERION_DEG
+    let criterion = ac.slide_criterion_in(&cfg);
+    let other = match criterion {
+        SlideCriterion::Lumped => SlideCriterion::Tyres,
+        SlideCriterion::Tyres => SlideCriterion::Lumped,
+    };
+    let other_slide = thresholds(&ac, &Config { slide_criterion: Some(other), ..cfg }, &deck, side).slide;
+    let roll_of = |p: &Option<ThresholdPoint>| p.map(|p| p.ship_roll_rad.to_degrees());
+    let differs = match (roll_of(&t.slide), roll_of(&other_slide)) {
+        (Some(a), Some(b)) => (a - b).abs() > OTHER_CRITERION_DEG,
+        (None, None) => false,
+        _ => true,
+    };
+    let other_key = format!("slide_{}", other.name());
     if args.json {
-        let mut v = serde_json::json!({ "slide": json_point(&ac, &t.slide, true), "liftoff": json_point(&ac, &t.liftoff, false) });
+        let mut v = serde_json::json!({
+            "slide": json_point(&ac, &t.slide, true),
+            "liftoff": json_point(&ac, &t.liftoff, false),
+            "slide_criterion": criterion.name(),
+        });
+        if differs {
+            v[&other_key] = json_point(&ac, &other_slide, true);
+        }
         if cfg.lashed {
             v["securing"] = json_point(&ac, &t.securing, false);
         }
@@ -291,8 +338,10 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         }
     )?;
     // one column per contact point by name, then (lashed) one per lashing and the securing margin
-    let mut head = format!("{:<9} {:>10} {:>10}", "event", "ship roll", "helo roll");
-    let mut units = format!("{:<9} {:>10} {:>10}", "", "deg", "deg");
+    // the event column: 9 wide, wider when the other criterion's row is shown
+    let w = if differs { 9 + 6 + other.name().len() } else { 9 };
+    let mut head = format!("{:<w$} {:>10} {:>10}", "event", "ship roll", "helo roll");
+    let mut units = format!("{:<w$} {:>10} {:>10}", "", "deg", "deg");
     for name in ac.gear_names() {
         head.push_str(&format!(" {name:>10}"));
         units.push_str(&format!(" {:>10}", "lbf"));
@@ -311,15 +360,19 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         ("slide", &t.slide, "already sliding on a level deck"),
         ("lift-off", &t.liftoff, "a wheel already off on a level deck"),
     ];
+    let other_row = format!("slide ({})", other.name());
+    if differs {
+        events.insert(1, (other_row.as_str(), &other_slide, "already sliding on a level deck"));
+    }
     if cfg.lashed {
         events.push(("securing", &t.securing, "a lashing already past its breaking load on a level deck"));
     }
     for (name, p, already) in events {
         match p {
-            None => outln!("{name:<9} {:>10}", "none within 60 deg")?,
+            None => outln!("{name:<w$} {:>10}", "none within 60 deg")?,
             Some(p) => {
                 let mut row =
-                    format!("{name:<9} {:>10.2} {:>10.2}", p.ship_roll_rad.to_degrees(), p.helo_roll_rad.to_degrees());
+                    format!("{name:<w$} {:>10.2} {:>10.2}", p.ship_roll_rad.to_degrees(), p.helo_roll_rad.to_degrees());
                 for n in p.wheels().iter().chain(p.tensions()) {
                     row.push_str(&format!(" {:>10.0}", n_to_lbf(*n)));
                 }
@@ -333,6 +386,15 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
                 )?
             }
         }
+    }
+    if differs {
+        outln!(
+            "note: slide is judged by the {} criterion (--slide-criterion {}); the {} criterion differs by more than \
+             {OTHER_CRITERION_DEG} deg (MODEL.md sections 5 and 10)",
+            criterion.name(),
+            criterion.name(),
+            other.name()
+        )?;
     }
     // One side read: say so when the other side is reached at a smaller roll.
     let other = match args.side {
