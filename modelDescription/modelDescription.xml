@@ -218,10 +218,10 @@
       description="C.g. displacement from its level-deck position normal to the deck (H z); positive = up; once tipping, the value at lift-off onset">
       <Real unit="m"/></ScalarVariable>
     <!-- index 45 --><ScalarVariable name="slide.active" valueReference="39" causality="output" variability="discrete" initial="calculated"
-      description="Gross sliding criterion met: |F_xy| >= eta mu N (exactly slide.margin &lt;= 0); evaluated at every step">
+      description="Gross sliding criterion met (exactly slide.margin &lt;= 0), by slide.criterion: lumped |F_xy| >= eta mu N, or per tyre no tyre forces within their capacities and laws hold the load; evaluated at every step">
       <Boolean/></ScalarVariable>
     <!-- index 46 --><ScalarVariable name="slide.margin" valueReference="40" causality="output" variability="continuous" initial="calculated"
-      description="Slide margin 1 - |F_xy| / (eta mu N), clamped to [-1000, 1]: 1 on a level still deck in calm air, 0 at the slide limit, negative beyond">
+      description="Slide margin, clamped to [-1000, 1]: lumped 1 - |F_xy| / (eta mu N); per tyre 1 - 1/s, s the largest factor by which the tyres' in-plane load and yaw moment can grow and still be held (MODEL.md section 10); 1 on a level still deck in calm air, 0 at the slide limit, negative beyond">
       <Real unit="1" min="-1000" max="1"/></ScalarVariable>
     <!-- index 47 --><ScalarVariable name="liftoff.active" valueReference="41" causality="output" variability="discrete" initial="calculated"
       description="A wheel has lost contact (tip-off onset; exactly liftoff.margin &lt;= 0)">

@@ -2,7 +2,7 @@
 //! seeded). Figures are recorded in tests/records/BENCHMARKS.md with the command that produced them.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helideck::model::{Aircraft, Config, DeckState, assess, limit_angles, solve};
+use helideck::model::{Aircraft, Config, DeckState, SlideCriterion, assess, limit_angles, solve};
 use nalgebra::Vector3;
 use std::hint::black_box;
 
@@ -41,5 +41,23 @@ fn bench(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, bench);
+/// The slide criteria side by side on the NH90 (castoring nose): the per-tyre margin's limit-surface solve
+/// and its grid-searched limit angle against the lumped criterion in the same run (the baseline).
+fn criteria(c: &mut Criterion) {
+    let ac = Aircraft::from_toml_str(helideck::model::NH90_TOML).expect("the shipped NH90 file");
+    let deck = DeckState { roll_rad: 6f64.to_radians(), ..Default::default() };
+    for criterion in [SlideCriterion::Lumped, SlideCriterion::Tyres] {
+        let cfg = Config { slide_criterion: Some(criterion), ..Config::reference(ac.friction_efficiency) };
+        let name = criterion.name();
+        c.bench_function(&format!("nh90_assess/{name}"), |b| {
+            b.iter(|| assess(black_box(&ac), black_box(&cfg), black_box(&deck)))
+        });
+        let seed = limit_angles(&ac, &cfg, &deck, None).seed;
+        c.bench_function(&format!("nh90_limits_seeded/{name}"), |b| {
+            b.iter(|| limit_angles(black_box(&ac), black_box(&cfg), black_box(&deck), Some(black_box(&seed))))
+        });
+    }
+}
+
+criterion_group!(benches, bench, criteria);
 criterion_main!(benches);
