@@ -3,7 +3,7 @@
 //!
 //! The model room does no I/O: callers read the file and pass its text to [`Aircraft::from_toml_str`].
 
-use nalgebra::{Matrix3, Matrix6, Vector2, Vector3};
+use nalgebra::{Matrix3, Vector2, Vector3};
 use serde::Deserialize;
 use std::fmt;
 
@@ -1012,14 +1012,7 @@ impl Aircraft {
         for locked in [true, false] {
             let gears = self.gears(locked);
             let k = super::gear::gear_stiffness(gears.as_slice(), super::gear::all(gears.len()));
-            // positive definite after Jacobi scaling (stiffness spans 1e0..1e12 N/m between tyres and oleos)
-            let d = k.diagonal();
-            let definite = d.iter().all(|x| *x > 0.0) && {
-                let s = d.map(|x| 1.0 / x.sqrt());
-                let scaled = Matrix6::from_fn(|i, j| k[(i, j)] * s[i] * s[j]);
-                scaled.symmetric_eigenvalues().min() > 1e-9
-            };
-            if !definite {
+            if !super::gear::definite(&k) {
                 let field = if self.three_wheel().is_some() { "geometry" } else { "gear" };
                 let when = if locked { "" } else { " with the locked tyres castoring (tailWheel.locked = false)" };
                 return Err(err(

@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Vector2};
 
 use super::aircraft::{Aircraft, GearLayout};
 use super::conditions::{Config, DeckState};
-use super::equilibrium::{Equilibrium, Prepared, Support};
+use super::equilibrium::{Equilibrium, Prepared, PreparedRef, Support};
 use super::gear::{GearSet, MAX_GEAR, MAX_LASHING};
 
 /// Margins are clamped to this range (MODEL.md section 5).
@@ -283,18 +283,49 @@ fn assess_solution_in(
         onset_roll_rad: None,
         status: Status::Secure,
     };
-    if liftoff_active && eq.gear_count >= 4 {
-        // one-sided contact while a stable support remains (MODEL.md section 10)
-        let (one_sided, supported) = match support {
-            Some(s) => s.prepare(ac, cfg, deck).solve_one_sided(&eq),
-            None => Prepared::new(ac, cfg, deck).solve_one_sided(&eq),
+    if eq.gear_count >= 4 {
+        // one-sided contact while a stable support remains, every stance on the way checked, the bilateral
+        // one included (MODEL.md section 10)
+        let owned;
+        let prepared = match support {
+            Some(s) => s.prepare(ac, cfg, deck),
+            None => {
+                owned = Prepared::new(ac, cfg, deck);
+                owned.view()
+            }
         };
-        tipping = !supported || !eq.converged;
-        out.gear_force_n = one_sided.gear_force_n;
-        out.lashing_tension_n = one_sided.lashing_tension_n;
-        out.rotation_rad = one_sided.rotation_rad;
-        out.displacement_m = one_sided.displacement_m;
-        out.one_sided = Some(one_sided);
+        let (one_sided, supported) = prepared.solve_one_sided(&eq);
+        let supported = supported && eq.converged;
+        if liftoff_active || !supported {
+            tipping = !supported;
+            out.liftoff_active = true;
+            out.liftoff_wheel = Some(margins.critical_gear);
+            out.gear_force_n = one_sided.gear_force_n;
+            out.lashing_tension_n = one_sided.lashing_tension_n;
+            out.rotation_rad = one_sided.rotation_rad;
+            out.displacement_m = one_sided.displacement_m;
+            out.one_sided = Some(one_sided);
+            if !supported {
+                // past the loss of the stance: the last supported solution on the way back toward a level
+                // deck, as the onset solution of three points; none (the stance is lost at a level deck
+                // too): the level static state, the rigid split of the load clamped at zero
+                match last_supported(ac, cfg, deck, &prepared) {
+                    Some((roll, last)) => {
+                        out.onset_roll_rad = Some(roll);
+                        out.gear_force_n = last.gear_force_n;
+                        out.lashing_tension_n = last.lashing_tension_n;
+                        out.rotation_rad = last.rotation_rad;
+                        out.displacement_m = last.displacement_m;
+                    }
+                    None => {
+                        out.gear_force_n = rigid_forces(ac, gears, &eq);
+                        out.lashing_tension_n = [0.0; MAX_LASHING];
+                        out.rotation_rad = Vector3::zeros();
+                        out.displacement_m = Vector3::zeros();
+                    }
+                }
+            }
+        }
     } else if liftoff_active {
         let wheel = margins.critical_gear;
         let found = match support {
@@ -327,6 +358,49 @@ fn assess_solution_in(
         *t = t.max(0.0);
     }
     out.securing_margin = securing_margin(ac, cfg, &out.lashing_tension_n[..out.lashing_count]);
+    out
+}
+
+/// Four or more contact points past the loss of their stance (MODEL.md section 10): the ship roll nearest
+/// the present one, on the way back toward a level deck, at which the one-sided solution still holds
+/// ([`PreparedRef::solve_one_sided`], every stance checked), with that solution; other inputs as now.
+/// Bisection on the roll to 1e-9 rad (the held/lost verdict has no slope to follow). `None` when the stance
+/// is lost at a level deck too (not caused by roll).
+fn last_supported(ac: &Aircraft, cfg: &Config, deck: &DeckState, p: &PreparedRef) -> Option<(f64, Equilibrium)> {
+    let at = |roll: f64| {
+        let q = p.rolled(ac, cfg, deck, roll);
+        let eq = q.solve();
+        let (one_sided, held) = q.solve_one_sided(&eq);
+        (held && eq.converged).then_some(one_sided)
+    };
+    let (mut a, mut held) = (0.0, at(0.0)?);
+    let mut b = deck.roll_rad;
+    while (b - a).abs() > 1e-9 {
+        let c = 0.5 * (a + b);
+        match at(c) {
+            Some(eq) => (a, held) = (c, eq),
+            None => b = c,
+        }
+    }
+    Some((a, held))
+}
+
+/// The rigid split of the applied load ([`rigid_normal_loads`]) as contact forces, normal loads clamped at
+/// zero and the in-plane load shared in proportion to them: what is reported when no supported solution
+/// exists.
+fn rigid_forces(ac: &Aircraft, gears: &GearSet, eq: &Equilibrium) -> [Vector3<f64>; MAX_GEAR] {
+    let mut normals = rigid_normal_loads(ac, gears, eq);
+    let n = &mut normals[..gears.len()];
+    n.iter_mut().for_each(|v| *v = v.max(0.0));
+    let total: f64 = n.iter().sum();
+    let in_plane = -eq.load_n.xy();
+    let mut out = [Vector3::zeros(); MAX_GEAR];
+    if total > 0.0 {
+        for (o, v) in out.iter_mut().zip(n.iter()) {
+            let share = v / total;
+            *o = Vector3::new(in_plane.x * share, in_plane.y * share, *v);
+        }
+    }
     out
 }
 

@@ -94,6 +94,37 @@ impl Blocks {
         }
     }
 
+    /// Static stability of this stance under the applied force `F` (MODEL.md section 10, "Every stance
+    /// checked"): the stiffness `K` of its contact points and taut lashings positive definite (after Jacobi
+    /// scaling: a rigid motion, yaw about a single holding tyre included, that meets no spring means no
+    /// equilibrium), and `K + G(F)` still definite, in the sense of the data-file loader's stability limit
+    /// (section 5 "Gear stability"): the Schur complement `S(lambda F) = S0 - lambda T`, `S0 = K22 - K12^T
+    /// K11^-1 K12`, `T = skew(F) K11^-1 K12`, non-singular for every `lambda` in [0, 1] as the load grows from
+    /// nothing. With `S0 = L L^T`, `det S(lambda F) = det S0 prod_k (1 - lambda mu_k)`, `mu_k` the
+    /// eigenvalues of `N = L^-1 T L^-T`: a complex pair never changes the sign, so the stance holds exactly
+    /// when no real `mu_k` is `>= 1`. Allocates nothing.
+    pub fn holds(&self, gears: &GearSet, lashings: &LashSet, force: &Vector3<f64>) -> bool {
+        let mut k = gear::gear_stiffness(gears.as_slice(), self.gears);
+        gear::add_lashing_stiffness(&mut k, lashings.as_slice(), self.lashings & gear::all(lashings.len()));
+        if !gear::definite(&k) {
+            return false;
+        }
+        let s0 = self.k22 - self.times_k11_inv(&self.k12.transpose()) * self.k12;
+        let t = self.times_k11_inv(&skew(force)) * self.k12;
+        // S0 is symmetric up to round-off; its Cholesky factor exists since K is definite
+        let Some(chol) = ((s0 + s0.transpose()) * 0.5).cholesky() else { return false };
+        let l_inv = chol.l().try_inverse().unwrap_or(Matrix3::from_element(f64::NAN));
+        let n = l_inv * t * l_inv.transpose();
+        if !n.iter().all(|v| v.is_finite()) {
+            return false;
+        }
+        n.complex_eigenvalues().iter().all(|mu| {
+            // a real eigenvalue (its imaginary part round-off) at or past 1 is a root of det S in (0, 1]
+            let real = mu.im.abs() <= 1e-9 * mu.re.abs().max(1.0);
+            !(real && mu.re >= 1.0 - 1e-9)
+        })
+    }
+
     /// `A K11^-1` for a 3x3 `A`.
     fn times_k11_inv(&self, a: &Matrix3<f64>) -> Matrix3<f64> {
         match &self.k11_full_inv {
@@ -371,18 +402,32 @@ impl<'a> PreparedRef<'a> {
         eq
     }
 
+    /// Whether the stance of `eq` (its contact points and taut lashings) holds it (MODEL.md section 10,
+    /// "Every stance checked"): a converged solve, the stance statically stable under the solution's applied
+    /// force ([`Blocks::holds`]), and the helicopter's rotation on its gear within
+    /// [`MAX_STANCE_ROTATION_RAD`].
+    pub fn stance_holds(&self, eq: &Equilibrium) -> bool {
+        let blocks = Blocks::new(self.gears, eq.active_gear, self.lashings, eq.active_lashing);
+        stance_holds_in(self.gears, self.lashings, &blocks, eq)
+    }
+
     /// One-sided contact with four or more points (MODEL.md section 10): from the bilateral solution `eq`,
     /// takes out the point whose normal load is most negative and solves again, as long as the points left
     /// give a stable support (at least three not on one line, the centre of the normal load inside their
-    /// polygon). Returns the last solution and whether the support held (false: the helicopter is tipping;
-    /// the solution is then the last one before the support was lost). With three points nothing is taken
-    /// out (MODEL.md section 5).
+    /// polygon) and every stance on the way holds ([`PreparedRef::stance_holds`]: the bilateral one too).
+    /// Returns the last solution and whether the support held (false: the helicopter is tipping; the
+    /// solution is then the last one before the support was lost, not a supported one: the caller reports
+    /// [`PreparedRef`]'s last supported roll instead, criteria.rs). With three points nothing is taken out
+    /// and nothing checked (MODEL.md section 5).
     pub fn solve_one_sided(&self, eq: &Equilibrium) -> (Equilibrium, bool) {
         let mut eq = *eq;
         if self.gears.len() < 4 || !eq.converged {
             return (eq, true);
         }
         let mut blocks = Blocks::new(self.gears, eq.active_gear, self.lashings, eq.active_lashing);
+        if !stance_holds_in(self.gears, self.lashings, &blocks, &eq) {
+            return (eq, false);
+        }
         loop {
             let lifted = (0..self.gears.len())
                 .filter(|i| blocks.gears & (1 << i) != 0)
@@ -398,10 +443,10 @@ impl<'a> PreparedRef<'a> {
             blocks = Blocks::new(self.gears, keep, self.lashings, blocks.lashings);
             let next = self.fixed_point(&blocks, eq.rotation_rad, ROTATION_TOLERANCE_RAD);
             let next = self.slacken(next, blocks, ROTATION_TOLERANCE_RAD);
-            if !next.converged {
+            blocks = Blocks::new(self.gears, next.active_gear, self.lashings, next.active_lashing);
+            if !stance_holds_in(self.gears, self.lashings, &blocks, &next) {
                 return (eq, false);
             }
-            blocks = Blocks::new(self.gears, next.active_gear, self.lashings, next.active_lashing);
             eq = next;
         }
     }
@@ -475,6 +520,19 @@ impl<'a> PreparedRef<'a> {
             converged,
         }
     }
+}
+
+/// Largest rotation of the helicopter on its gear (any component of `r`) that a reported four-or-more-point
+/// solution may have (MODEL.md section 10): past it the small-rotation model of section 4 (`sin r = r`,
+/// loads in the undeflected geometry) no longer represents the helicopter and the stance counts as lost.
+/// Origin: helideck's judgement; at 15 deg `sin r = r` is 1.2 % off and `cos r = 1` 3.4 %, and a stance that
+/// holds turns far less (the SH-2F 5.8 deg at its lift-off threshold, the castoring four-wheel file of
+/// tests/stances.rs 6.8 deg at its last supported roll).
+pub const MAX_STANCE_ROTATION_RAD: f64 = 15.0 * std::f64::consts::PI / 180.0;
+
+/// [`PreparedRef::stance_holds`] on the stance's blocks.
+fn stance_holds_in(gears: &GearSet, lashings: &LashSet, blocks: &Blocks, eq: &Equilibrium) -> bool {
+    eq.converged && eq.rotation_rad.amax() <= MAX_STANCE_ROTATION_RAD && blocks.holds(gears, lashings, &eq.load_n)
 }
 
 /// Where the contact points' normal loads act together in the deck plane (H axes): the load line of

@@ -330,6 +330,20 @@ pub fn depth_inside(poly: &[Vector2<f64>], q: &Vector2<f64>) -> f64 {
     depth
 }
 
+/// Is a stiffness about the c.g. positive definite after Jacobi scaling (MODEL.md section 10: the tyre and
+/// oleo stiffnesses span 1e0..1e12 N/m, so the scaled matrix's least eigenvalue, not the raw one's, says
+/// whether some rigid motion meets no spring)? False when a diagonal entry is not positive.
+pub fn definite(k: &Matrix6<f64>) -> bool {
+    let d = k.diagonal();
+    d.iter().all(|x| *x > 0.0) && {
+        let s = d.map(|x| 1.0 / x.sqrt());
+        let scaled = Matrix6::from_fn(|i, j| k[(i, j)] * s[i] * s[j]);
+        // 1e-9: the loader's bound since schema 2 (src/model/aircraft.rs), well above round-off (1e-16) and
+        // well below any real layout's (the SH-2F's least scaled eigenvalue is 1e-2)
+        scaled.symmetric_eigenvalues().min() > 1e-9
+    }
+}
+
 /// Is the load line through `centre` (deck plane, H axes) inside the support polygon of the gears in
 /// `active`, with at least three of them not on one line (MODEL.md section 10, stable support)?
 pub fn stable_support(gears: &[Gear], active: Mask, centre: &Vector2<f64>) -> bool {

@@ -1,0 +1,264 @@
+//! Every stance checked (MODEL.md section 10, "One-sided contact"; issue 19): four or more contact points
+//! swept to 45 deg of ship roll both ways, calm and in a beam wind, with the stance left after each lift-off
+//! tested like the full one. Layouts: a symmetric four-wheel file with castoring noses (one braked main left
+//! after the uphill main lifts: no stiffness in yaw), the same with braked noses, and two skids as six
+//! braked points.
+
+mod common;
+
+use common::helideck;
+use helideck::model::equilibrium::{Blocks, MAX_STANCE_ROTATION_RAD};
+use helideck::model::{Aircraft, Config, Criterion, DeckState, Prepared, Side, Status, assess, first_root, limit_angles};
+
+const NH90: &str = include_str!("../src/model/data/nh90.toml");
+/// 30 kt in m/s (1 kt = 1852 m / 3600 s).
+const BEAM_WIND_MPS: f64 = 30.0 * 1852.0 / 3600.0;
+
+/// The NH90 file (its mass, inertia, rotor and fuselage) with its weight, gear and lashings replaced.
+fn schema2(gears: &str, weight_n: f64) -> String {
+    let start = NH90.find("[[gear]]").unwrap();
+    let end = NH90.find("[friction]").unwrap();
+    let head = &NH90[..start];
+    let w0 = head.find("weight = { value = ").unwrap() + "weight = { value = ".len();
+    let w1 = w0 + head[w0..].find(',').unwrap();
+    format!("{}{weight_n:.1}{}{gears}\n{}", &head[..w0], &head[w1..start], &NH90[end..])
+}
+
+fn gear(name: &str, p: [f64; 3], k: [f64; 3], tyre: &str) -> String {
+    format!(
+        "[[gear]]\nname = \"{name}\"\nposition = {{ value = [{}, {}, {}], unit = \"m\", origin = \"test\" }}\n\
+         stiffness = {{ value = [{}, {}, {}], unit = \"N/m\", origin = \"test\" }}\ntyre = \"{tyre}\"\n",
+        p[0], p[1], p[2], k[0], k[1], k[2]
+    )
+}
+
+fn load(text: &str) -> Aircraft {
+    Aircraft::from_toml_str(text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+const WEIGHT_N: f64 = 70_000.0;
+const H_M: f64 = 1.5;
+
+/// The issue's four-wheel file: a nose pair at x = 2.6, y = -+0.7, braked mains at x = -1.4, y = -+1.5,
+/// h = 1.5 m, W = 70 kN. Stiffnesses scaled as the NH90 file's (src/model/data/nh90.toml): the lever rule
+/// gives each nose 12,250 N and each main 22,750 N; kz = preload / 0.09591 m (nose) and / 0.19278 m (main),
+/// tyre stiffness the SH-2F's per newton of preload (tail 262,690.3 N/m per 11,758 N, mains 525,380.5 N/m per
+/// 22,590 N).
+fn four_wheel_text(nose: &str) -> String {
+    let kn = if nose == "braked" { [273_683.0, 273_683.0, 127_724.0] } else { [0.0, 273_683.0, 127_724.0] };
+    let km = [529_102.0, 529_102.0, 118_010.0];
+    let g = [
+        gear("nose_r", [2.6, -0.7, -H_M], kn, nose),
+        gear("nose_l", [2.6, 0.7, -H_M], kn, nose),
+        gear("main_r", [-1.4, -1.5, -H_M], km, "braked"),
+        gear("main_l", [-1.4, 1.5, -H_M], km, "braked"),
+    ]
+    .concat();
+    schema2(&g, WEIGHT_N)
+}
+
+/// Two skids at y = -+1.2 m as three braked points each, at x = 1.5, 0, -1.5 m; h = 1.5 m, W = 70 kN, each
+/// point 11,667 N: kz = 233,333 N/m (0.05 m static deflection, a skid cross tube's order), in-plane 5e5 N/m.
+fn skids_text() -> String {
+    let k = [5e5, 5e5, 233_333.0];
+    let mut g = String::new();
+    for (side, y) in [("r", -1.2), ("l", 1.2)] {
+        for (pos, x) in [("fwd", 1.5), ("mid", 0.0), ("aft", -1.5)] {
+            g += &gear(&format!("{pos}_{side}"), [x, y, -H_M], k, "braked");
+        }
+    }
+    schema2(&g, WEIGHT_N)
+}
+
+fn layouts() -> [(&'static str, Aircraft); 3] {
+    [
+        ("four-wheel, castoring noses", load(&four_wheel_text("castoring"))),
+        ("four-wheel, braked noses", load(&four_wheel_text("braked"))),
+        ("skids", load(&skids_text())),
+    ]
+}
+
+fn finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// The rolls (0.1-deg steps from 0 to 45 deg on `side`, sign +1 starboard down) and the assessment at each.
+fn sweep(ac: &Aircraft, cfg: &Config, wind_mps: f64, sign: f64) -> Vec<(f64, helideck::model::Assessment)> {
+    (0..=450)
+        .map(|i| {
+            let roll = sign * f64::to_radians(i as f64 * 0.1);
+            // the beam wind from port: it pushes to starboard, with the roll on one side, against it on the other
+            let deck = DeckState {
+                roll_rad: roll,
+                wind_speed_mps: wind_mps,
+                wind_direction_rad: f64::to_radians(90.0),
+                ..Default::default()
+            };
+            (roll, assess(ac, cfg, &deck))
+        })
+        .collect()
+}
+
+#[test]
+fn swept_to_45_deg_every_stance_holds_its_loads_or_is_reported_tipping_for_good() {
+    for (name, ac) in layouts() {
+        let cfg = Config { friction: 0.9, ..Config::reference(ac.friction_efficiency) };
+        let w = ac.weight_n;
+        for wind in [0.0, BEAM_WIND_MPS] {
+            for sign in [1.0, -1.0] {
+                let mut tipped_at: Option<f64> = None;
+                for (roll, out) in sweep(&ac, &cfg, wind, sign) {
+                    let at = format!("{name}, wind {wind:.1} m/s, ship roll {:.1} deg", roll.to_degrees());
+                    let forces: Vec<f64> = out.gear_forces().iter().flat_map(|f| f.iter().copied()).collect();
+                    let r = &out.rotation_rad;
+                    assert!(finite(&forces), "{at}: forces {forces:?}");
+                    assert!(finite(r.as_slice()) && finite(out.displacement_m.as_slice()), "{at}: {r:?}");
+                    assert!(finite(&[out.margins.slide, out.margins.liftoff, out.securing_margin]), "{at}");
+                    let normals: Vec<f64> = out.gear_forces().iter().map(|f| f.z).collect();
+                    assert!(normals.iter().all(|n| *n >= 0.0 && *n <= 1.5 * w), "{at}: normal loads {normals:?} N");
+                    assert!(
+                        r.amax() <= f64::to_radians(30.0),
+                        "{at}: helicopter rotation on its gear {:?} deg",
+                        r.map(f64::to_degrees)
+                    );
+                    if out.status == Status::Tipping {
+                        tipped_at.get_or_insert(roll);
+                        assert!(out.liftoff_active && out.liftoff_wheel.is_some(), "{at}: tipping names a wheel");
+                    } else {
+                        assert!(tipped_at.is_none(), "{at}: {:?} after tipping from {tipped_at:?}", out.status);
+                        // a supported solution carries the load pressing on the deck
+                        let sum: f64 = normals.iter().sum();
+                        let pressing = out.one_sided.as_ref().unwrap_or(&out.equilibrium).load_n.z.abs();
+                        assert!((sum - pressing).abs() <= 0.01 * pressing, "{at}: sum {sum} vs pressing {pressing}");
+                    }
+                }
+                let tipped_at = tipped_at.unwrap_or_else(|| panic!("{name}, wind {wind}, side {sign}: never tipped"));
+                // the stance is lost no later than the rigid tip-over of the widest stance (the load line
+                // through the c.g. reaching the downhill edge: tan(phi) = y_edge / h), and not before the first
+                // point lifts in the bilateral solution
+                let edge = if name == "skids" { 1.2 } else { 1.5 };
+                assert!(tipped_at.abs() < (edge / H_M).atan(), "{name}: tipping from {} deg", tipped_at.to_degrees());
+                let deck = DeckState {
+                    wind_speed_mps: wind,
+                    wind_direction_rad: f64::to_radians(90.0),
+                    ..Default::default()
+                };
+                let side = if sign > 0.0 { Side::Starboard } else { Side::Port };
+                let lift = first_root(&ac, &cfg, &deck, Criterion::Liftoff, side).unwrap();
+                assert!(
+                    tipped_at.abs() >= lift.abs() - 1e-9,
+                    "{name}: tipping from {} deg, before the first lift-off {} deg",
+                    tipped_at.to_degrees(),
+                    lift.to_degrees()
+                );
+            }
+        }
+    }
+}
+
+/// With the noses castoring only the mains hold in the deck plane: once the uphill main lifts, the braked
+/// main left is the one point that holds, the stance has no stiffness in yaw about it, and the helicopter
+/// tips from the first lift-off on. Braked noses keep three holding points: then the stance is lost where
+/// its `K + G(F)` stops being definite (the side load's coupling of fore-aft shift and yaw, MODEL.md
+/// section 4's `G`), within a degree of the lift-off for this file.
+#[test]
+fn the_castoring_four_wheel_tips_at_its_first_lift_off_and_reports_the_last_supported_solution() {
+    for nose in ["castoring", "braked"] {
+        let ac = load(&four_wheel_text(nose));
+        let cfg = Config { friction: 0.9, ..Config::reference(ac.friction_efficiency) };
+        let lift = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
+        let rolled = |phi: f64| assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
+        let before = rolled(lift - 1e-4);
+        assert!(!before.liftoff_active && before.status != Status::Tipping, "{nose}: {:?}", before.status);
+        let past = rolled(lift + 0.02);
+        assert_eq!(ac.gear_name(past.liftoff_wheel.unwrap()), "main_l", "{nose}: the uphill main lifts");
+        if nose == "castoring" {
+            assert_eq!(rolled(lift + 1e-4).status, Status::Tipping, "castoring: tipping from the first lift-off");
+            // the stance left: one braked point and two castoring ones, not definite
+            let p = Prepared::new(&ac, &cfg, &DeckState { roll_rad: lift, ..Default::default() });
+            let b = Blocks::new(&p.gears, 0b0111, &p.lashings, 0);
+            assert!(!b.holds(&p.gears, &p.lashings, &p.inertial_force_n), "castoring: the three-point stance holds");
+        }
+        assert_eq!(past.status, Status::Tipping, "{nose}: {} deg past lift-off", 0.02f64.to_degrees());
+        // the last supported solution: reported at a roll at or before the present one, past the lift-off, its
+        // loads those of the stance just before it was lost (the lifted main carries none)
+        let onset = past.onset_roll_rad.unwrap();
+        assert!(onset >= lift - 1e-6 && onset < lift + 0.02, "{nose}: last supported at {} deg", onset.to_degrees());
+        let sum: f64 = past.gear_forces().iter().map(|f| f.z).sum();
+        let pressing = ac.weight_n * onset.cos();
+        assert!((sum - pressing).abs() < 1e-6 * pressing, "{nose}: {sum} N vs W cos(onset) {pressing} N");
+        assert!(past.gear_forces()[3].z.abs() < 1e-6 * ac.weight_n, "{nose}: main_l {:?}", past.gear_forces()[3]);
+        // the same solution however far the roll goes on
+        let far = rolled(f64::to_radians(44.0));
+        assert!((far.rotation_rad - past.rotation_rad).amax() < 1e-9, "{nose}: {:?}", far.rotation_rad);
+        assert!(past.rotation_rad.amax() <= MAX_STANCE_ROTATION_RAD);
+    }
+}
+
+/// The limit angles of the four-or-more-point layouts are finite and agree with the sweep: the lift-off
+/// limit where the sweep first shows a point off, the slide limit where it first shows `slide.active`.
+#[test]
+fn limit_angles_are_finite_and_agree_with_the_sweep() {
+    for (name, ac) in layouts() {
+        let cfg = Config { friction: 0.9, ..Config::reference(ac.friction_efficiency) };
+        for wind in [0.0, BEAM_WIND_MPS] {
+            let deck = DeckState { wind_speed_mps: wind, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
+            let lim = limit_angles(&ac, &cfg, &deck, None);
+            assert!(lim.slide_roll_rad.is_finite() && lim.liftoff_roll_rad.is_finite(), "{name}: {lim:?}");
+            let sign = lim.liftoff_roll_rad.signum();
+            let rows = sweep(&ac, &cfg, wind, sign);
+            let first = |f: &dyn Fn(&helideck::model::Assessment) -> bool| {
+                rows.iter().find(|(_, a)| f(a)).map(|(r, _)| *r).unwrap_or(f64::NAN)
+            };
+            let step = f64::to_radians(0.1);
+            for (what, limit, seen) in [
+                ("lift-off", lim.liftoff_roll_rad, first(&|a| a.liftoff_active)),
+                ("slide", lim.slide_roll_rad, first(&|a| a.slide_active)),
+            ] {
+                if limit.signum() != sign || limit.abs() > f64::to_radians(45.0) {
+                    continue;
+                }
+                assert!(
+                    seen.abs() >= limit.abs() - 1e-9 && seen.abs() < limit.abs() + step + 1e-9,
+                    "{name}, wind {wind:.1}: {what} limit {} deg, first seen in the sweep at {} deg",
+                    limit.to_degrees(),
+                    seen.to_degrees()
+                );
+            }
+        }
+    }
+}
+
+/// The command line on the four-wheel file: every helicopter roll `thresholds` prints is finite and within
+/// 30 deg, at the issue's friction 0.9 and at 1.5 (where the slide lies past the loss of the stance).
+#[test]
+fn thresholds_on_the_four_wheel_file_print_finite_helicopter_rolls() {
+    let dir = common::scratch_dir("stances", "thresholds");
+    for nose in ["castoring", "braked"] {
+        let file = dir.join(format!("four_wheel_{nose}.toml"));
+        std::fs::write(&file, four_wheel_text(nose)).unwrap();
+        for friction in ["0.9", "1.5"] {
+            let args = ["thresholds", "--aircraft", file.to_str().unwrap(), "--friction", friction, "--side", "both"];
+            let out = helideck(&[&args[..], &["--json"]].concat());
+            assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+            let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            let mut rolls = 0;
+            for (event, row) in v.as_object().unwrap() {
+                if let Some(r) = row.get("helo_roll_deg") {
+                    let r = r.as_f64().unwrap_or(f64::NAN);
+                    assert!(r.is_finite() && r.abs() <= 30.0, "{nose}, friction {friction}, {event}: {r} deg");
+                    rolls += 1;
+                }
+            }
+            assert!(rolls >= 2, "{nose}, friction {friction}: {v}");
+            // the table prints the same rows
+            let table = helideck(&args);
+            assert!(table.status.success());
+            let text = String::from_utf8(table.stdout).unwrap();
+            for line in text.lines().filter(|l| l.starts_with("slide") || l.starts_with("lift-off")) {
+                let cells: Vec<f64> = line.split_whitespace().filter_map(|c| c.parse().ok()).collect();
+                assert!(cells.len() >= 2 && cells[1].abs() <= 30.0, "{nose}, friction {friction}: {line}");
+            }
+        }
+    }
+}
