@@ -8,7 +8,9 @@ mod common;
 
 use common::helideck;
 use helideck::model::equilibrium::{Blocks, MAX_STANCE_ROTATION_RAD};
-use helideck::model::{Aircraft, Config, Criterion, DeckState, Prepared, Side, Status, assess, first_root, limit_angles};
+use helideck::model::{
+    Aircraft, Config, Criterion, DeckState, Prepared, Side, Status, assess, first_root, limit_angles,
+};
 
 const NH90: &str = include_str!("../src/model/data/nh90.toml");
 /// 30 kt in m/s (1 kt = 1852 m / 3600 s).
@@ -46,7 +48,17 @@ const H_M: f64 = 1.5;
 /// 22,590 N).
 fn four_wheel_text(nose: &str) -> String {
     let kn = if nose == "braked" { [273_683.0, 273_683.0, 127_724.0] } else { [0.0, 273_683.0, 127_724.0] };
-    let km = [529_102.0, 529_102.0, 118_010.0];
+    four_wheel_with(nose, kn, [529_102.0, 529_102.0, 118_010.0])
+}
+
+/// The same four-wheel geometry with the NH90 file's own stiffnesses on each point (nose and main gear as
+/// given there): the stiffer noses take more than the lever rule's share in roll, and the uphill nose lifts
+/// first.
+fn four_wheel_nh90_text() -> String {
+    four_wheel_with("castoring", [0.0, 622_562.0, 290_528.9], [884_777.2, 884_777.2, 197_340.3])
+}
+
+fn four_wheel_with(nose: &str, kn: [f64; 3], km: [f64; 3]) -> String {
     let g = [
         gear("nose_r", [2.6, -0.7, -H_M], kn, nose),
         gear("nose_l", [2.6, 0.7, -H_M], kn, nose),
@@ -70,10 +82,11 @@ fn skids_text() -> String {
     schema2(&g, WEIGHT_N)
 }
 
-fn layouts() -> [(&'static str, Aircraft); 3] {
+fn layouts() -> [(&'static str, Aircraft); 4] {
     [
         ("four-wheel, castoring noses", load(&four_wheel_text("castoring"))),
         ("four-wheel, braked noses", load(&four_wheel_text("braked"))),
+        ("four-wheel, NH90 stiffnesses", load(&four_wheel_nh90_text())),
         ("skids", load(&skids_text())),
     ]
 }
@@ -122,8 +135,17 @@ fn swept_to_45_deg_every_stance_holds_its_loads_or_is_reported_tipping_for_good(
                         r.map(f64::to_degrees)
                     );
                     if out.status == Status::Tipping {
-                        tipped_at.get_or_insert(roll);
+                        let first = *tipped_at.get_or_insert(roll);
                         assert!(out.liftoff_active && out.liftoff_wheel.is_some(), "{at}: tipping names a wheel");
+                        // the last supported roll lies in the 0.1-deg step before the first tipping one
+                        let onset = out.onset_roll_rad.unwrap_or(f64::NAN);
+                        let step = f64::to_radians(0.1);
+                        assert!(
+                            onset.abs() <= first.abs() && onset.abs() > first.abs() - step - 1e-9,
+                            "{at}: last supported at {} deg, tipping from {} deg",
+                            onset.to_degrees(),
+                            first.to_degrees()
+                        );
                     } else {
                         assert!(tipped_at.is_none(), "{at}: {:?} after tipping from {tipped_at:?}", out.status);
                         // a supported solution carries the load pressing on the deck
@@ -138,11 +160,8 @@ fn swept_to_45_deg_every_stance_holds_its_loads_or_is_reported_tipping_for_good(
                 // point lifts in the bilateral solution
                 let edge = if name == "skids" { 1.2 } else { 1.5 };
                 assert!(tipped_at.abs() < (edge / H_M).atan(), "{name}: tipping from {} deg", tipped_at.to_degrees());
-                let deck = DeckState {
-                    wind_speed_mps: wind,
-                    wind_direction_rad: f64::to_radians(90.0),
-                    ..Default::default()
-                };
+                let deck =
+                    DeckState { wind_speed_mps: wind, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
                 let side = if sign > 0.0 { Side::Starboard } else { Side::Port };
                 let lift = first_root(&ac, &cfg, &deck, Criterion::Liftoff, side).unwrap();
                 assert!(
@@ -195,6 +214,32 @@ fn the_castoring_four_wheel_tips_at_its_first_lift_off_and_reports_the_last_supp
     }
 }
 
+/// Two braked mains and a castoring nose are a definite stance: with the NH90 file's stiffnesses the uphill
+/// nose lifts first and the helicopter stands on the other three until the uphill main lifts too (two points
+/// left, on one line: tipping).
+#[test]
+fn a_castoring_nose_off_leaves_a_stance_on_two_braked_mains_that_holds() {
+    let ac = load(&four_wheel_nh90_text());
+    let cfg = Config { friction: 1.5, ..Config::reference(ac.friction_efficiency) };
+    let lift = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
+    let rolled = |phi: f64| assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
+    let past = rolled(lift + 0.01);
+    assert_eq!(ac.gear_name(past.liftoff_wheel.unwrap()), "nose_l", "the uphill nose lifts first");
+    assert_ne!(past.status, Status::Tipping, "three points, two of them braked, hold");
+    let one_sided = past.one_sided.unwrap();
+    assert_eq!(one_sided.active_gear, 0b1101, "nose_r and both mains carry the helicopter");
+    let p = Prepared::new(&ac, &cfg, &DeckState { roll_rad: lift + 0.01, ..Default::default() });
+    let b = Blocks::new(&p.gears, 0b1101, &p.lashings, 0);
+    assert!(b.holds(&p.gears, &p.lashings, &one_sided.load_n));
+    // roll on: the uphill main lifts as well and the stance is lost for good
+    let mut phi = lift + 0.01;
+    while rolled(phi).status != Status::Tipping {
+        phi += f64::to_radians(0.1);
+        assert!(phi < f64::to_radians(45.0), "never tipped");
+    }
+    assert!(phi > lift + 0.02, "tipping {} deg, lift-off {} deg", phi.to_degrees(), lift.to_degrees());
+}
+
 /// The limit angles of the four-or-more-point layouts are finite and agree with the sweep: the lift-off
 /// limit where the sweep first shows a point off, the slide limit where it first shows `slide.active`.
 #[test]
@@ -202,7 +247,8 @@ fn limit_angles_are_finite_and_agree_with_the_sweep() {
     for (name, ac) in layouts() {
         let cfg = Config { friction: 0.9, ..Config::reference(ac.friction_efficiency) };
         for wind in [0.0, BEAM_WIND_MPS] {
-            let deck = DeckState { wind_speed_mps: wind, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
+            let deck =
+                DeckState { wind_speed_mps: wind, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
             let lim = limit_angles(&ac, &cfg, &deck, None);
             assert!(lim.slide_roll_rad.is_finite() && lim.liftoff_roll_rad.is_finite(), "{name}: {lim:?}");
             let sign = lim.liftoff_roll_rad.signum();

@@ -180,7 +180,9 @@ pub struct Assessment {
     /// The bilateral solution at the present inputs (the 3-wheel solution for three points).
     pub equilibrium: Equilibrium,
     /// With four or more points and one off the deck: the one-sided solution whose forces are reported
-    /// (its applied load differs from the bilateral one's where the aerodynamics depend on the attitude).
+    /// (its applied load differs from the bilateral one's where the aerodynamics depend on the attitude);
+    /// once the stance is lost (tipping), the last one tried, and the forces reported are those of the last
+    /// supported roll (`onset_roll_rad`).
     pub one_sided: Option<Equilibrium>,
     pub margins: Margins,
     /// Reported contact forces (deck on helicopter, H axes), file order, the first `gear_count` meaningful:
@@ -201,7 +203,7 @@ pub struct Assessment {
     /// `liftoff.wheel` is this plus one.
     pub liftoff_wheel: Option<usize>,
     /// Ship roll at which the lifted wheel's load crossed zero (other inputs as now), when found (three
-    /// contact points).
+    /// contact points); with four or more, once tipping, the last roll at which the stance held.
     pub onset_roll_rad: Option<f64>,
     pub status: Status,
 }

@@ -416,9 +416,9 @@ impl<'a> PreparedRef<'a> {
     /// give a stable support (at least three not on one line, the centre of the normal load inside their
     /// polygon) and every stance on the way holds ([`PreparedRef::stance_holds`]: the bilateral one too).
     /// Returns the last solution and whether the support held (false: the helicopter is tipping; the
-    /// solution is then the last one before the support was lost, not a supported one: the caller reports
-    /// [`PreparedRef`]'s last supported roll instead, criteria.rs). With three points nothing is taken out
-    /// and nothing checked (MODEL.md section 5).
+    /// solution is then the last one before the support was lost, not a supported one: criteria.rs reports
+    /// the solution at the last supported roll instead). With three points nothing is taken out and nothing
+    /// checked (MODEL.md section 5).
     pub fn solve_one_sided(&self, eq: &Equilibrium) -> (Equilibrium, bool) {
         let mut eq = *eq;
         if self.gears.len() < 4 || !eq.converged {
@@ -526,8 +526,8 @@ impl<'a> PreparedRef<'a> {
 /// solution may have (MODEL.md section 10): past it the small-rotation model of section 4 (`sin r = r`,
 /// loads in the undeflected geometry) no longer represents the helicopter and the stance counts as lost.
 /// Origin: helideck's judgement; at 15 deg `sin r = r` is 1.2 % off and `cos r = 1` 3.4 %, and a stance that
-/// holds turns far less (the SH-2F 5.8 deg at its lift-off threshold, the castoring four-wheel file of
-/// tests/stances.rs 6.8 deg at its last supported roll).
+/// holds turns far less (the SH-2F 5.8 deg at its lift-off threshold; the layouts of tests/stances.rs at
+/// most 6.2 deg calm and 8.4 deg in a 30 kt beam wind, swept to 45 deg of ship roll).
 pub const MAX_STANCE_ROTATION_RAD: f64 = 15.0 * std::f64::consts::PI / 180.0;
 
 /// [`PreparedRef::stance_holds`] on the stance's blocks.

@@ -338,8 +338,7 @@ pub fn definite(k: &Matrix6<f64>) -> bool {
     d.iter().all(|x| *x > 0.0) && {
         let s = d.map(|x| 1.0 / x.sqrt());
         let scaled = Matrix6::from_fn(|i, j| k[(i, j)] * s[i] * s[j]);
-        // 1e-9: the loader's bound since schema 2 (src/model/aircraft.rs), well above round-off (1e-16) and
-        // well below any real layout's (the SH-2F's least scaled eigenvalue is 1e-2)
+        // 1e-9: the data-file loader's bound since schema 2, well above round-off (1e-16)
         scaled.symmetric_eigenvalues().min() > 1e-9
     }
 }
