@@ -171,6 +171,8 @@ struct FileLashing {
     name: String,
     aircraft_point: Quantity<[f64; 3]>,
     deck_point: Quantity<[f64; 3]>,
+    /// `"aircraft"` (default) or `"deck"`: the axes `deck_point` is given in ([`DeckPointAxes`]).
+    deck_point_axes: Option<String>,
     stiffness: Quantity<f64>,
     pretension: Quantity<f64>,
     breaking_load: Quantity<f64>,
@@ -337,14 +339,44 @@ pub enum GearLayout {
     Points(PointLayout),
 }
 
+/// The axes a lashing's deck point is given in (MODEL.md section 10, `deck_point_axes` of the file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DeckPointAxes {
+    /// The helicopter's axes at its parking heading (the default): the crew lashes to the deck rings
+    /// nearest the aircraft as it stands, so the lashing's geometry relative to the aircraft is the same at
+    /// every `aircraft.heading`.
+    Aircraft,
+    /// The deck's axes: the ring stays where it is on the deck when the heading changes.
+    Deck,
+}
+
+impl DeckPointAxes {
+    pub fn parse(s: &str) -> Option<DeckPointAxes> {
+        match s {
+            "aircraft" => Some(DeckPointAxes::Aircraft),
+            "deck" => Some(DeckPointAxes::Deck),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            DeckPointAxes::Aircraft => "aircraft",
+            DeckPointAxes::Deck => "deck",
+        }
+    }
+}
+
 /// One lashing as the file gives it (MODEL.md section 10).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LashingPoint {
     pub name: String,
     /// Body axes from the c.g.
     pub aircraft_point_m: Vector3<f64>,
-    /// Deck axes from the deck point below the c.g. in the level static state.
+    /// From the deck point below the c.g. in the level static state, in the axes `deck_point_axes` says:
+    /// the helicopter's at its parking heading (x forward, y to port, z up) or the deck's.
     pub deck_point_m: Vector3<f64>,
+    pub deck_point_axes: DeckPointAxes,
     pub stiffness_npm: f64,
     pub pretension_n: f64,
     pub breaking_load_n: f64,
@@ -604,6 +636,12 @@ fn lashing_points(file: &AircraftFile) -> Result<Vec<LashingPoint>, DataError> {
         }
         let aircraft_point_m = vector(&l.aircraft_point, &format!("{f}.aircraft_point"), "m")?;
         let deck_point_m = vector(&l.deck_point, &format!("{f}.deck_point"), "m")?;
+        let deck_point_axes = match l.deck_point_axes.as_deref() {
+            None => DeckPointAxes::Aircraft,
+            Some(a) => DeckPointAxes::parse(a).ok_or_else(|| {
+                err(&format!("{f}.deck_point_axes"), format!("\"{a}\" is neither \"aircraft\" nor \"deck\""))
+            })?,
+        };
         let stiffness_npm = positive(&l.stiffness, &format!("{f}.stiffness"), "N/m")?;
         let pretension_n = non_negative(&l.pretension, &format!("{f}.pretension"), "N")?;
         let breaking_load_n = positive(&l.breaking_load, &format!("{f}.breaking_load"), "N")?;
@@ -617,6 +655,7 @@ fn lashing_points(file: &AircraftFile) -> Result<Vec<LashingPoint>, DataError> {
             name: l.name.clone(),
             aircraft_point_m,
             deck_point_m,
+            deck_point_axes,
             stiffness_npm,
             pretension_n,
             breaking_load_n,
@@ -865,12 +904,20 @@ impl Aircraft {
         g
     }
 
-    /// A lashing's deck point relative to the c.g. in H axes for the helicopter at `heading_rad` on the deck
-    /// (`v_H = Rz(psi_AS)^T v_D`, MODEL.md section 2), the deck `h` below the c.g.
+    /// A lashing's deck point relative to the c.g. in H axes for the helicopter at `heading_rad` on the deck,
+    /// the deck `h` below the c.g. (MODEL.md section 10): given in the aircraft's axes it turns with the
+    /// helicopter (the heading does not enter); given in deck axes it stays on the deck,
+    /// `v_H = Rz(psi_AS)^T v_D` (MODEL.md section 2). Both modes build their lashings from this point.
     pub fn deck_point_h(&self, l: &LashingPoint, heading_rad: f64) -> Vector3<f64> {
-        let (s, c) = heading_rad.sin_cos();
         let d = l.deck_point_m;
-        Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z - self.cg_height_m())
+        let h = self.cg_height_m();
+        match l.deck_point_axes {
+            DeckPointAxes::Aircraft => Vector3::new(d.x, d.y, d.z - h),
+            DeckPointAxes::Deck => {
+                let (s, c) = heading_rad.sin_cos();
+                Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z - h)
+            }
+        }
     }
 
     /// The lashings ready for the solve at this heading (empty unless `lashed`), MODEL.md section 10.

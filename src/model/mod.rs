@@ -23,8 +23,8 @@ pub mod stepper;
 
 pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
 pub use aircraft::{
-    Aircraft, ContactPoint, DataError, Gear, GearLayout, GearSet, LashSet, Lashing, LashingPoint, MAX_GEAR,
-    MAX_LASHING, NH90_TOML, PointLayout, RESOURCE_FILE_NAME, SH2F_TOML, SH60B_TOML, SHIPPED,
+    Aircraft, ContactPoint, DataError, DeckPointAxes, Gear, GearLayout, GearSet, LashSet, Lashing, LashingPoint,
+    MAX_GEAR, MAX_LASHING, NH90_TOML, PointLayout, RESOURCE_FILE_NAME, SH2F_TOML, SH60B_TOML, SHIPPED,
     STABILITY_WARNING_FRACTION, StabilityAxis, StabilityLimit, ThreeWheel, Tyre, Wheel,
 };
 pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
