@@ -5,16 +5,17 @@
   table of src/fmi; src/fmi/table.rs derives the table of any aircraft file from it (gear and lashing
   variables named after the file's), and src/fmi/description.rs writes this text for any aircraft:
   tests/fmu_aircraft.rs proves that this file is, byte for byte, what it writes for sh2f.toml (the part
-  before ModelVariables is kept as written here, but for the guid and description). Names, units and
-  signs follow docs/INTERFACE.md; frames and signs are those of docs/MODEL.md section 2 (x forward, y to
-  port, z up; deck roll positive starboard side down, deck pitch positive bow down). Value references
-  are unique across all types.
+  before ModelVariables is kept as written here, but for the modelName, guid and description, which
+  follow the aircraft; another aircraft's file gets a header comment of its own). Names, units and signs
+  follow docs/INTERFACE.md; frames and signs are those of docs/MODEL.md section 2 (x forward, y to port,
+  z up; deck roll positive starboard side down, deck pitch positive bow down). Value references are
+  unique across all types.
 -->
 <fmiModelDescription
   fmiVersion="2.0"
-  modelName="helideck"
+  modelName="Kaman SH-2F Seasprite"
   guid="9fa7218d-a401-8db2-b9dc-3606b9f9f7a4"
-  description="Quasi-steady helicopter on 3 linear-spring landing-gear contact points (right, left, tail) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed: wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: Kaman SH-2F Seasprite, 12,800 lb mission gross weight"
+  description="Helicopter on 3 linear-spring landing-gear contact points (right, left, tail) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed; quasi-steady (model.mode = 1: the equilibrium for each step's inputs) or dynamic (model.mode = 2: its 6-DOF motion over the deck through time): wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: Kaman SH-2F Seasprite, 12,800 lb mission gross weight"
   version="0.1.0"
   generationTool="helideck (src/fmi/description.rs from the aircraft data file; checked by build/main.rs)"
   variableNamingConvention="structured"
@@ -115,7 +116,7 @@
       description="Direction the relative wind comes from, measured from the bow; positive toward port (pi/2 = from the port beam). Declared range +-720 deg: angles wrap, a larger one is a unit mistake; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
       <Real unit="rad" displayUnit="deg" start="0" min="-12.566370614359172" max="12.566370614359172"/></ScalarVariable>
     <!-- index 12 --><ScalarVariable name="rotor.thrust" valueReference="11" causality="input" variability="continuous"
-      description="Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only. Declared range +-1e6 N, 17 times the SH-2F's weight; a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
+      description="Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only. Declared range +-1e6 N, 17.6 times this aircraft's weight (56,937 N); a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)">
       <Real unit="N" displayUnit="lbf" start="0" min="-1000000" max="1000000"/></ScalarVariable>
 
     <!-- Parameters -->
@@ -227,7 +228,7 @@
       description="The lifted wheel, by gear in file order: 0 none, 1 right, 2 left, 3 tail">
       <Integer min="0" max="3"/></ScalarVariable>
     <!-- index 48 --><ScalarVariable name="liftoff.margin" valueReference="43" causality="output" variability="continuous" initial="calculated"
-      description="Lift-off margin: smallest wheel load over its level-deck load in the 3-wheel solution, clamped to [-1000, 1]: 1 on a level still deck, 0 at lift-off, negative beyond">
+      description="Lift-off margin: smallest contact-point load over its level-deck load in the solution with all 3 contact points (right, left, tail) held on the deck, clamped to [-1000, 1]: 1 on a level still deck, 0 at lift-off, negative beyond">
       <Real unit="1" min="-1000" max="1"/></ScalarVariable>
     <!-- index 49 --><ScalarVariable name="limit.slideRoll" valueReference="44" causality="output" variability="continuous" initial="calculated"
       description="Signed ship roll of smallest magnitude within 60 deg at which sliding would start now, every other input held; positive = starboard side down; +-60 deg (sign of the worse side) when none; 0 when limit.valid is false">

@@ -140,3 +140,97 @@ fn a_shipped_name_works_from_any_folder_for_simulate_out_columns_too() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("nh91"));
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// Texts true for the aircraft in hand (issue 19): the thresholds header, `--tail-wheel`, the data-file
+// messages.
+
+/// The first line of `helideck thresholds` for these arguments.
+fn header(args: &[&str]) -> String {
+    let out = helideck(&[&["thresholds"], args].concat());
+    assert!(out.status.success(), "{args:?}: {}", String::from_utf8_lossy(&out.stderr));
+    String::from_utf8_lossy(&out.stdout).lines().next().unwrap_or_default().to_string()
+}
+
+#[test]
+fn the_thresholds_header_states_the_tyres_the_aircraft_has() {
+    let sh2f = header(&[]);
+    assert!(sh2f.contains("tail wheel locked"), "{sh2f}");
+    assert!(header(&["--tail-wheel", "castoring"]).contains("tail wheel castoring"));
+    let nh90 = header(&["--aircraft", "nh90"]);
+    assert!(!nh90.contains("tail wheel"), "the NH90 has no tail wheel: {nh90}");
+    assert!(nh90.contains("nose castoring") && nh90.contains("right braked") && nh90.contains("left braked"), "{nh90}");
+    let sh60b = header(&["--aircraft", "sh60b", "--tail-wheel", "castoring"]);
+    assert!(sh60b.contains("tail castoring (lock off)") && sh60b.contains("right braked"), "{sh60b}");
+    assert!(header(&["--aircraft", "sh60b"]).contains("tail locked"));
+}
+
+#[test]
+fn tail_wheel_is_refused_for_an_aircraft_without_a_locked_tyre() {
+    for value in ["castoring", "locked"] {
+        for cmd in [vec!["thresholds"], vec!["simulate", "--sea-state", "3"]] {
+            let args = [cmd.as_slice(), &["--aircraft", "nh90", "--tail-wheel", value]].concat();
+            let out = helideck(&args);
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+            assert!(err.contains(&format!("--tail-wheel {value}")) && err.contains("NH90"), "{err}");
+            assert!(err.contains("nose castoring") && out.stdout.is_empty(), "{err}");
+        }
+    }
+    // an aircraft with a locked tyre takes it
+    assert!(helideck(&["thresholds", "--aircraft", "sh60b", "--tail-wheel", "castoring"]).status.success());
+}
+
+/// The NH90 file with its `[[gear]]` blocks replaced (lashings dropped).
+fn with_gear(gears: &str) -> String {
+    let start = NH90_TOML.find("[[gear]]").unwrap();
+    let end = NH90_TOML.find("[friction]").unwrap();
+    format!("{}{gears}\n{}", &NH90_TOML[..start], &NH90_TOML[end..])
+}
+
+fn gear(name: &str, p: [f64; 2], tyre: &str) -> String {
+    format!(
+        "[[gear]]\nname = \"{name}\"\nposition = {{ value = [{}, {}, -1.5], unit = \"m\", origin = \"test\" }}\n\
+         stiffness = {{ value = [4e5, 4e5, 2e5], unit = \"N/m\", origin = \"test\" }}\ntyre = \"{tyre}\"\n",
+        p[0], p[1]
+    )
+}
+
+fn refusal(name: &str, text: &str) -> String {
+    let dir = common::scratch_dir("aircraft_cli", "messages");
+    let file = dir.join(format!("{name}.toml"));
+    std::fs::write(&file, text).unwrap();
+    let out = helideck(&["thresholds", "--aircraft", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2), "{name}");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn data_file_messages_name_the_item_and_speak_in_the_unit_given() {
+    // the c.g. on the mains' line: on the edge, not "-0.000 m outside"
+    let edge = [gear("r", [0.0, -1.0], "braked"), gear("l", [0.0, 1.0], "braked"), gear("t", [-3.0, 0.0], "braked")];
+    let msg = refusal("edge", &with_gear(&edge.concat()));
+    assert!(msg.contains("on an edge of the support polygon") && !msg.contains("-0.000"), "{msg}");
+    // 0.25 m outside: the distance
+    let out = [gear("r", [-0.25, -1.0], "braked"), gear("l", [-0.25, 1.0], "braked"), gear("t", [-3.0, 0.0], "braked")];
+    let msg = refusal("outside", &with_gear(&out.concat()));
+    assert!(msg.contains("lies 0.250 m outside the support polygon"), "{msg}");
+    // a weight given in N beyond the stability limit: the value and the limit in N
+    let heavy = NH90_TOML.replacen("weight = { value = 103950.49,", "weight = { value = 5e7,", 1);
+    let msg = refusal("heavy", &heavy);
+    let ac = Aircraft::from_toml_str(NH90_TOML).unwrap();
+    let limit = ac.stability_limit().weight_n;
+    assert!(5e7 > limit, "the test weight is past the limit {limit} N");
+    assert!(msg.contains("mass.weight") && msg.contains("value 50000000 N is at or above"), "{msg}");
+    assert!(msg.contains(&format!("limit {limit:.0} N (")), "{msg}");
+    // a missing position or tyre: the item's index and the key
+    let tri = [gear("n", [3.0, 0.0], "castoring"), gear("r", [-1.0, -1.0], "braked"), gear("l", [-1.0, 1.0], "braked")];
+    let no_position =
+        tri.concat().replacen("position = { value = [-1, 1, -1.5], unit = \"m\", origin = \"test\" }\n", "", 1);
+    assert_ne!(no_position, tri.concat());
+    let msg = refusal("no_position", &with_gear(&no_position));
+    assert!(msg.contains("`gear[2].position`"), "{msg}");
+    let no_tyre = tri.concat().replacen("tyre = \"castoring\"\n", "", 1);
+    let msg = refusal("no_tyre", &with_gear(&no_tyre));
+    assert!(msg.contains("`gear[0].tyre`"), "{msg}");
+}

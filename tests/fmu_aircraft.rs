@@ -128,6 +128,103 @@ fn sh60b_and_nh90_tables_have_the_names_of_their_files_and_no_duplicate_value_re
     }
 }
 
+/// The NH90 file with six braked skid points (three each side) in place of its wheels, and no lashings.
+fn skid_file() -> String {
+    let base = data_file("nh90");
+    let start = base.find("[[gear]]").unwrap();
+    let end = base.find("[friction]").unwrap();
+    let mut gears = String::new();
+    for (name, x, y) in [
+        ("fl", 2.0, 1.2),
+        ("fr", 2.0, -1.2),
+        ("ml", 0.0, 1.2),
+        ("mr", 0.0, -1.2),
+        ("al", -2.0, 1.2),
+        ("ar", -2.0, -1.2),
+    ] {
+        gears += &format!(
+            "[[gear]]\nname = \"{name}\"\nposition = {{ value = [{x}, {y}, -1.5], unit = \"m\", origin = \"test\" }}\n\
+             stiffness = {{ value = [4e5, 4e5, 2e5], unit = \"N/m\", origin = \"test\" }}\ntyre = \"braked\"\n\n"
+        );
+    }
+    format!("{}{gears}{}", &base[..start], &base[end..])
+}
+
+/// The text of the XML comment before the root element.
+fn header_comment(xml: &str) -> &str {
+    let from = xml.find("<!--").expect("a header comment") + 4;
+    let to = xml.find("-->").expect("a closed comment");
+    assert!(to < xml.find("<fmiModelDescription").unwrap(), "the header comment comes first");
+    &xml[from..to]
+}
+
+fn description_of<'a>(t: &'a Table, name: &str) -> &'a str {
+    &t.by_name(name).unwrap_or_else(|| panic!("{name}")).description
+}
+
+#[test]
+fn every_aircrafts_model_description_speaks_of_that_aircraft() {
+    let skid = skid_file();
+    let cases: Vec<(String, String)> = vec![
+        ("nh90".into(), data_file("nh90")),
+        ("sh60b".into(), data_file("sh60b")),
+        ("skid".into(), skid),
+        ("sh2f".into(), data_file("sh2f")),
+    ];
+    for (name, text) in &cases {
+        let ac = Aircraft::from_toml_str(text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let t = Table::new(&ac, text.as_bytes());
+        let xml = model_description_xml(&t);
+        let short = ac.name.split(',').next().unwrap().trim();
+        // the aircraft's name as modelName; the binary's identifier unchanged
+        assert!(xml.contains(&format!("\n  modelName=\"{short}\"\n")), "{name}: modelName");
+        assert!(xml.contains("modelIdentifier=\"helideck\""), "{name}");
+        let comment = header_comment(&xml);
+        assert!(!comment.contains("--"), "{name}: `--` inside an XML comment");
+        if *name == "sh2f" {
+            assert!(comment.contains("built-in Kaman SH-2F"));
+        } else {
+            assert!(!comment.contains("SH-2F") && comment.contains(short), "{name}: {comment}");
+            for g in ac.gear_names() {
+                assert!(comment.contains(g), "{name}: {g} in {comment}");
+            }
+        }
+        // both modes named in the description
+        let d = &t.description;
+        assert!(!d.starts_with("Quasi-steady") && d.contains("model.mode = 2") && d.contains("dynamic"), "{d}");
+        assert!(d.contains(&format!("on {} linear-spring", ac.gear_count())) && d.ends_with(&ac.name), "{d}");
+        // the thrust range against this aircraft's weight, from the file's number
+        let file: toml::Value = toml::from_str(text).unwrap();
+        let weight_n = file["mass"]["weight"]["value"].as_float().unwrap();
+        let thrust = description_of(&t, "rotor.thrust");
+        let max = t.by_name("rotor.thrust").unwrap().max.unwrap();
+        assert!(thrust.contains(&format!("{:.1} times this aircraft's weight", max / weight_n)), "{name}: {thrust}");
+        assert!(!thrust.contains("SH-2F"), "{name}: {thrust}");
+        let lift = description_of(&t, "liftoff.margin");
+        assert!(
+            lift.contains(&format!("all {} contact points", ac.gear_count())) && !lift.contains("3-wheel"),
+            "{lift}"
+        );
+        for g in ac.gear_names() {
+            assert!(lift.contains(g), "{name}: {lift}");
+        }
+    }
+}
+
+#[test]
+fn package_aircraft_documents_that_aircraft_not_the_sh2f() {
+    let dir = common::scratch_dir("fmu_aircraft", "skid docs");
+    let file = dir.join("skid.toml");
+    std::fs::write(&file, skid_file()).unwrap();
+    let out = dir.join("skid.fmu");
+    let o = common::helideck(&["package", "--aircraft", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = String::from_utf8(zip_entry(&out, "documentation/index.html")).unwrap();
+    assert!(html.contains("six") || html.contains("on 6 landing-gear contact points"), "the skid's six points");
+    assert!(!html.contains("fitted to the reference"), "nothing of the skid is fitted to the SH-2F's tables");
+    assert!(html.contains("four or more contact points") && !html.contains("the lifted wheel reports 0"));
+}
+
 #[test]
 fn a_fifth_and_sixth_gear_take_the_fixed_value_reference_blocks() {
     // nh90 with two more contact points (a second nose wheel pair, say), still a valid file

@@ -1,11 +1,13 @@
 //! Writes the model description (`modelDescription.xml`) of an aircraft's FMU from its variable table
 //! ([`Table`]). The part before `<ModelVariables>` (capabilities, units, log categories, default
-//! experiment) is the committed modelDescription/modelDescription.xml's, with the table's GUID and
-//! description; ModelVariables and ModelStructure are written from the table. For the built-in SH-2F the
+//! experiment) is the committed modelDescription/modelDescription.xml's, with the table's modelName (the
+//! aircraft's name), GUID and description, and for any aircraft but the built-in SH-2F a header comment
+//! of its own; ModelVariables and ModelStructure are written from the table. For the built-in SH-2F the
 //! result is the committed file byte for byte (tests/fmu_aircraft.rs).
 
+use super::AIRCRAFT_RESOURCE;
 use super::table::{Table, TableVariable};
-use super::variables::{Causality, Initial, MODEL_DESCRIPTION_XML, Value, VarType};
+use super::variables::{Causality, GUID, Initial, MODEL_DESCRIPTION_XML, Value, VarType};
 
 /// An XML attribute value: `&`, `<` and `"` escaped.
 fn attr(s: &str) -> String {
@@ -76,6 +78,37 @@ fn scalar_variable(s: &mut String, index: usize, v: &TableVariable) {
     s.push_str("/></ScalarVariable>\n");
 }
 
+/// The XML declaration and header comment of another aircraft's model description (the committed file's
+/// comment describes the built-in SH-2F and how the file is the source of truth).
+fn prologue(table: &Table) -> String {
+    let lashings = if table.lashing_names.is_empty() {
+        "no lashings".to_string()
+    } else {
+        format!("lashings {}", table.lashing_names.join(", "))
+    };
+    let text = format!(
+        "helideck FMU interface for the aircraft data file of {} (shipped in this FMU as resources/{AIRCRAFT_RESOURCE}), written by `helideck package` for that file (src/fmi/description.rs) from its variable table: the variables of the committed modelDescription/modelDescription.xml, the per-gear and per-lashing ones named after this file's contact points ({}) and {lashings}, with their value references by the rule of docs/INTERFACE.md \"Variables of an aircraft file\". Names, units and signs follow docs/INTERFACE.md; frames and signs are those of docs/MODEL.md section 2 (x forward, y to port, z up; deck roll positive starboard side down, deck pitch positive bow down). Value references are unique across all types.",
+        table.aircraft_name,
+        table.gear_names.join(", ")
+    );
+    // the comment wrapped at 104 columns, as the committed file's; `--` may not appear inside a comment
+    let text = text.replace("--", "- -");
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!--\n");
+    let mut line = String::new();
+    for word in text.split(' ') {
+        if !line.is_empty() && line.len() + 1 + word.len() > 102 {
+            out.push_str(&format!("  {line}\n"));
+            line.clear();
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    out.push_str(&format!("  {line}\n-->\n"));
+    out
+}
+
 /// The model description of the FMU whose variables are `table`.
 pub fn model_description_xml(table: &Table) -> String {
     let template = MODEL_DESCRIPTION_XML;
@@ -83,9 +116,11 @@ pub fn model_description_xml(table: &Table) -> String {
     let head = &template[..head_end];
     let tag_start = head.find("<fmiModelDescription").expect("the root element");
     let tag_end = tag_start + head[tag_start..].find('>').expect("a closed root tag");
-    let tag = replace_attr(&head[tag_start..tag_end], "guid", &table.guid);
+    let tag = replace_attr(&head[tag_start..tag_end], "modelName", &table.model_name);
+    let tag = replace_attr(&tag, "guid", &table.guid);
     let tag = replace_attr(&tag, "description", &table.description);
-    let mut s = format!("{}{tag}{}", &head[..tag_start], &head[tag_end..]);
+    let prologue = if table.guid == GUID { head[..tag_start].to_string() } else { prologue(table) };
+    let mut s = format!("{prologue}{tag}{}", &head[tag_end..]);
     s.push_str("  <ModelVariables>\n");
     let mut group = None;
     for (i, v) in table.variables.iter().enumerate() {

@@ -87,6 +87,8 @@ pub struct Layout {
 pub struct Table {
     /// The FMU's GUID (derived from the aircraft file's bytes, [`guid_for`]).
     pub guid: String,
+    /// The model description's `modelName`: the aircraft's name up to its first comma ([`model_name`]).
+    pub model_name: String,
     /// The model description's `description` attribute.
     pub description: String,
     pub aircraft_name: String,
@@ -169,6 +171,12 @@ pub fn guid_for(file: &[u8]) -> String {
     h = (h & !(0x3 << 62)) | (0x2 << 62);
     let x = format!("{h:032x}");
     format!("{}-{}-{}-{}-{}", &x[..8], &x[8..12], &x[12..16], &x[16..20], &x[20..])
+}
+
+/// The `modelName` of an aircraft's FMU: its name up to the first comma (`Kaman SH-2F Seasprite` of
+/// `Kaman SH-2F Seasprite, 12,800 lb mission gross weight`); the modelIdentifier stays `helideck`.
+pub fn model_name(aircraft_name: &str) -> String {
+    aircraft_name.split(',').next().unwrap_or(aircraft_name).trim().to_string()
 }
 
 /// `12800.4` -> `12,800`.
@@ -278,6 +286,23 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
             "Friction-utilisation factor eta, declared range (0, 1]: sliding starts at |F_xy| = eta mu N (start {eta}: the aircraft data file's value; 1 = plain Coulomb)"
         );
         return (Some(Value::Real(eta)), v.max, Some(text));
+    }
+    if v.vr == vr::ROTOR_THRUST {
+        let max = v.max.unwrap_or(f64::INFINITY);
+        let text = format!(
+            "Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only. Declared range +-{max:e} N, {:.1} times this aircraft's weight ({} N); a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)",
+            max / ac.weight_n,
+            grouped(ac.weight_n)
+        );
+        return (v.start, v.max, Some(text));
+    }
+    if v.vr == vr::LIFTOFF_MARGIN {
+        let text = format!(
+            "Lift-off margin: smallest contact-point load over its level-deck load in the solution with all {} contact points ({}) held on the deck, clamped to [-1000, 1]: 1 on a level still deck, 0 at lift-off, negative beyond",
+            gears.len(),
+            gears.join(", ")
+        );
+        return (v.start, v.max, Some(text));
     }
     if v.vr == vr::LIFTOFF_WHEEL {
         let list: Vec<String> = gears.iter().enumerate().map(|(i, g)| format!("{} {g}", i + 1)).collect();
@@ -392,12 +417,13 @@ impl Table {
         }
         let n = gear_names.len();
         let description = format!(
-            "Quasi-steady helicopter on {n} linear-spring landing-gear contact points ({}) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed: wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: {}",
+            "Helicopter on {n} linear-spring landing-gear contact points ({}) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed; quasi-steady (model.mode = 1: the equilibrium for each step's inputs) or dynamic (model.mode = 2: its 6-DOF motion over the deck through time): wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: {}",
             gear_names.join(", "),
             ac.name
         );
         Table {
             guid: guid_for(file),
+            model_name: model_name(&ac.name),
             description,
             aircraft_name: ac.name.clone(),
             gear_names,

@@ -531,6 +531,23 @@ pub fn default_damping(stiffness_npm: &Vector3<f64>, preload_n: f64) -> Vector3<
     )
 }
 
+/// The field and message of an error in the `[[gear]]` or `[[lashing]]` table `item` (`gear[2]`): a missing
+/// or unknown key named in the field (`gear[2].position`), anything else on the table itself.
+fn item_error(item: &str, message: &str) -> (String, String) {
+    for prefix in ["missing field `", "unknown field `"] {
+        if let Some(rest) = message.strip_prefix(prefix) {
+            if let Some((key, _)) = rest.split_once('`') {
+                return (format!("{item}.{key}"), message.to_string());
+            }
+        }
+    }
+    (item.to_string(), message.to_string())
+}
+
+/// Distance from a support polygon's edge within which the c.g. is said to lie on it, m (the messages print
+/// millimetres).
+const EDGE_TOLERANCE_M: f64 = 5e-4;
+
 /// Deck-plane tolerance of the contact points' heights, m: in the level static state every contact touches
 /// the deck.
 const DECK_PLANE_TOLERANCE_M: f64 = 1e-3;
@@ -539,12 +556,22 @@ fn point_layout(file: &AircraftFile) -> Result<PointLayout, DataError> {
     if file.geometry.is_some() {
         return Err(err("geometry", "schema 2 gives the gear as [[gear]] contact points; [geometry] is schema 1's"));
     }
-    let contacts: Vec<FileContact> = file.gear.clone().try_into().map_err(|e: toml::de::Error| {
+    let items: Vec<toml::Value> = file.gear.clone().try_into().map_err(|e: toml::de::Error| {
         err(
             "gear",
             format!("schema 2 needs [[gear]] contact points (name, position, stiffness, tyre): {}", e.message()),
         )
     })?;
+    let contacts = items
+        .into_iter()
+        .enumerate()
+        .map(|(i, v)| {
+            v.try_into::<FileContact>().map_err(|e| {
+                let (field, message) = item_error(&format!("gear[{i}]"), e.message());
+                err(&field, format!("{message} (a [[gear]] contact point has name, position, stiffness, tyre and an optional damping)"))
+            })
+        })
+        .collect::<Result<Vec<FileContact>, DataError>>()?;
     if contacts.len() < 3 || contacts.len() > MAX_GEAR {
         return Err(err(
             "gear",
@@ -598,13 +625,13 @@ fn point_layout(file: &AircraftFile) -> Result<PointLayout, DataError> {
     }
     let depth = super::gear::depth_inside(&h[..k], &Vector2::zeros());
     if depth <= 0.0 {
-        return Err(err(
-            "gear",
-            format!(
-                "the c.g. lies {:.3} m outside the support polygon of the contact points: the helicopter would tip",
-                -depth
-            ),
-        ));
+        // to the millimetre the file's positions are given in: on the edge, or how far outside
+        let where_ = if depth > -EDGE_TOLERANCE_M {
+            "lies on an edge of the support polygon of the contact points (within 1 mm)".to_string()
+        } else {
+            format!("lies {:.3} m outside the support polygon of the contact points", -depth)
+        };
+        return Err(err("gear", format!("the c.g. {where_}: the helicopter would tip")));
     }
     let kz: Vec<(Vector2<f64>, f64)> = points.iter().map(|p| (p.point_m.xy(), p.stiffness_npm.z)).collect();
     let shares =
@@ -753,7 +780,7 @@ impl Aircraft {
             }
         }
         ac.check_gear()?;
-        ac.check_stability("mass.weight", weight_n / STANDARD_GRAVITY)?;
+        ac.check_stability("mass.weight", &format!("{weight_n} N"))?;
         Ok(ac)
     }
 
@@ -765,7 +792,7 @@ impl Aircraft {
         }
         let mut ac = self.clone();
         ac.weight_n = mass_kg * STANDARD_GRAVITY;
-        ac.check_stability("mass", mass_kg)?;
+        ac.check_stability("mass", &format!("{mass_kg} kg"))?;
         Ok(ac)
     }
 
@@ -1025,18 +1052,23 @@ impl Aircraft {
         })
     }
 
-    /// Refuses a weight at or above the stability limit (`field` names it in the error).
-    fn check_stability(&self, field: &str, mass_kg: f64) -> Result<(), DataError> {
+    /// Refuses a weight at or above the stability limit (`field` names it in the error, `given` is its value
+    /// in the unit it was given in, `56937.24 N` or `5806 kg`; the limit is stated in that unit first).
+    fn check_stability(&self, field: &str, given: &str) -> Result<(), DataError> {
         let lim = self.stability_limit();
         if self.weight_n >= lim.weight_n {
+            let kg = lim.weight_n / STANDARD_GRAVITY;
+            let limit = if given.ends_with(" N") {
+                format!("{:.0} N ({kg:.1} kg)", lim.weight_n)
+            } else {
+                format!("{kg:.1} kg ({:.0} N)", lim.weight_n)
+            };
             return Err(err(
                 field,
                 format!(
-                    "value {mass_kg} kg is at or above the gear's static {} stability limit {:.1} kg ({:.0} N): W h reaches \
+                    "value {given} is at or above the gear's static {} stability limit {limit}: W h reaches \
                      the gear's {} stiffness{}, the 6x6 system is no longer positive definite and no equilibrium exists",
                     lim.axis.name(),
-                    lim.weight_n / STANDARD_GRAVITY,
-                    lim.weight_n,
                     lim.axis.name(),
                     if lim.tail_wheel_locked { "" } else { " (tail wheel castoring)" }
                 ),

@@ -99,12 +99,12 @@ fn deg(v: Option<f64>) -> String {
 /// The condition in one line (chart subtitle, CSV header comment).
 pub fn condition_line(c: &ConditionArgs, ac: &helideck::model::Aircraft, cfg: &helideck::model::Config) -> String {
     format!(
-        "friction {} (eta {:.3}), rotor {}, heading on deck {} deg, tail wheel {}, lateral accel {} g, vertical accel {} g, {:.0} lbf",
+        "friction {} (eta {:.3}), rotor {}, heading on deck {} deg, {}, lateral accel {} g, vertical accel {} g, {:.0} lbf",
         c.friction,
         cfg.friction_efficiency,
         cfg.rotor.name(),
         c.heading_deg,
-        if cfg.tail_wheel_locked { "locked" } else { "castoring" },
+        super::thresholds::describe_tyres(ac, cfg),
         c.lat_accel_g,
         c.vert_accel_g,
         super::units::n_to_lbf(ac.weight_n)

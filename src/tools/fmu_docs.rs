@@ -273,6 +273,26 @@ pub fn index_html_for(table: &Table, resource: &str, glibc: Option<&str>, win64:
             html_escape(&table.lashing_names.join(", "))
         )
     };
+    let sh2f = table.guid == helideck::fmi::variables::GUID;
+    let eta = if sh2f {
+        "friction-utilisation factor fitted to the reference data"
+    } else {
+        "friction-utilisation factor from the aircraft data file"
+    };
+    let past_liftoff = if table.gear_names.len() >= 4 {
+        "With four or more contact points a point whose load would pull is taken off the deck and the rest re-solved \
+         while they give a stable support (MODEL.md section 10); when the support is lost the last supported solution \
+         is reported and the status is tipping."
+    } else {
+        "Past lift-off nothing is simulated: the lifted wheel reports 0, the others carry the load, and \
+         <code>helo.*</code> report the onset values; the status is tipping."
+    };
+    let data_origin = if sh2f {
+        "Inertias and the stopped/folded-rotor aerodynamics are estimates (marked in the data file); the turning-rotor and fuselage terms are fitted to the reference tables."
+    } else {
+        "Every number of the aircraft data carries its origin (public data, fit or estimate) in the data file; the \
+         reference tables helideck is calibrated against are the SH-2F's, not this aircraft's."
+    };
     let body = format!(
         r#"<h1>helideck {version}: helicopter on a moving ship deck (FMI 2.0 Co-Simulation)</h1>
 <p>{about}.</p>
@@ -322,13 +342,13 @@ by backward differences over the previous step (rates 0 on the first step, accel
 <h2>Limits of the model</h2>
 <ul>
 <li>Quasi-steady mode: no gear or helicopter dynamics. Gear natural frequencies are far above ship-motion frequencies, so each step is a static equilibrium.
-Sliding is a verdict, not a motion: loads are those of the tyres holding; the slide criterion is lumped over the gear (friction-utilisation factor fitted to the reference data).
-Past lift-off nothing is simulated: the lifted wheel reports 0, the others carry the load, and <code>helo.*</code> report the onset values; the status is tipping.</li>
+Sliding is a verdict, not a motion: loads are those of the tyres holding; the slide criterion is lumped over the gear ({eta}).
+{past_liftoff}</li>
 <li>Dynamic mode: a rigid airframe on its gear; gear damping is estimated where the data file gives none;
 static and kinetic friction are equal; inputs are held, not interpolated, over a communication step; a
 tip-over is latched when the c.g. passes the line of the wheels still on the deck, not followed further.</li>
 <li>Limit angles are searched within 60 deg either side of a level deck.</li>
-<li>Inertias and the stopped/folded-rotor aerodynamics are estimates (marked in the data file); the turning-rotor and fuselage terms are fitted to the reference tables.</li>
+<li>{data_origin}</li>
 <li>Binary: {platform}.</li>
 </ul>
 

@@ -17,11 +17,12 @@
 //! `--aircraft FILE` writes `target/fmu/<file stem>.fmu` by default: the same binaries serve every
 //! aircraft (the instance builds the file's variable table at fmi2Instantiate).
 //!
-//! Without `--aircraft`, `--out` and `--library` it also writes the system (docs/INTERFACE.md, "Second
-//! FMU and the system"): `target/fmu/shipmotion.fmu` (modelDescription/shipmotion.xml,
-//! `binaries/linux64/shipmotion.so`, the cdylib [`SHIPMOTION_BUILD`] builds in
-//! `target/shipmotion/release`, `binaries/win64/shipmotion.dll` with `--ship-win64 FILE`, and
-//! `documentation/index.html`) and `target/ssp/helideck-frigate.ssp` ([`super::ssp`]: SystemStructure.ssd and both FMUs).
+//! Without `--out` and `--library` it also writes the system (docs/INTERFACE.md, "Second FMU and the
+//! system"): `target/fmu/shipmotion.fmu` (modelDescription/shipmotion.xml, `binaries/linux64/shipmotion.so`,
+//! the cdylib [`SHIPMOTION_BUILD`] builds in `target/shipmotion/release`, `binaries/win64/shipmotion.dll`
+//! with `--ship-win64 FILE`, and `documentation/index.html`) and `target/ssp/helideck-frigate.ssp`
+//! ([`super::ssp`]: SystemStructure.ssd and both FMUs); with `--aircraft FILE`, `target/ssp/<file
+//! stem>-frigate.ssp` holding `<file stem>.fmu`, its connectors that aircraft's.
 
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
@@ -169,10 +170,10 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         Some(p) => Content::for_file(p)?,
         None => Content::sh2f(),
     };
-    let system = args.aircraft.is_none() && args.out.is_none() && args.library.is_none();
+    let system = args.out.is_none() && args.library.is_none();
     if args.ship_win64.is_some() && !system {
         return Err(ToolError::input(
-            "--ship-win64: the shipmotion FMU is packaged with the system only (no --aircraft, --out or --library)",
+            "--ship-win64: the shipmotion FMU is packaged with the system only (no --out or --library)",
         ));
     }
     let library = match &args.library {
@@ -193,9 +194,9 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     if system {
         let ship_library = locate_shipmotion()?;
         let ship = shipmotion_archive(&ship_library, args.ship_win64.as_deref())?;
-        let ssp = ssp_archive(&archives[0].2, &ship, &content.table)?;
+        let ssp = ssp_archive(&archives[0].2, &ship, &content.table, &stem)?;
         archives.push(("package", fmu_dir().join(format!("{}.fmu", shipmotion::MODEL_IDENTIFIER)), ship));
-        archives.push(("package", default_path(target_dir().join("ssp").join("helideck-frigate.ssp"))?, ssp));
+        archives.push(("package", default_path(target_dir().join("ssp").join(format!("{stem}-frigate.ssp")))?, ssp));
     }
     write_all(&archives)?;
     for (_, path, _) in &archives {
@@ -266,13 +267,14 @@ pub fn shipmotion_archive(library: &Path, win64: Option<&Path>) -> Result<Vec<u8
     fmu_zip(shipmotion::MODEL_IDENTIFIER, shipmotion::MODEL_DESCRIPTION_XML, library, win64, None, doc)
 }
 
-/// The SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/.
-pub fn ssp_archive(helo_fmu: &[u8], ship_fmu: &[u8], helo_table: &Table) -> Result<Vec<u8>, ToolError> {
-    let ssd = ssp::system_structure(helo_table);
+/// The SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/, the helicopter's
+/// as `<stem>.fmu`.
+pub fn ssp_archive(helo_fmu: &[u8], ship_fmu: &[u8], helo_table: &Table, stem: &str) -> Result<Vec<u8>, ToolError> {
+    let ssd = ssp::system_structure(helo_table, stem);
     zip_archive(&[
         ("SystemStructure.ssd".into(), ssd.as_bytes(), false),
         (ssp::SHIP_SOURCE.into(), ship_fmu, false),
-        (ssp::HELO_SOURCE.into(), helo_fmu, false),
+        (ssp::helo_source(stem), helo_fmu, false),
     ])
 }
 

@@ -483,13 +483,13 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         "Written by `helideck report` (helideck {}). Aircraft: {}, {:.0} lbf gross weight. Every curve is the ship roll at which the \
          helicopter would start to slide or lift a wheel, read on the starboard-down side (the reference's) with \
          every other input held, and the helicopter roll and wheel loads there: `helideck thresholds` along one \
-         variable. Base condition: {} (friction-utilisation factor eta {:.4}, tail wheel {}).\n\n",
+         variable. Base condition: {} (friction-utilisation factor eta {:.4}, {}).\n\n",
         env!("CARGO_PKG_VERSION"),
         name,
         n_to_lbf(ac.weight_n),
         base.describe(),
         cfg.friction_efficiency,
-        if cfg.tail_wheel_locked { "locked" } else { "castoring" }
+        super::thresholds::describe_tyres(&ac, &cfg)
     ));
     md.push_str(&reference_section(&ac, &source, cells));
     md.push_str("## Figures\n\n");

@@ -296,13 +296,13 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     }
     outln!("{label}")?;
     outln!(
-        "{}; friction {}, eta {:.4}, heading {} deg, rotor {}, tail wheel {}; limit angles {}",
+        "{}; friction {}, eta {:.4}, heading {} deg, rotor {}, {}; limit angles {}",
         wind,
         cfg.friction,
         cfg.friction_efficiency,
         args.condition.heading_deg,
         cfg.rotor.name(),
-        if cfg.tail_wheel_locked { "locked" } else { "castoring" },
+        super::thresholds::describe_tyres(&ac, &cfg),
         if with_limits { "on" } else { "off" }
     )?;
     if let Some(p) = &params {

@@ -1,10 +1,12 @@
-//! The system `target/ssp/helideck-frigate.ssp` (SSP 1.0; docs/INTERFACE.md "Second FMU and the system"):
-//! `SystemStructure.ssd` and the two FMUs under `resources/`. Everything in the SSD is derived from the
-//! two variable tables (helideck's [`Table`], shipmotion's generated one) and the two model descriptions'
-//! unit definitions; nothing lists a variable by hand:
+//! The system `target/ssp/<stem>-frigate.ssp` (SSP 1.0; docs/INTERFACE.md "Second FMU and the system"):
+//! `SystemStructure.ssd` and the two FMUs under `resources/`; `<stem>` is `helideck` for the built-in SH-2F
+//! and the aircraft file's stem with `package --aircraft FILE`. Everything in the SSD is derived from the
+//! two variable tables (helideck's [`Table`] of that aircraft, shipmotion's generated one) and the two
+//! model descriptions' unit definitions; nothing lists a variable by hand:
 //!
-//! - instances `ship` (resources/shipmotion.fmu) and `helo` (resources/helideck.fmu), each with a
-//!   connector for every input, output and parameter of its FMU (type and unit from the table);
+//! - instances `ship` (resources/shipmotion.fmu) and `helo` (resources/<stem>.fmu), each with a
+//!   connector for every input, output and parameter of its FMU (type and unit from the table: the
+//!   aircraft's gear and lashing names);
 //! - a connection from every `ship` output to the `helo` input of the same name;
 //! - the units the connectors use (base units copied from the model descriptions);
 //! - a default experiment from 0 s to 1800 s with a fixed step of 0.1 s (libcosim reads the step from
@@ -23,7 +25,11 @@ pub const SHIP: &str = "ship";
 pub const HELO: &str = "helo";
 /// Where the FMUs sit inside the archive.
 pub const SHIP_SOURCE: &str = "resources/shipmotion.fmu";
-pub const HELO_SOURCE: &str = "resources/helideck.fmu";
+
+/// Where the helicopter's FMU `<stem>.fmu` sits inside the archive (`resources/helideck.fmu` by default).
+pub fn helo_source(stem: &str) -> String {
+    format!("resources/{stem}.fmu")
+}
 /// The system's fixed communication step, s, and its default stop time.
 pub const STEP_S: f64 = 0.1;
 pub const STOP_S: f64 = 1800.0;
@@ -107,8 +113,9 @@ pub fn ship_variables() -> Vec<TableVariable> {
     shipmotion::ShipMotion::new().variables().to_vec()
 }
 
-/// The text of SystemStructure.ssd for helideck's `helo` table and the ship's.
-pub fn system_structure(helo: &Table) -> String {
+/// The text of SystemStructure.ssd for the `helo` table of the FMU `<stem>.fmu` and the ship's.
+pub fn system_structure(helo: &Table, stem: &str) -> String {
+    let helo_source = helo_source(stem);
     let ship = ship_variables();
     let by_name = |name: &str| ship.iter().find(|v| v.name == name).and_then(|v| v.start);
     debug_assert_eq!(by_name("sea.state"), Some(Value::Integer(5)), "the ship's start values are sea state 5");
@@ -120,9 +127,13 @@ pub fn system_structure(helo: &Table) -> String {
     s += "  xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n";
     s += "  xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n";
     s += "  xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\"\n";
-    s += "  version=\"1.0\" name=\"helideck-frigate\"\n";
+    s += &format!("  version=\"1.0\" name=\"{}-frigate\"\n", xml_escape(stem));
     s += "  generationTool=\"helideck package (src/tools/ssp.rs, from the two FMUs' variable tables)\">\n";
-    s += "  <ssd:System name=\"frigate\" description=\"A frigate's deck motion (shipmotion.fmu) driving a helicopter on its deck (helideck.fmu): every ship output into the helo input of the same name\">\n";
+    s += &format!(
+        "  <ssd:System name=\"frigate\" description=\"A frigate's deck motion (shipmotion.fmu) driving a helicopter on its deck ({}.fmu, {}): every ship output into the helo input of the same name\">\n",
+        xml_escape(stem),
+        xml_escape(&helo.aircraft_name)
+    );
     s += "    <ssd:Elements>\n";
     s += &format!(
         "      <ssd:Component name=\"{SHIP}\" type=\"application/x-fmu-sharedlibrary\" source=\"{SHIP_SOURCE}\">\n"
@@ -142,7 +153,8 @@ pub fn system_structure(helo: &Table) -> String {
     s += "            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n";
     s += "      </ssd:Component>\n";
     s += &format!(
-        "      <ssd:Component name=\"{HELO}\" type=\"application/x-fmu-sharedlibrary\" source=\"{HELO_SOURCE}\">\n"
+        "      <ssd:Component name=\"{HELO}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">\n",
+        xml_escape(&helo_source)
     );
     s += &connectors(&helo.variables);
     s += "      </ssd:Component>\n";

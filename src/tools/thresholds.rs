@@ -2,7 +2,7 @@
 
 use clap::ValueEnum;
 use helideck::analysis::thresholds::{ThresholdPoint, thresholds};
-use helideck::model::{Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side};
+use helideck::model::{Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side, Tyre};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
@@ -65,9 +65,10 @@ pub struct ConditionArgs {
     /// Stopped blade no. 1 from the nose, deg, + toward port.
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub blade_azimuth_deg: f64,
-    /// Tail wheel locked (carries side force) or castoring.
-    #[arg(long, value_enum, default_value_t = TailWheelArg::Locked)]
-    pub tail_wheel: TailWheelArg,
+    /// The aircraft's `locked` tyres (the SH-2F's tail wheel) locked in trail (carry side force) or castoring
+    /// [default: locked]; refused for an aircraft with no locked tyre.
+    #[arg(long, value_enum)]
+    pub tail_wheel: Option<TailWheelArg>,
     /// Lash the helicopter down with the aircraft file's lashings (MODEL.md section 10).
     #[arg(long)]
     pub lashed: bool,
@@ -77,6 +78,37 @@ pub struct ConditionArgs {
     /// Aircraft data file (TOML) [default: built-in SH-2F].
     #[arg(long, value_name = "FILE")]
     pub aircraft: Option<PathBuf>,
+}
+
+/// Whether the aircraft has a tyre the `--tail-wheel` option (the FMU's `tailWheel.locked`) acts on.
+pub fn has_locked_tyre(ac: &Aircraft) -> bool {
+    (0..ac.gear_count()).any(|i| ac.gear_tyre(i) == Tyre::Locked)
+}
+
+/// `nose castoring, right braked, left braked`: each contact point's tyre as the file gives it.
+fn tyre_list(ac: &Aircraft) -> String {
+    let list: Vec<String> =
+        (0..ac.gear_count()).map(|i| format!("{} {}", ac.gear_name(i), ac.gear_tyre(i).name())).collect();
+    list.join(", ")
+}
+
+/// What the aircraft's tyres do in this configuration, for the table headers: the SH-2F's `tail wheel
+/// locked` (or `castoring`); for a schema-2 file each contact point's tyre, a `locked` one shown castoring
+/// when `tailWheel.locked` is false.
+pub fn describe_tyres(ac: &Aircraft, cfg: &Config) -> String {
+    if ac.three_wheel().is_some() {
+        return format!("tail wheel {}", if cfg.tail_wheel_locked { "locked" } else { "castoring" });
+    }
+    let list: Vec<String> = (0..ac.gear_count())
+        .map(|i| {
+            let state = match ac.gear_tyre(i) {
+                Tyre::Locked if !cfg.tail_wheel_locked => "castoring (lock off)",
+                t => t.name(),
+            };
+            format!("{} {state}", ac.gear_name(i))
+        })
+        .collect();
+    format!("tyres {}", list.join(", "))
 }
 
 /// A number as typed: plain, or with an exponent when very large or small (1e300, not 300 digits).
@@ -124,6 +156,16 @@ impl ConditionArgs {
             }
         }
         let mut ac = load_aircraft(self.aircraft.as_deref())?;
+        if let Some(t) = self.tail_wheel {
+            if !has_locked_tyre(&ac) {
+                let value = t.to_possible_value().map_or(String::new(), |v| v.get_name().to_string());
+                return Err(ToolError::input(format!(
+                    "--tail-wheel {value}: the aircraft ({}) has no tyre marked locked ({}): there is no tail wheel to lock or free",
+                    ac.name,
+                    tyre_list(&ac)
+                )));
+            }
+        }
         if let Some(w) = self.weight_lbf {
             if !(w.is_finite() && w > 0.0) {
                 return Err(ToolError::input(format!("--weight-lbf {w}: must be a positive weight")));
@@ -163,7 +205,7 @@ impl ConditionArgs {
             heading_rad: self.heading_deg.to_radians(),
             rotor: self.rotor.into(),
             blade_azimuth_rad: self.blade_azimuth_deg.to_radians(),
-            tail_wheel_locked: matches!(self.tail_wheel, TailWheelArg::Locked),
+            tail_wheel_locked: !matches!(self.tail_wheel, Some(TailWheelArg::Castoring)),
             spot_m: Vector3::zeros(),
             lashed: self.lashed,
         };
@@ -273,7 +315,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         return outln!("{v}");
     }
     outln!(
-        "{}: {}; friction {}, eta {:.4}, wind {} kt from {} deg, heading {} deg, rotor {}, tail wheel {}{}; {} side",
+        "{}: {}; friction {}, eta {:.4}, wind {} kt from {} deg, heading {} deg, rotor {}, {}{}; {} side",
         super::envelope::short_name(&ac.name),
         args.condition.describe_loads(&ac),
         cfg.friction,
@@ -282,7 +324,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         args.wind_dir_deg,
         args.condition.heading_deg,
         cfg.rotor.name(),
-        if cfg.tail_wheel_locked { "locked" } else { "castoring" },
+        describe_tyres(&ac, &cfg),
         if cfg.lashed { ", lashed" } else { "" },
         match args.side {
             SideArg::Starboard => "starboard-down (+ roll)",

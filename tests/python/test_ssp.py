@@ -362,3 +362,65 @@ def test_operability_example_refuses_a_friction_outside_the_fmus_range(ssp, tmp_
                           timeout=120)
     assert done.returncode == 2 and "--friction 5" in done.stderr, done.stderr
     assert not (tmp_path / "operability.csv").exists()
+
+
+# ---------------------------------------------------------------------------------------------
+# A system for an aircraft of one's own: `helideck package --aircraft src/model/data/nh90.toml` also writes
+# target/ssp/nh90-frigate.ssp, its helo the NH90's FMU (its gear and lashing names as connectors).
+
+NH90_SSP = h.REPO / "target" / "ssp" / "nh90-frigate.ssp"
+
+
+@pytest.fixture(scope="module")
+def nh90_ssp() -> str:
+    if not NH90_SSP.is_file():
+        pytest.fail(f"missing {NH90_SSP}: run `cargo run --release -- package --aircraft src/model/data/nh90.toml` "
+                    "(after the shipmotion build)", pytrace=False)
+    return str(NH90_SSP)
+
+
+def test_an_aircraft_files_system_lists_its_gear_and_lashings_and_fmpy_runs_it_with_physical_loads(nh90_ssp):
+    import tomllib
+
+    import fmpy
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+    from fmpy.ssp.simulation import simulate_ssp
+    from lxml import etree
+
+    with zipfile.ZipFile(nh90_ssp) as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        names = set(z.namelist())
+    schema_dir = Path(fmpy.__file__).parent / "ssp" / "schema"
+    schema = etree.XMLSchema(etree.parse(str(schema_dir / "SystemStructureDescription.xsd")))
+    assert schema.validate(ssd), schema.error_log
+    assert ssd.get("name") == "nh90-frigate"
+    components = {c.get("name"): c.get("source") for c in ssd.findall("ssd:System/ssd:Elements/ssd:Component", NS)}
+    assert components == {"ship": "resources/shipmotion.fmu", "helo": "resources/nh90.fmu"}
+    assert set(components.values()) <= names
+    with open(h.REPO / "src" / "model" / "data" / "nh90.toml", "rb") as f:
+        nh90 = tomllib.load(f)
+    gears = [g["name"] for g in nh90["gear"]]
+    lashings = [x["name"] for x in nh90["lashing"]]
+    helo = {c.get("name") for c in ssd.findall("ssd:System/ssd:Elements/ssd:Component[@name='helo']//ssd:Connector", NS)}
+    normals = tuple(f"gear.{g}.normalForce" for g in gears)
+    assert set(normals) <= helo and {f"lashing.{x}.tension" for x in lashings} <= helo
+    assert "gear.tail.normalForce" not in helo, "no SH-2F connector in the NH90's system"
+    connections = {c.get("endConnector") for c in ssd.findall("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    assert connections == set(SHIP_OUT)
+
+    ps = ParameterSet(name="seaState5Beam")
+    ps.parameters = [Parameter(name=f"ship.{n}", type="Integer" if isinstance(v, int) else "Real", value=v)
+                     for n, v in parameter_values(ssd).items()]
+    steps = 100  # 10 s
+    r = simulate_ssp(nh90_ssp, stop_time=steps * STEP, step_size=STEP, parameter_set=ps)
+    assert len(r) >= steps
+    weight = nh90["mass"]["weight"]["value"]
+    assert nh90["mass"]["weight"]["unit"] == "N"
+    totals = [sum(float(r[f"helo.{n}"][k]) for n in normals) for k in range(steps)]
+    # fmpy's first step holds a level, still deck in calm air (see the module's note): the gear carries the weight
+    assert abs(totals[0] - weight) <= 1e-6 * weight, f"level deck: normal loads sum to {totals[0]} N, W = {weight} N"
+    left, right = float(r["helo.gear.left.normalForce"][0]), float(r["helo.gear.right.normalForce"][0])
+    assert abs(left - right) <= 1e-6 * weight, "level deck: the mains share alike"
+    # then the deck moves (sea state 5 abeam): the load follows the deck's vertical acceleration (within +-0.3 g)
+    assert max(abs(float(x)) for x in r["ship.ship.roll"][:steps]) > math.radians(1.0)
+    assert all(0.6 * weight < t < 1.4 * weight for t in totals), (min(totals), max(totals))
