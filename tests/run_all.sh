@@ -116,7 +116,9 @@ ls -l target/fmu/helideck.fmu target/fmu/shipmotion.fmu target/ssp/helideck-frig
 # an FMU per shipped aircraft file (tests/python/test_fmpy_aircraft.py packages its own copies too)
 for aircraft in sh60b nh90; do
     cargo run --release --locked -- package --aircraft "src/model/data/$aircraft.toml"
-    test -s "target/fmu/$aircraft.fmu" || { echo "package --aircraft wrote no target/fmu/$aircraft.fmu"; exit 1; }
+    for f in "target/fmu/$aircraft.fmu" "target/ssp/$aircraft-frigate.ssp"; do
+        test -s "$f" || { echo "package --aircraft wrote no $f"; exit 1; }
+    done
 done
 
 section "win64"
