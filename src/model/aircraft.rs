@@ -175,6 +175,8 @@ struct FileLashing {
     name: String,
     aircraft_point: Quantity<[f64; 3]>,
     deck_point: Quantity<[f64; 3]>,
+    /// `"aircraft"` (default) or `"deck"`: the axes `deck_point` is given in ([`DeckPointAxes`]).
+    deck_point_axes: Option<String>,
     stiffness: Quantity<f64>,
     pretension: Quantity<f64>,
     breaking_load: Quantity<f64>,
@@ -341,14 +343,44 @@ pub enum GearLayout {
     Points(PointLayout),
 }
 
+/// The axes a lashing's deck point is given in (MODEL.md section 10, `deck_point_axes` of the file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DeckPointAxes {
+    /// The helicopter's axes at its parking heading (the default): the crew lashes to the deck rings
+    /// nearest the aircraft as it stands, so the lashing's geometry relative to the aircraft is the same at
+    /// every `aircraft.heading`.
+    Aircraft,
+    /// The deck's axes: the ring stays where it is on the deck when the heading changes.
+    Deck,
+}
+
+impl DeckPointAxes {
+    pub fn parse(s: &str) -> Option<DeckPointAxes> {
+        match s {
+            "aircraft" => Some(DeckPointAxes::Aircraft),
+            "deck" => Some(DeckPointAxes::Deck),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            DeckPointAxes::Aircraft => "aircraft",
+            DeckPointAxes::Deck => "deck",
+        }
+    }
+}
+
 /// One lashing as the file gives it (MODEL.md section 10).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LashingPoint {
     pub name: String,
     /// Body axes from the c.g.
     pub aircraft_point_m: Vector3<f64>,
-    /// Deck axes from the deck point below the c.g. in the level static state.
+    /// From the deck point below the c.g. in the level static state, in the axes `deck_point_axes` says:
+    /// the helicopter's at its parking heading (x forward, y to port, z up) or the deck's.
     pub deck_point_m: Vector3<f64>,
+    pub deck_point_axes: DeckPointAxes,
     pub stiffness_npm: f64,
     pub pretension_n: f64,
     pub breaking_load_n: f64,
@@ -506,6 +538,23 @@ pub fn default_damping(stiffness_npm: &Vector3<f64>, preload_n: f64) -> Vector3<
     )
 }
 
+/// The field and message of an error in the `[[gear]]` or `[[lashing]]` table `item` (`gear[2]`): a missing
+/// or unknown key named in the field (`gear[2].position`), anything else on the table itself.
+fn item_error(item: &str, message: &str) -> (String, String) {
+    for prefix in ["missing field `", "unknown field `"] {
+        if let Some(rest) = message.strip_prefix(prefix) {
+            if let Some((key, _)) = rest.split_once('`') {
+                return (format!("{item}.{key}"), message.to_string());
+            }
+        }
+    }
+    (item.to_string(), message.to_string())
+}
+
+/// Distance from a support polygon's edge within which the c.g. is said to lie on it, m (the messages print
+/// millimetres).
+const EDGE_TOLERANCE_M: f64 = 5e-4;
+
 /// Deck-plane tolerance of the contact points' heights, m: in the level static state every contact touches
 /// the deck.
 const DECK_PLANE_TOLERANCE_M: f64 = 1e-3;
@@ -514,12 +563,22 @@ fn point_layout(file: &AircraftFile) -> Result<PointLayout, DataError> {
     if file.geometry.is_some() {
         return Err(err("geometry", "schema 2 gives the gear as [[gear]] contact points; [geometry] is schema 1's"));
     }
-    let contacts: Vec<FileContact> = file.gear.clone().try_into().map_err(|e: toml::de::Error| {
+    let items: Vec<toml::Value> = file.gear.clone().try_into().map_err(|e: toml::de::Error| {
         err(
             "gear",
             format!("schema 2 needs [[gear]] contact points (name, position, stiffness, tyre): {}", e.message()),
         )
     })?;
+    let contacts = items
+        .into_iter()
+        .enumerate()
+        .map(|(i, v)| {
+            v.try_into::<FileContact>().map_err(|e| {
+                let (field, message) = item_error(&format!("gear[{i}]"), e.message());
+                err(&field, format!("{message} (a [[gear]] contact point has name, position, stiffness, tyre and an optional damping)"))
+            })
+        })
+        .collect::<Result<Vec<FileContact>, DataError>>()?;
     if contacts.len() < 3 || contacts.len() > MAX_GEAR {
         return Err(err(
             "gear",
@@ -573,13 +632,13 @@ fn point_layout(file: &AircraftFile) -> Result<PointLayout, DataError> {
     }
     let depth = super::gear::depth_inside(&h[..k], &Vector2::zeros());
     if depth <= 0.0 {
-        return Err(err(
-            "gear",
-            format!(
-                "the c.g. lies {:.3} m outside the support polygon of the contact points: the helicopter would tip",
-                -depth
-            ),
-        ));
+        // to the millimetre the file's positions are given in: on the edge, or how far outside
+        let where_ = if depth > -EDGE_TOLERANCE_M {
+            "lies on an edge of the support polygon of the contact points (within 1 mm)".to_string()
+        } else {
+            format!("lies {:.3} m outside the support polygon of the contact points", -depth)
+        };
+        return Err(err("gear", format!("the c.g. {where_}: the helicopter would tip")));
     }
     let kz: Vec<(Vector2<f64>, f64)> = points.iter().map(|p| (p.point_m.xy(), p.stiffness_npm.z)).collect();
     let shares =
@@ -611,6 +670,12 @@ fn lashing_points(file: &AircraftFile) -> Result<Vec<LashingPoint>, DataError> {
         }
         let aircraft_point_m = vector(&l.aircraft_point, &format!("{f}.aircraft_point"), "m")?;
         let deck_point_m = vector(&l.deck_point, &format!("{f}.deck_point"), "m")?;
+        let deck_point_axes = match l.deck_point_axes.as_deref() {
+            None => DeckPointAxes::Aircraft,
+            Some(a) => DeckPointAxes::parse(a).ok_or_else(|| {
+                err(&format!("{f}.deck_point_axes"), format!("\"{a}\" is neither \"aircraft\" nor \"deck\""))
+            })?,
+        };
         let stiffness_npm = positive(&l.stiffness, &format!("{f}.stiffness"), "N/m")?;
         let pretension_n = non_negative(&l.pretension, &format!("{f}.pretension"), "N")?;
         let breaking_load_n = positive(&l.breaking_load, &format!("{f}.breaking_load"), "N")?;
@@ -624,6 +689,7 @@ fn lashing_points(file: &AircraftFile) -> Result<Vec<LashingPoint>, DataError> {
             name: l.name.clone(),
             aircraft_point_m,
             deck_point_m,
+            deck_point_axes,
             stiffness_npm,
             pretension_n,
             breaking_load_n,
@@ -732,7 +798,7 @@ impl Aircraft {
             }
         }
         ac.check_gear()?;
-        ac.check_stability("mass.weight", weight_n / STANDARD_GRAVITY)?;
+        ac.check_stability("mass.weight", &format!("{weight_n} N"))?;
         Ok(ac)
     }
 
@@ -744,7 +810,7 @@ impl Aircraft {
         }
         let mut ac = self.clone();
         ac.weight_n = mass_kg * STANDARD_GRAVITY;
-        ac.check_stability("mass", mass_kg)?;
+        ac.check_stability("mass", &format!("{mass_kg} kg"))?;
         Ok(ac)
     }
 
@@ -889,12 +955,20 @@ impl Aircraft {
         g
     }
 
-    /// A lashing's deck point relative to the c.g. in H axes for the helicopter at `heading_rad` on the deck
-    /// (`v_H = Rz(psi_AS)^T v_D`, MODEL.md section 2), the deck `h` below the c.g.
+    /// A lashing's deck point relative to the c.g. in H axes for the helicopter at `heading_rad` on the deck,
+    /// the deck `h` below the c.g. (MODEL.md section 10): given in the aircraft's axes it turns with the
+    /// helicopter (the heading does not enter); given in deck axes it stays on the deck,
+    /// `v_H = Rz(psi_AS)^T v_D` (MODEL.md section 2). Both modes build their lashings from this point.
     pub fn deck_point_h(&self, l: &LashingPoint, heading_rad: f64) -> Vector3<f64> {
-        let (s, c) = heading_rad.sin_cos();
         let d = l.deck_point_m;
-        Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z - self.cg_height_m())
+        let h = self.cg_height_m();
+        match l.deck_point_axes {
+            DeckPointAxes::Aircraft => Vector3::new(d.x, d.y, d.z - h),
+            DeckPointAxes::Deck => {
+                let (s, c) = heading_rad.sin_cos();
+                Vector3::new(c * d.x + s * d.y, -s * d.x + c * d.y, d.z - h)
+            }
+        }
     }
 
     /// The lashings ready for the solve at this heading (empty unless `lashed`), MODEL.md section 10.
@@ -1002,18 +1076,23 @@ impl Aircraft {
         })
     }
 
-    /// Refuses a weight at or above the stability limit (`field` names it in the error).
-    fn check_stability(&self, field: &str, mass_kg: f64) -> Result<(), DataError> {
+    /// Refuses a weight at or above the stability limit (`field` names it in the error, `given` is its value
+    /// in the unit it was given in, `56937.24 N` or `5806 kg`; the limit is stated in that unit first).
+    fn check_stability(&self, field: &str, given: &str) -> Result<(), DataError> {
         let lim = self.stability_limit();
         if self.weight_n >= lim.weight_n {
+            let kg = lim.weight_n / STANDARD_GRAVITY;
+            let limit = if given.ends_with(" N") {
+                format!("{:.0} N ({kg:.1} kg)", lim.weight_n)
+            } else {
+                format!("{kg:.1} kg ({:.0} N)", lim.weight_n)
+            };
             return Err(err(
                 field,
                 format!(
-                    "value {mass_kg} kg is at or above the gear's static {} stability limit {:.1} kg ({:.0} N): W h reaches \
+                    "value {given} is at or above the gear's static {} stability limit {limit}: W h reaches \
                      the gear's {} stiffness{}, the 6x6 system is no longer positive definite and no equilibrium exists",
                     lim.axis.name(),
-                    lim.weight_n / STANDARD_GRAVITY,
-                    lim.weight_n,
                     lim.axis.name(),
                     if lim.tail_wheel_locked { "" } else { " (tail wheel castoring)" }
                 ),
