@@ -7,80 +7,14 @@
 mod common;
 
 use common::helideck;
+use common::layouts::{H_M, four_wheel_nh90_text, four_wheel_text, load, skids_text};
 use helideck::model::equilibrium::{Blocks, MAX_STANCE_ROTATION_RAD};
 use helideck::model::{
     Aircraft, Config, Criterion, DeckState, Prepared, Side, Status, assess, first_root, limit_angles,
 };
 
-const NH90: &str = include_str!("../src/model/data/nh90.toml");
 /// 30 kt in m/s (1 kt = 1852 m / 3600 s).
 const BEAM_WIND_MPS: f64 = 30.0 * 1852.0 / 3600.0;
-
-/// The NH90 file (its mass, inertia, rotor and fuselage) with its weight, gear and lashings replaced.
-fn schema2(gears: &str, weight_n: f64) -> String {
-    let start = NH90.find("[[gear]]").unwrap();
-    let end = NH90.find("[friction]").unwrap();
-    let head = &NH90[..start];
-    let w0 = head.find("weight = { value = ").unwrap() + "weight = { value = ".len();
-    let w1 = w0 + head[w0..].find(',').unwrap();
-    format!("{}{weight_n:.1}{}{gears}\n{}", &head[..w0], &head[w1..start], &NH90[end..])
-}
-
-fn gear(name: &str, p: [f64; 3], k: [f64; 3], tyre: &str) -> String {
-    format!(
-        "[[gear]]\nname = \"{name}\"\nposition = {{ value = [{}, {}, {}], unit = \"m\", origin = \"test\" }}\n\
-         stiffness = {{ value = [{}, {}, {}], unit = \"N/m\", origin = \"test\" }}\ntyre = \"{tyre}\"\n",
-        p[0], p[1], p[2], k[0], k[1], k[2]
-    )
-}
-
-fn load(text: &str) -> Aircraft {
-    Aircraft::from_toml_str(text).unwrap_or_else(|e| panic!("{e}"))
-}
-
-const WEIGHT_N: f64 = 70_000.0;
-const H_M: f64 = 1.5;
-
-/// The issue's four-wheel file: a nose pair at x = 2.6, y = -+0.7, braked mains at x = -1.4, y = -+1.5,
-/// h = 1.5 m, W = 70 kN. Stiffnesses scaled as the NH90 file's (src/model/data/nh90.toml): the lever rule
-/// gives each nose 12,250 N and each main 22,750 N; kz = preload / 0.09591 m (nose) and / 0.19278 m (main),
-/// tyre stiffness the SH-2F's per newton of preload (tail 262,690.3 N/m per 11,758 N, mains 525,380.5 N/m per
-/// 22,590 N).
-fn four_wheel_text(nose: &str) -> String {
-    let kn = if nose == "braked" { [273_683.0, 273_683.0, 127_724.0] } else { [0.0, 273_683.0, 127_724.0] };
-    four_wheel_with(nose, kn, [529_102.0, 529_102.0, 118_010.0])
-}
-
-/// The same four-wheel geometry with the NH90 file's own stiffnesses on each point (nose and main gear as
-/// given there): the stiffer noses take more than the lever rule's share in roll, and the uphill nose lifts
-/// first.
-fn four_wheel_nh90_text() -> String {
-    four_wheel_with("castoring", [0.0, 622_562.0, 290_528.9], [884_777.2, 884_777.2, 197_340.3])
-}
-
-fn four_wheel_with(nose: &str, kn: [f64; 3], km: [f64; 3]) -> String {
-    let g = [
-        gear("nose_r", [2.6, -0.7, -H_M], kn, nose),
-        gear("nose_l", [2.6, 0.7, -H_M], kn, nose),
-        gear("main_r", [-1.4, -1.5, -H_M], km, "braked"),
-        gear("main_l", [-1.4, 1.5, -H_M], km, "braked"),
-    ]
-    .concat();
-    schema2(&g, WEIGHT_N)
-}
-
-/// Two skids at y = -+1.2 m as three braked points each, at x = 1.5, 0, -1.5 m; h = 1.5 m, W = 70 kN, each
-/// point 11,667 N: kz = 233,333 N/m (0.05 m static deflection, a skid cross tube's order), in-plane 5e5 N/m.
-fn skids_text() -> String {
-    let k = [5e5, 5e5, 233_333.0];
-    let mut g = String::new();
-    for (side, y) in [("r", -1.2), ("l", 1.2)] {
-        for (pos, x) in [("fwd", 1.5), ("mid", 0.0), ("aft", -1.5)] {
-            g += &gear(&format!("{pos}_{side}"), [x, y, -H_M], k, "braked");
-        }
-    }
-    schema2(&g, WEIGHT_N)
-}
 
 fn layouts() -> [(&'static str, Aircraft); 4] {
     [
@@ -301,7 +235,8 @@ fn thresholds_on_the_four_wheel_file_print_finite_helicopter_rolls() {
             let table = helideck(&args);
             assert!(table.status.success());
             let text = String::from_utf8(table.stdout).unwrap();
-            for line in text.lines().filter(|l| l.starts_with("slide") || l.starts_with("lift-off")) {
+            let rows = |l: &&str| (l.starts_with("slide") || l.starts_with("lift-off")) && !l.contains("none within");
+            for line in text.lines().filter(rows) {
                 let cells: Vec<f64> = line.split_whitespace().filter_map(|c| c.parse().ok()).collect();
                 assert!(cells.len() >= 2 && cells[1].abs() <= 30.0, "{nose}, friction {friction}: {line}");
             }

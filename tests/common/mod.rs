@@ -6,6 +6,7 @@
 
 #[path = "../../src/tools/fmu.rs"]
 pub mod fmu;
+pub mod layouts;
 
 use fmu::{Instance, Library, file_uri};
 use std::path::{Path, PathBuf};
