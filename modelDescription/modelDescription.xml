@@ -215,7 +215,7 @@
       description="C.g. displacement from its level-deck position normal to the deck (H z); positive = up; once tipping, the value at lift-off onset">
       <Real unit="m"/></ScalarVariable>
     <!-- index 44 --><ScalarVariable name="slide.active" valueReference="39" causality="output" variability="discrete" initial="calculated"
-      description="Gross sliding criterion met: |F_xy| >= eta mu N (exactly slide.margin &lt;= 0); evaluated at every step">
+      description="Gross sliding. Quasi-steady mode: the slide criterion met (exactly slide.margin &lt;= 0). Dynamic mode: the helicopter moving over the deck as a whole: every tyre on the deck able to hold in the direction its contact point moves (braked: any; locked: unless rolling along its axis faster than 0.01 m/s and faster than sideways; castoring: never) slipping, or with none able, the c.g. moving over the deck faster than 0.01 m/s (MODEL.md section 9)">
       <Boolean/></ScalarVariable>
     <!-- index 45 --><ScalarVariable name="slide.margin" valueReference="40" causality="output" variability="continuous" initial="calculated"
       description="Slide margin 1 - |F_xy| / (eta mu N), clamped to [-1000, 1]: 1 on a level still deck in calm air, 0 at the slide limit, negative beyond">
@@ -239,8 +239,8 @@
       description="true when limit.slideRoll and limit.liftoffRoll were computed for the last step (output.limits true); false: they read 0 and mean nothing">
       <Boolean/></ScalarVariable>
     <!-- index 52 --><ScalarVariable name="status" valueReference="47" causality="output" variability="discrete" initial="calculated"
-      description="0 secure, 1 sliding, 2 tipping (a wheel off), 3 airborne, 4 tipped over (dynamic mode: the c.g. has passed over the line of the wheels still on the deck; latched); the highest that applies">
-      <Integer min="0" max="4"/></ScalarVariable>
+      description="0 secure, 1 sliding, 2 tipping (a wheel off), 3 airborne, 4 tipped over (dynamic mode: the c.g. has passed over the line of the wheels still on the deck; latched), 5 off the deck (dynamic mode: a wheel's contact point at or past a deck edge, deck.edgeMargin &lt;= 0; latched); the highest that applies">
+      <Integer min="0" max="5"/></ScalarVariable>
     <!-- index 53 --><ScalarVariable name="gear.right.slipping" valueReference="103" causality="output" variability="discrete" initial="calculated"
       description="The tyre at the right main wheel slips over the deck (quasi-steady mode: equal to slide.active, the slide criterion being lumped over the gear)">
       <Boolean/></ScalarVariable>
@@ -275,8 +275,24 @@
       description="Dynamic mode: c.g. velocity normal to the deck (H z, up); 0 in quasi-steady mode">
       <Real unit="m/s"/></ScalarVariable>
     <!-- index 64 --><ScalarVariable name="slide.distance" valueReference="56" causality="output" variability="continuous" initial="calculated"
-      description="Dynamic mode: how far the helicopter has slid over the deck from where it started, measured by its tyre patches (the elastic rocking of the c.g. on the gear does not count); 0 in quasi-steady mode">
+      description="Dynamic mode: how far the helicopter has slid over the deck from where it started (straight line), measured by its tyre patches: grows only in an internal step in which a tyre slips, by the mean move of the holding tyres' patches (a locked tyre's patch goes with its wheel fore-aft); with no holding tyre on the deck, by the c.g.'s move while faster than 0.01 m/s. The elastic rocking of the c.g. on the gear does not count; 0 in quasi-steady mode">
       <Real unit="m" min="0"/></ScalarVariable>
+    <!-- Deck edges and the wheels' distance to them (MODEL.md section 9) -->
+    <!-- index 65 --><ScalarVariable name="deck.edgeForward" valueReference="58" causality="parameter" variability="fixed" initial="exact"
+      description="Distance in the deck plane from the landing spot (the deck point below the c.g. in its level static state) to the flight deck's forward edge (the hangar face), along deck x; forward. Start 10 m: a frigate's flight deck, about 20-25 m long and 13-15 m wide (estimate). Declared range 0.01 to 500 m; a non-positive distance is refused at fmi2Set* (fmi2Error naming variable and value)">
+      <Real unit="m" start="10" min="0.01" max="500"/></ScalarVariable>
+    <!-- index 66 --><ScalarVariable name="deck.edgeAft" valueReference="59" causality="parameter" variability="fixed" initial="exact"
+      description="Distance in the deck plane from the landing spot (the deck point below the c.g. in its level static state) to the flight deck's aft edge, along deck x; aft. Start 12 m: a frigate's flight deck, about 20-25 m long and 13-15 m wide (estimate). Declared range 0.01 to 500 m; a non-positive distance is refused at fmi2Set* (fmi2Error naming variable and value)">
+      <Real unit="m" start="12" min="0.01" max="500"/></ScalarVariable>
+    <!-- index 67 --><ScalarVariable name="deck.edgePort" valueReference="60" causality="parameter" variability="fixed" initial="exact"
+      description="Distance in the deck plane from the landing spot (the deck point below the c.g. in its level static state) to the flight deck's port edge, along deck y; to port. Start 7 m: a frigate's flight deck, about 20-25 m long and 13-15 m wide (estimate). Declared range 0.01 to 500 m; a non-positive distance is refused at fmi2Set* (fmi2Error naming variable and value)">
+      <Real unit="m" start="7" min="0.01" max="500"/></ScalarVariable>
+    <!-- index 68 --><ScalarVariable name="deck.edgeStarboard" valueReference="61" causality="parameter" variability="fixed" initial="exact"
+      description="Distance in the deck plane from the landing spot (the deck point below the c.g. in its level static state) to the flight deck's starboard edge, along deck y; to starboard. Start 7 m: a frigate's flight deck, about 20-25 m long and 13-15 m wide (estimate). Declared range 0.01 to 500 m; a non-positive distance is refused at fmi2Set* (fmi2Error naming variable and value)">
+      <Real unit="m" start="7" min="0.01" max="500"/></ScalarVariable>
+    <!-- index 69 --><ScalarVariable name="deck.edgeMargin" valueReference="62" causality="output" variability="continuous" initial="calculated"
+      description="Least distance in the deck plane from any wheel's contact point to the nearest deck edge (deck.edge*), the helicopter's heading turning its wheel positions into deck axes; negative once past an edge. Quasi-steady mode: the static contact points moved by the solved displacement and rotation; dynamic mode: the moving contact points, and a wheel at or past an edge is status 5 (off the deck, latched)">
+      <Real unit="m"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -317,6 +333,7 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="69"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="29"/>
@@ -355,6 +372,7 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -385,7 +385,7 @@ fn slide_distance_over(record: &[DeckState], step_s: f64, friction: f64) -> (f64
         path += (r.displacement_m.xy() - last).norm();
         last = r.displacement_m.xy();
     }
-    (path, run.state.displacement_m.xy().metric_distance(&run.state.start_xy_m))
+    (path, run.state.slide_m.norm())
 }
 
 #[test]
@@ -406,6 +406,7 @@ fn a_state_saved_mid_slide_restores_bit_for_bit() {
         differentiate_angles: true,
         limits: false,
         mode: Mode::Dynamic(params(0.002)),
+        edges: helideck::model::DeckEdges::FRIGATE,
     };
     let record = sea_state_6(40.0);
     let mut a = Stepper::new(ac.clone());
@@ -480,7 +481,13 @@ fn a_gear_too_stiff_for_the_step_is_refused_never_integrated() {
     let limit = plant.step_limit_s();
     assert!(limit < 0.002 && limit > 1e-6, "limit {limit} s");
     let settings =
-        StepSettings { config: cfg, differentiate_angles: false, limits: false, mode: Mode::Dynamic(params(0.002)) };
+        StepSettings {
+            config: cfg,
+            differentiate_angles: false,
+            limits: false,
+            mode: Mode::Dynamic(params(0.002)),
+            edges: helideck::model::DeckEdges::FRIGATE,
+        };
     let mut s = Stepper::new(ac.clone());
     let e = s.step(&settings, &deck, 0.1).unwrap_err();
     assert!(matches!(e, helideck::model::StepError::Dynamic(helideck::model::DynamicError::Unstable { .. })), "{e}");

@@ -47,6 +47,7 @@ fn the_fmu_reports_the_model_rooms_motion_bit_for_bit() {
         differentiate_angles: false,
         limits: false,
         mode: Mode::Dynamic(DynamicParams::default()),
+        edges: helideck::model::DeckEdges::FRIGATE,
     };
     let mut stepper = Stepper::new(ac.clone());
     let mut slid = 0.0;

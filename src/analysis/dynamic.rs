@@ -1,5 +1,6 @@
 //! What a dynamic-mode run shows an analyst (MODEL.md section 9): gross-slide events with the path the
-//! c.g. travelled over the deck, partial slip per tyre, wheel-off events, tip-over, the largest wheel load;
+//! c.g. travelled over the deck, partial slip per tyre, wheel-off events, tip-over, a wheel off the deck's
+//! edge, the largest wheel load;
 //! the quasi-steady "sliding" instants of the same record beside them; and the first second of a touchdown
 //! at a fine communication step. Computed from the reported values only (the FMU's outputs), so that a
 //! reader of the CSV gets the same numbers.
@@ -62,6 +63,10 @@ pub struct DynamicSummary {
     pub wheel_off: Vec<WheelOffEvent>,
     /// Time of the first record with status 4 (tipped over, latched).
     pub tipped_over_s: Option<f64>,
+    /// Time of the first record with status 5 (a wheel past a deck edge, latched).
+    pub off_deck_s: Option<f64>,
+    /// Least `deck.edgeMargin` over the records, m.
+    pub min_edge_margin_m: f64,
     /// Largest reported normal load of any gear over the records, N, which gear and when.
     pub max_wheel_load_n: f64,
     pub max_wheel_load_gear: usize,
@@ -84,6 +89,8 @@ pub fn summarize_dynamic(outputs: &[Record], gear_count: usize) -> DynamicSummar
         partial_slip_s: vec![0.0; gear_count],
         wheel_off: Vec::new(),
         tipped_over_s: None,
+        off_deck_s: None,
+        min_edge_margin_m: f64::INFINITY,
         max_wheel_load_n: 0.0,
         max_wheel_load_gear: 0,
         max_wheel_load_time_s: outputs.first().map_or(0.0, |o| o.time_s),
@@ -99,6 +106,10 @@ pub fn summarize_dynamic(outputs: &[Record], gear_count: usize) -> DynamicSummar
         if r.status == Status::TippedOver && s.tipped_over_s.is_none() {
             s.tipped_over_s = Some(o.time_s);
         }
+        if r.status == Status::OffDeck && s.off_deck_s.is_none() {
+            s.off_deck_s = Some(o.time_s);
+        }
+        s.min_edge_margin_m = s.min_edge_margin_m.min(r.edge_margin_m);
         let Some(d) = &o.result.dynamic else { continue };
         if d.slide_active {
             if !sliding {

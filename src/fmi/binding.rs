@@ -5,7 +5,7 @@
 //! what the FMU reports.
 
 use crate::model::{
-    Config, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError, StepOutputs,
+    Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError, StepOutputs,
     StepResult, StepSettings,
 };
 use nalgebra::Vector3;
@@ -40,6 +40,10 @@ pub fn variable(field: Field) -> &'static Variable {
         Field::ModelMode => vr::MODEL_MODE,
         Field::DynamicStepSize => vr::DYNAMIC_STEP_SIZE,
         Field::SinkRate => vr::LANDING_SINK_RATE,
+        Field::DeckEdgeForward => vr::DECK_EDGE_FORWARD,
+        Field::DeckEdgeAft => vr::DECK_EDGE_AFT,
+        Field::DeckEdgePort => vr::DECK_EDGE_PORT,
+        Field::DeckEdgeStarboard => vr::DECK_EDGE_STARBOARD,
     };
     lookup(r).expect("every model field has its generated FMU variable")
 }
@@ -100,6 +104,18 @@ pub fn mode(v: &Values) -> Result<Mode, InputError> {
     Ok(mode)
 }
 
+/// The landing spot's distances to the deck's edges, validated.
+pub fn edges(v: &Values) -> Result<DeckEdges, InputError> {
+    let e = DeckEdges {
+        forward_m: v.real[slot::DECK_EDGE_FORWARD],
+        aft_m: v.real[slot::DECK_EDGE_AFT],
+        port_m: v.real[slot::DECK_EDGE_PORT],
+        starboard_m: v.real[slot::DECK_EDGE_STARBOARD],
+    };
+    e.validate()?;
+    Ok(e)
+}
+
 /// Every setting a step reads, validated.
 pub fn settings(v: &Values) -> Result<StepSettings, InputError> {
     Ok(StepSettings {
@@ -107,6 +123,22 @@ pub fn settings(v: &Values) -> Result<StepSettings, InputError> {
         differentiate_angles: v.boolean[slot::SHIP_DIFFERENTIATE_ANGLES],
         limits: v.boolean[slot::OUTPUT_LIMITS],
         mode: mode(v)?,
+        edges: edges(v)?,
+    })
+}
+
+/// `landing.sinkRate` > 0 with `model.mode` = 1: a touchdown asked of the quasi-steady mode, which has no
+/// motion (refused at fmi2ExitInitializationMode, the parameters being settable in any order before it).
+pub fn sink_rate_without_dynamic(v: &Values) -> Option<String> {
+    let (mode, sink) = (v.integer[slot::MODEL_MODE], v.real[slot::LANDING_SINK_RATE]);
+    (mode == 1 && sink != 0.0).then(|| {
+        format!(
+            "{} = {sink} is refused with {} = 1 (quasi-steady): a touchdown needs the dynamic mode; set {} = 2 or {} = 0",
+            variable(Field::SinkRate).name,
+            variable(Field::ModelMode).name,
+            variable(Field::ModelMode).name,
+            variable(Field::SinkRate).name
+        )
     })
 }
 
@@ -142,6 +174,7 @@ pub fn mass_kg(v: &Values) -> f64 {
 pub fn validate(v: &Values) -> Result<(), InputError> {
     config(v)?;
     mode(v)?;
+    edges(v)?;
     deck(v).validate()?;
     let m = mass_kg(v);
     if !(m.is_finite() && m > 0.0) {
@@ -187,6 +220,7 @@ fn write_step_outputs(v: &mut Values, out: &StepOutputs, layout: &Layout) {
     r[slot::HELO_VY] = out.velocity_mps.y;
     r[slot::HELO_VZ] = out.velocity_mps.z;
     r[slot::SLIDE_DISTANCE] = out.slide_distance_m;
+    r[slot::DECK_EDGE_MARGIN] = out.edge_margin_m;
     r[slot::SLIDE_MARGIN] = out.slide_margin;
     r[slot::LIFTOFF_MARGIN] = out.liftoff_margin;
     let b = &mut v.boolean;
@@ -200,7 +234,7 @@ fn write_step_outputs(v: &mut Values, out: &StepOutputs, layout: &Layout) {
     i[slot::STATUS] = out.status as i32;
 }
 
-/// The status output (0 secure .. 4 tipped over).
+/// The status output (0 secure .. 5 off the deck).
 pub fn status(v: &Values) -> i32 {
     v.integer[slot::STATUS]
 }

@@ -80,23 +80,25 @@ pub fn load_aircraft(resource_location: &str) -> Result<(Aircraft, Table, u64, P
 /// and the dynamic mode's motion ([`DYNAMIC_BYTES`]).
 pub const MEMORY_BYTES: usize = (4 + 5 * 8) + 4 * (1 + 4) + DYNAMIC_BYTES;
 
-/// Bytes of a serialized [`DynamicState`]: flags, time, position, velocity, attitude, angular velocity,
-/// tyre patches, contact / slip / break masks, the first lifted wheel, the start point, the break ratio and
-/// the work done, the last forces and tensions, the friction use.
-pub const DYNAMIC_BYTES: usize = 2
+/// Bytes of a serialized [`DynamicState`]: flags (started, tipped, off the deck), time, position, velocity,
+/// attitude, angular velocity, tyre patches, contact / slip / slipped / rolling / break masks, the gross-slide
+/// flag, the first lifted wheel, the booked slide, the break ratio and the work done, the last forces and
+/// tensions, the friction use and the edge margin.
+pub const DYNAMIC_BYTES: usize = 3
     + 8
     + 3 * 8
     + 3 * 8
     + 4 * 8
     + 3 * 8
     + MAX_GEAR * 2 * 8
-    + 3 * 2
+    + 5 * 2
+    + 1
     + 2
     + 2 * 8
     + 3 * 8
     + MAX_GEAR * 3 * 8
     + MAX_LASHING * 8
-    + 8;
+    + 2 * 8;
 
 fn put_f64(b: &mut Vec<u8>, x: f64) {
     b.extend_from_slice(&x.to_bits().to_le_bytes());
@@ -121,6 +123,7 @@ fn write_dynamic(d: &DynamicState, b: &mut Vec<u8>) {
     let start = b.len();
     b.push(u8::from(d.started));
     b.push(u8::from(d.tipped));
+    b.push(u8::from(d.off_deck));
     put_f64(b, d.elapsed_s);
     let q = d.attitude.into_inner();
     let vectors = [d.displacement_m, d.velocity_mps];
@@ -131,12 +134,13 @@ fn write_dynamic(d: &DynamicState, b: &mut Vec<u8>) {
         put_f64(b, a.x);
         put_f64(b, a.y);
     }
-    for m in [d.contact, d.slipping, d.broken] {
+    for m in [d.contact, d.slipping, d.slipped, d.rolling, d.broken] {
         b.extend_from_slice(&m.to_le_bytes());
     }
+    b.push(u8::from(d.gross_slide));
     b.push(u8::from(d.first_lifted.is_some()));
     b.push(d.first_lifted.unwrap_or(0));
-    for x in [d.start_xy_m.x, d.start_xy_m.y, d.broken_peak_ratio, d.damper_work_j, d.tyre_work_j] {
+    for x in [d.slide_m.x, d.slide_m.y, d.broken_peak_ratio, d.damper_work_j, d.tyre_work_j] {
         put_f64(b, x);
     }
     for f in &d.gear_force_n {
@@ -148,6 +152,7 @@ fn write_dynamic(d: &DynamicState, b: &mut Vec<u8>) {
         put_f64(b, *t);
     }
     put_f64(b, d.friction_use);
+    put_f64(b, d.edge_margin_m);
     debug_assert_eq!(b.len() - start, DYNAMIC_BYTES);
 }
 
@@ -216,6 +221,7 @@ pub fn read_memory(bytes: &[u8]) -> Result<StepMemory, String> {
 fn read_dynamic(r: &mut Bytes<'_>) -> Result<DynamicState, String> {
     let started = r.flag("dynamic started")?;
     let tipped = r.flag("dynamic tipped")?;
+    let off_deck = r.flag("dynamic off the deck")?;
     let elapsed_s = r.f64();
     let displacement_m = r.v3();
     let velocity_mps = r.v3();
@@ -225,13 +231,14 @@ fn read_dynamic(r: &mut Bytes<'_>) -> Result<DynamicState, String> {
     for a in &mut anchor_m {
         *a = Vector2::new(r.f64(), r.f64());
     }
-    let (contact, slipping, broken) = (r.u16(), r.u16(), r.u16());
+    let (contact, slipping, slipped, rolling, broken) = (r.u16(), r.u16(), r.u16(), r.u16(), r.u16());
+    let gross_slide = r.flag("dynamic gross slide")?;
     let has_lifted = r.flag("dynamic lifted wheel")?;
     let lifted = r.u8();
     if usize::from(lifted) >= MAX_GEAR {
         return Err(format!("the state's dynamic mode names gear {lifted}, past the capacity of {MAX_GEAR}"));
     }
-    let start_xy_m = Vector2::new(r.f64(), r.f64());
+    let slide_m = Vector2::new(r.f64(), r.f64());
     let (broken_peak_ratio, damper_work_j, tyre_work_j) = (r.f64(), r.f64(), r.f64());
     let mut gear_force_n = [Vector3::zeros(); MAX_GEAR];
     for f in &mut gear_force_n {
@@ -242,9 +249,11 @@ fn read_dynamic(r: &mut Bytes<'_>) -> Result<DynamicState, String> {
         *t = r.f64();
     }
     let friction_use = r.f64();
+    let edge_margin_m = r.f64();
     let d = DynamicState {
         started,
         tipped,
+        off_deck,
         elapsed_s,
         displacement_m,
         velocity_mps,
@@ -253,15 +262,19 @@ fn read_dynamic(r: &mut Bytes<'_>) -> Result<DynamicState, String> {
         anchor_m,
         contact,
         slipping,
+        slipped,
+        rolling,
+        gross_slide,
         broken,
         first_lifted: has_lifted.then_some(lifted),
-        start_xy_m,
+        slide_m,
         broken_peak_ratio,
         damper_work_j,
         tyre_work_j,
         gear_force_n,
         tension_n,
         friction_use,
+        edge_margin_m,
     };
     if started && !d.is_finite() {
         return Err("the state's dynamic-mode motion is not finite or its attitude not a unit quaternion".into());
@@ -283,10 +296,11 @@ impl FmiModel for Helideck {
     const INSTANCE_MAGIC: u64 = 0x6865_6c69_6465_636b; // "helideck"
     const SNAPSHOT_MAGIC: u64 = 0x6864_6b5f_7374_6174;
     const STATE_MAGIC: [u8; 8] = *b"HDKSTATE";
-    /// Version 3 adds the dynamic mode's motion to the memory (MODEL.md section 9); version 2: per-aircraft
+    /// Version 4 adds the dynamic mode's deck-edge latch, slip and rolling masks, gross-slide flag, booked
+    /// slide and edge margin; version 3 adds the dynamic mode's motion to the memory (MODEL.md section 9); version 2: per-aircraft
     /// tables (value arrays of REAL_CAPACITY, INTEGER_CAPACITY and BOOLEAN_CAPACITY); version 1 held the
     /// default table's counts only. Older versions are refused with their number.
-    const STATE_VERSION: u32 = 3;
+    const STATE_VERSION: u32 = 4;
     const MEMORY_BYTES: usize = MEMORY_BYTES;
     const RESOURCE_WORDS: &'static str = "aircraft data (the aircraft file in resources/ differs)";
 
@@ -383,18 +397,27 @@ impl FmiModel for Helideck {
     }
 
     fn event_text(end: f64, before: i32, after: i32) -> String {
-        const NAMES: [&str; 5] = ["secure", "sliding", "tipping", "airborne", "tipped over"];
+        const NAMES: [&str; 6] = ["secure", "sliding", "tipping", "airborne", "tipped over", "off the deck"];
         let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
         format!("t = {end} s: status {} -> {}", name(before), name(after))
     }
 
     fn step_warning(end: f64, _before: i32, after: i32) -> Option<String> {
         // MODEL.md section 9: latched; the outputs hold from here and fmi2DoStep goes on answering fmi2OK
+        if after == Status::OffDeck as i32 {
+            return Some(format!(
+                "a wheel went past the deck's edge (deck.edgeMargin <= 0) during the step ending at t = {end} s (dynamic mode): the helicopter is off the deck; the outputs hold their last values from now on"
+            ));
+        }
         (after == Status::TippedOver as i32).then(|| {
             format!(
                 "the helicopter tipped over during the step ending at t = {end} s (dynamic mode): the outputs hold their last values from now on"
             )
         })
+    }
+
+    fn check_initialization(&self, values: &Values) -> Result<(), String> {
+        binding::sink_rate_without_dynamic(values).map_or(Ok(()), Err)
     }
 
     fn memory(&self) -> StepMemory {

@@ -220,6 +220,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Answer {
+        self.model.check_initialization(&self.core.values)?;
         self.refresh()?;
         self.core.state = CallState::StepComplete;
         self.log.event("left Initialization Mode: outputs now change only in fmi2DoStep");

@@ -131,6 +131,11 @@ pub trait FmiModel: Sized + 'static {
         set: &[u32],
         log: &Logger,
     ) -> Result<(), String>;
+    /// The checks of fmi2ExitInitializationMode: parameters that are each in range but mean nothing
+    /// together (set in any order during Initialization Mode, so refused only here). None by default.
+    fn check_initialization(&self, _values: &Self::Values) -> Result<(), String> {
+        Ok(())
+    }
     /// Computes the outputs for the present inputs into `values` (on entry a copy of the instance's
     /// values; the layer commits it only on success): `Some(h)` after a step of size `h` that ends at
     /// `end`, `None` before the first step (Initialization Mode, at `end` = the start time). Only outputs

@@ -279,6 +279,10 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
         );
         return (Some(Value::Real(eta)), v.max, Some(text));
     }
+    if v.vr == vr::DYNAMIC_STEP_SIZE {
+        // a step this aircraft's gear can take (MODEL.md section 9): 0.002 s for the SH-2F
+        return (Some(Value::Real(crate::model::default_step_s(ac))), v.max, None);
+    }
     if v.vr == vr::LIFTOFF_WHEEL {
         let list: Vec<String> = gears.iter().enumerate().map(|(i, g)| format!("{} {g}", i + 1)).collect();
         let text = format!("The lifted wheel, by gear in file order: 0 none, {}", list.join(", "));

@@ -37,7 +37,8 @@ pub struct Bound {
 /// - spot.x, y, z +-500 m: longer than any ship.
 /// - dynamic.stepSize [1e-6, 0.01] s and landing.sinkRate [0, 10] m/s: the dynamic mode's
 ///   ([`super::dynamic::STEP_RANGE_S`], [`super::dynamic::SINK_RATE_RANGE_MPS`]).
-pub const BOUNDS: [Bound; 21] = [
+/// - deck.edgeForward, Aft, Port, Starboard [0.01, 500] m ([`super::dynamic::EDGE_RANGE_M`]).
+pub const BOUNDS: [Bound; 25] = [
     Bound { field: Field::ShipRoll, min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
     Bound { field: Field::ShipPitch, min: -FRAC_PI_2, max: FRAC_PI_2, expected: "within +-pi/2 rad (90 deg)" },
     Bound { field: Field::ShipRollRate, min: -2.0, max: 2.0, expected: "within +-2 rad/s" },
@@ -68,6 +69,30 @@ pub const BOUNDS: [Bound; 21] = [
         min: super::dynamic::SINK_RATE_RANGE_MPS.0,
         max: super::dynamic::SINK_RATE_RANGE_MPS.1,
         expected: "in [0, 10] m/s",
+    },
+    Bound {
+        field: Field::DeckEdgeForward,
+        min: super::dynamic::EDGE_RANGE_M.0,
+        max: super::dynamic::EDGE_RANGE_M.1,
+        expected: "in [0.01, 500] m (a positive distance)",
+    },
+    Bound {
+        field: Field::DeckEdgeAft,
+        min: super::dynamic::EDGE_RANGE_M.0,
+        max: super::dynamic::EDGE_RANGE_M.1,
+        expected: "in [0.01, 500] m (a positive distance)",
+    },
+    Bound {
+        field: Field::DeckEdgePort,
+        min: super::dynamic::EDGE_RANGE_M.0,
+        max: super::dynamic::EDGE_RANGE_M.1,
+        expected: "in [0.01, 500] m (a positive distance)",
+    },
+    Bound {
+        field: Field::DeckEdgeStarboard,
+        min: super::dynamic::EDGE_RANGE_M.0,
+        max: super::dynamic::EDGE_RANGE_M.1,
+        expected: "in [0.01, 500] m (a positive distance)",
     },
 ];
 
@@ -213,6 +238,11 @@ pub enum Field {
     ModelMode,
     DynamicStepSize,
     SinkRate,
+    /// The landing spot's distances to the deck's edges (the FMU's `deck.edge*`).
+    DeckEdgeForward,
+    DeckEdgeAft,
+    DeckEdgePort,
+    DeckEdgeStarboard,
 }
 
 impl Field {
@@ -256,6 +286,10 @@ impl Field {
             Field::ModelMode => "model mode",
             Field::DynamicStepSize => "dynamic-mode internal step (s)",
             Field::SinkRate => "touchdown sink rate (m/s)",
+            Field::DeckEdgeForward => "landing spot to the deck's forward edge (m)",
+            Field::DeckEdgeAft => "landing spot to the deck's aft edge (m)",
+            Field::DeckEdgePort => "landing spot to the deck's port edge (m)",
+            Field::DeckEdgeStarboard => "landing spot to the deck's starboard edge (m)",
         }
     }
 }

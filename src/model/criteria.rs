@@ -23,6 +23,8 @@ pub enum Status {
     /// Dynamic mode only (MODEL.md section 9): the c.g. has passed over the line of the wheels still on
     /// the deck; latched.
     TippedOver = 4,
+    /// Dynamic mode only (MODEL.md section 9): a wheel's contact point has passed a deck edge; latched.
+    OffDeck = 5,
 }
 
 impl Status {
@@ -33,6 +35,7 @@ impl Status {
             Status::Tipping => "tipping",
             Status::Airborne => "airborne",
             Status::TippedOver => "tipped over",
+            Status::OffDeck => "off the deck",
         }
     }
 }

@@ -68,6 +68,88 @@ pub const SINK_RATE_RANGE_MPS: (f64, f64) = (0.0, 10.0);
 /// An internal step is refused when `dt w` exceeds this for the stiffest mode's Gershgorin bound `w` (the
 /// Verlet scheme is stable to `w dt < 2`; the bound is conservative).
 pub const STABILITY_FACTOR: f64 = 1.0;
+/// The default internal step of an aircraft is `min(DEFAULT_STEP_S, STEP_FRACTION / w_max)` ([`default_step_s`]),
+/// `w_max` of its stiffest configuration (lashed, when it has lashings): `w dt <= 1/8`, about 50 steps per
+/// period of the fastest mode, for every configuration. The SH-2F's 0.002 s is 0.119 of its lashed limit
+/// 0.0168 s (0.068 of its free 0.0296 s), so it keeps 0.002 s bit for bit (1/8 of 0.0168 s is 0.0021 s).
+pub const STEP_FRACTION: f64 = 0.125;
+/// A locked tyre whose contact point moves along its rolling axis (H x) faster than this, and faster than
+/// it moves sideways, is rolling, not holding (MODEL.md section 9). Estimate: 1 cm/s is ten times the
+/// contact points' speed in the elastic rocking of a stuck SH-2F in sea state 6 fore-aft (about 1 mm/s),
+/// and a slow-ramp slide passes it within 0.2 deg of deck angle after its onset (tests/dynamic.rs).
+pub const ROLL_SPEED_MPS: f64 = 0.01;
+/// With no tyre on the deck able to hold (all castoring or rolling), the helicopter is sliding once its
+/// c.g. moves over the deck faster than this (the same estimate as [`ROLL_SPEED_MPS`]).
+pub const DRIFT_SPEED_MPS: f64 = 0.01;
+/// Declared range of the deck-edge distances, m: from 1 cm (a landing spot at an edge) to 500 m (the
+/// spot offsets' range, longer than any ship). Non-positive distances mean nothing and are refused.
+pub const EDGE_RANGE_M: (f64, f64) = (0.01, 500.0);
+
+/// The landing spot's distances to the flight deck's edges, m, deck axes (the FMU's `deck.edgeForward`,
+/// `deck.edgeAft`, `deck.edgePort`, `deck.edgeStarboard`). The landing spot is the deck point below the
+/// c.g. in its level static state; a wheel's contact point past an edge is off the deck (status 5 in the
+/// dynamic mode). MODEL.md section 9.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DeckEdges {
+    /// To the hangar face (deck +x).
+    pub forward_m: f64,
+    /// To the aft edge (deck -x).
+    pub aft_m: f64,
+    /// To the port edge (deck +y).
+    pub port_m: f64,
+    /// To the starboard edge (deck -y).
+    pub starboard_m: f64,
+}
+
+impl DeckEdges {
+    /// A frigate's flight deck, estimates: about 20-25 m long and 13-15 m wide, hangar door forward, safety
+    /// nets at the edges (issue 19); the spot (the deck's landing circle) about 10 m aft of the hangar face on
+    /// a 22 m deck, on the centre line of a 14 m wide deck.
+    pub const FRIGATE: DeckEdges = DeckEdges { forward_m: 10.0, aft_m: 12.0, port_m: 7.0, starboard_m: 7.0 };
+
+    /// Refuses a distance outside [`EDGE_RANGE_M`] (non-positive ones, NaN).
+    pub fn validate(&self) -> Result<(), InputError> {
+        in_bounds(Field::DeckEdgeForward, self.forward_m)?;
+        in_bounds(Field::DeckEdgeAft, self.aft_m)?;
+        in_bounds(Field::DeckEdgePort, self.port_m)?;
+        in_bounds(Field::DeckEdgeStarboard, self.starboard_m)
+    }
+
+    /// The distance in the deck plane from a point (H x, y relative to the landing spot, m) to the nearest
+    /// edge, m: negative past an edge. The heading `psi` turns H into deck axes (`x_D = Rz(psi) x_H`).
+    pub fn margin(&self, heading_rad: f64, p_h: Vector2<f64>) -> f64 {
+        let (s, c) = heading_rad.sin_cos();
+        let (x, y) = (c * p_h.x - s * p_h.y, s * p_h.x + c * p_h.y);
+        (self.forward_m - x).min(self.aft_m + x).min(self.port_m - y).min(self.starboard_m + y)
+    }
+
+    /// The least [`DeckEdges::margin`] over `points` (`f64::INFINITY` for none).
+    pub fn least_margin(&self, heading_rad: f64, points: impl Iterator<Item = Vector2<f64>>) -> f64 {
+        points.map(|p| self.margin(heading_rad, p)).fold(f64::INFINITY, f64::min)
+    }
+}
+
+impl Default for DeckEdges {
+    fn default() -> DeckEdges {
+        DeckEdges::FRIGATE
+    }
+}
+
+/// The default internal step this aircraft's gear can take, s: `min(DEFAULT_STEP_S, STEP_FRACTION *
+/// step_limit)` with the step limit `1 / w_max` of its stiffest configuration (tail wheel locked or
+/// castoring, lashed or not, heading 0, level still deck, the data file's mass), never below the declared
+/// range. The per-aircraft FMU's `dynamic.stepSize` start value and `simulate --mode dynamic`'s default.
+pub fn default_step_s(ac: &Aircraft) -> f64 {
+    let base = Config::reference(ac.friction_efficiency);
+    let deck = DeckState::default();
+    let limit = [(true, false), (false, false), (true, true), (false, true)]
+        .into_iter()
+        .map(|(locked, lashed)| {
+            Plant::new(ac, &Config { tail_wheel_locked: locked, lashed, ..base }, &deck).step_limit_s()
+        })
+        .fold(f64::INFINITY, f64::min);
+    DEFAULT_STEP_S.min(STEP_FRACTION * limit).max(STEP_RANGE_S.0)
+}
 
 /// The dynamic mode's parameters (the FMU's `dynamic.stepSize`, `landing.sinkRate`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,6 +181,8 @@ pub struct DynamicState {
     pub started: bool,
     /// Tipped over (latched): the state no longer moves.
     pub tipped: bool,
+    /// A wheel past a deck edge (latched): the state no longer moves.
+    pub off_deck: bool,
     /// Time since the start, s.
     pub elapsed_s: f64,
     /// `u`: c.g. displacement from its level-deck static position, H axes, m.
@@ -113,15 +197,22 @@ pub struct DynamicState {
     pub anchor_m: [Vector2<f64>; MAX_GEAR],
     /// Wheels on the deck at the last evaluation.
     pub contact: Mask,
-    /// Tyres that slipped in the last internal step.
+    /// Tyres that slipped at the last evaluation (the last internal step).
     pub slipping: Mask,
+    /// Tyres that slipped in any internal step of the last communication step (what `gear.*.slipping` reports).
+    pub slipped: Mask,
+    /// Tyres on the deck that do not hold in the direction their contact point moves at the last evaluation:
+    /// locked tyres rolling along their axis, castoring tyres moving ([`ROLL_SPEED_MPS`]).
+    pub rolling: Mask,
+    /// Gross sliding at the last evaluation (MODEL.md section 9).
+    pub gross_slide: bool,
     /// Lashings broken (latched).
     pub broken: Mask,
     /// The wheel that left the deck first while the others stayed (cleared when all are down again).
     pub first_lifted: Option<u8>,
-    /// Where the tyre patches were at the start (their mean over the holding tyres, H x, y), m: what
-    /// `slide.distance` is measured from.
-    pub start_xy_m: Vector2<f64>,
+    /// How far the helicopter has slid over the deck since the start (H x, y), m: the sum over the internal
+    /// steps in which a tyre slipped of the mean move of the holding tyres' patches (MODEL.md section 9).
+    pub slide_m: Vector2<f64>,
     /// Largest `T / tb` of a lashing when it broke (0: none broke).
     pub broken_peak_ratio: f64,
     /// Work absorbed by the oleo dampers and by the tyres (slip and tyre damping) since the start, J.
@@ -133,6 +224,8 @@ pub struct DynamicState {
     pub tension_n: [f64; MAX_LASHING],
     /// Largest `|F_t| / (mu_d N)` over the holding tyres on the deck at the last evaluation.
     pub friction_use: f64,
+    /// Least distance of a wheel's contact point to a deck edge at the last evaluation, m.
+    pub edge_margin_m: f64,
 }
 
 impl Default for DynamicState {
@@ -140,6 +233,7 @@ impl Default for DynamicState {
         DynamicState {
             started: false,
             tipped: false,
+            off_deck: false,
             elapsed_s: 0.0,
             displacement_m: Vector3::zeros(),
             velocity_mps: Vector3::zeros(),
@@ -148,15 +242,19 @@ impl Default for DynamicState {
             anchor_m: [Vector2::zeros(); MAX_GEAR],
             contact: 0,
             slipping: 0,
+            slipped: 0,
+            rolling: 0,
+            gross_slide: false,
             broken: 0,
             first_lifted: None,
-            start_xy_m: Vector2::zeros(),
+            slide_m: Vector2::zeros(),
             broken_peak_ratio: 0.0,
             damper_work_j: 0.0,
             tyre_work_j: 0.0,
             gear_force_n: [Vector3::zeros(); MAX_GEAR],
             tension_n: [0.0; MAX_LASHING],
             friction_use: 0.0,
+            edge_margin_m: 0.0,
         }
     }
 }
@@ -175,10 +273,11 @@ impl DynamicState {
             && self.anchor_m.iter().all(|a| a.iter().all(|c| c.is_finite()))
             && self.gear_force_n.iter().all(v)
             && self.tension_n.iter().all(|t| t.is_finite())
-            && [self.start_xy_m.x, self.start_xy_m.y, self.broken_peak_ratio, self.damper_work_j, self.tyre_work_j]
+            && [self.slide_m.x, self.slide_m.y, self.broken_peak_ratio, self.damper_work_j, self.tyre_work_j]
                 .iter()
                 .all(|x| x.is_finite())
             && self.friction_use.is_finite()
+            && self.edge_margin_m.is_finite()
     }
 }
 
@@ -202,6 +301,8 @@ pub struct DynamicReport {
     /// Horizontal distance the helicopter has slid over the deck from where it started (the tyre patches'
     /// mean; the elastic rocking of the c.g. on the gear does not count), m.
     pub slide_distance_m: f64,
+    /// Least distance of a wheel's contact point to a deck edge, in the deck plane, m (negative past one).
+    pub edge_margin_m: f64,
     /// `1 - max |F_t| / (mu_d N)` over the holding tyres on the deck, clamped; 0 with no wheel on the deck.
     pub slide_margin: f64,
     /// `min_i N_i / F0_i` with the actual loads, clamped.
@@ -214,6 +315,8 @@ pub struct DynamicReport {
     pub liftoff_wheel: Option<usize>,
     pub status: Status,
     pub tipped: bool,
+    /// A wheel went past a deck edge (latched, status 5).
+    pub off_deck: bool,
     pub elapsed_s: f64,
     /// Energy bookkeeping (J): oleo damper work and tyre work since the start.
     pub damper_work_j: f64,
@@ -277,8 +380,13 @@ struct Tie {
 pub struct Plant<'a> {
     n: usize,
     contacts: [Contact; MAX_GEAR],
-    /// Tyres that hold anything (not castoring).
+    /// Tyres that hold anything (not castoring), and of them those that hold sideways only (locked: they
+    /// roll freely along H x).
     holding: Mask,
+    locked: Mask,
+    /// The helicopter's heading on the deck (turns H into deck axes) and the deck's edges.
+    heading_rad: f64,
+    edges: DeckEdges,
     nl: usize,
     ties: [Tie; MAX_LASHING],
     mass: f64,
@@ -338,7 +446,7 @@ impl<'a> Plant<'a> {
             d0: 0.0,
             preload: 1.0,
         }; MAX_GEAR];
-        let mut holding = 0;
+        let (mut holding, mut locked) = (0, 0);
         for (i, (c, g)) in contacts.iter_mut().zip(gears.as_slice()).enumerate() {
             let tyre = ac.gear_tyre(i);
             // the tyre law applies to damping as to stiffness (a free axis has neither)
@@ -354,6 +462,9 @@ impl<'a> Plant<'a> {
             };
             if c.kt != Vector2::zeros() {
                 holding |= 1 << i;
+            }
+            if c.kt.x == 0.0 && c.kt.y != 0.0 {
+                locked |= 1 << i;
             }
         }
         let mut ties =
@@ -381,6 +492,9 @@ impl<'a> Plant<'a> {
             n,
             contacts,
             holding,
+            locked,
+            heading_rad: cfg.heading_rad,
+            edges: DeckEdges::FRIGATE,
             nl,
             ties,
             mass,
@@ -401,6 +515,11 @@ impl<'a> Plant<'a> {
             omega_max,
             damping_max,
         }
+    }
+
+    /// The same plant with these deck edges ([`DeckEdges::FRIGATE`] otherwise).
+    pub fn with_edges(self, edges: DeckEdges) -> Plant<'a> {
+        Plant { edges, ..self }
     }
 
     /// The longest stable internal step for this gear (s).
@@ -444,9 +563,9 @@ impl<'a> Plant<'a> {
         }
         let rot = st.attitude.to_rotation_matrix().into_inner();
         st.omega_b_radps = rot.tr_mul(&self.omega_h);
-        st.start_xy_m = self.centroid(&st.anchor_m, &st.displacement_m);
         let (v, w) = (st.velocity_mps, st.omega_b_radps);
         self.evaluate(&mut st, &v, &w, &rot, 0.0, false);
+        st.slipped = st.slipping;
         self.update_lift(&mut st);
         st
     }
@@ -493,9 +612,9 @@ impl<'a> Plant<'a> {
     }
 
     /// One communication step of `h` seconds from `st` (inputs held), in `ceil(h / step_s)` equal internal
-    /// steps. A tipped-over state does not move.
+    /// steps. A tipped-over state, or one with a wheel off the deck's edge, does not move.
     pub fn advance(&self, st: &mut DynamicState, h: f64, step_s: f64) -> Result<(), DynamicError> {
-        if st.tipped || h <= 0.0 {
+        if st.tipped || st.off_deck || h <= 0.0 {
             return Ok(());
         }
         let steps = (h / step_s - 1e-9).ceil().max(1.0);
@@ -504,7 +623,9 @@ impl<'a> Plant<'a> {
         let mut rot = st.attitude.to_rotation_matrix().into_inner();
         let (v0, w0) = (st.velocity_mps, st.omega_b_radps);
         let mut e = self.evaluate(st, &v0, &w0, &rot, 0.0, false);
+        st.slipped = 0;
         for _ in 0..n {
+            let (anchors, contact, u0) = (st.anchor_m, st.contact, st.displacement_m);
             // kick: the velocity-free accelerations, with the Coriolis and gyroscopic terms at the step's start
             let v_half = st.velocity_mps + 0.5 * dt * (e.accel_h - self.coriolis(&st.velocity_mps));
             let w_half = st.omega_b_radps + 0.5 * dt * (e.domega_b - self.gyroscopic(&st.omega_b_radps));
@@ -517,6 +638,8 @@ impl<'a> Plant<'a> {
             st.attitude = UnitQuaternion::new_normalize(q);
             rot = st.attitude.to_rotation_matrix().into_inner();
             e = self.evaluate(st, &v_half, &w_half, &rot, dt, true);
+            st.slipped |= st.slipping;
+            self.book_slide(st, &anchors, contact, &u0);
             // kick: the Coriolis and gyroscopic terms at the step's end (implicit, a few fixed-point passes:
             // they do no work, and the symmetric kicks keep the scheme second order)
             let (mut v, mut w) = (v_half, w_half);
@@ -528,8 +651,13 @@ impl<'a> Plant<'a> {
             st.omega_b_radps = w;
             st.elapsed_s += dt;
             self.update_lift(st);
+            if st.edge_margin_m <= 0.0 {
+                st.off_deck = true;
+            }
             if self.tipped_over(st, &rot, &e.applied_h) {
                 st.tipped = true;
+            }
+            if st.tipped || st.off_deck {
                 break;
             }
         }
@@ -558,12 +686,15 @@ impl<'a> Plant<'a> {
         let mut moment = Vector3::zeros();
         let mut contact: Mask = 0;
         let mut slipping: Mask = 0;
+        let mut rolling: Mask = 0;
         let mut friction_use: f64 = 0.0;
+        let mut edge_margin = f64::INFINITY;
         for i in 0..self.n {
             let c = &self.contacts[i];
             let arm = rot * c.p;
             let point = u + arm;
             let vel = v + w_rel_h.cross(&arm);
+            edge_margin = edge_margin.min(self.edges.margin(self.heading_rad, point.xy()));
             let d = c.d0 - (point.z - c.p.z);
             if d <= 0.0 {
                 st.gear_force_n[i] = Vector3::zeros();
@@ -579,9 +710,23 @@ impl<'a> Plant<'a> {
             // where the deck pushes: the tyre's patch (the wheel's footprint less the tyre deflection on the
             // axes the tyre holds), as the quasi-steady model's forces act at the undeformed contact points
             let mut patch = point.xy();
-            if self.holding & (1 << i) != 0 {
+            let along = vel.x.abs();
+            if self.holding & (1 << i) == 0 {
+                if vel.xy().norm() > ROLL_SPEED_MPS {
+                    rolling |= 1 << i; // a castoring tyre holds in no direction
+                }
+            } else {
                 if st.contact & (1 << i) == 0 {
                     st.anchor_m[i] = point.xy();
+                }
+                if self.locked & (1 << i) != 0 {
+                    if slip {
+                        // rolls freely along H x: the patch goes with the wheel (no fore-aft deflection)
+                        st.anchor_m[i].x = point.x;
+                    }
+                    if along > ROLL_SPEED_MPS && along > vel.y.abs() {
+                        rolling |= 1 << i;
+                    }
                 }
                 let cap = self.mu_d * normal;
                 let mut s = point.xy() - st.anchor_m[i];
@@ -612,7 +757,8 @@ impl<'a> Plant<'a> {
                 if stepping {
                     st.tyre_work_j += -dt * (f + ks).dot(&vel_xy);
                 }
-                if slipped {
+                // a tyre with no capacity (frictionless deck, no load) holds nothing: it slips
+                if slipped || cap <= 0.0 {
                     slipping |= 1 << i;
                 }
                 let used = if cap > 0.0 {
@@ -665,26 +811,48 @@ impl<'a> Plant<'a> {
         force += applied;
         st.contact = contact;
         st.slipping = slipping;
+        st.rolling = rolling;
         st.friction_use = friction_use;
+        st.edge_margin_m = edge_margin;
+        // gross sliding: every tyre on the deck able to hold in the direction its patch moves (braked ones
+        // always, locked ones unless rolling) slips; with none able, the c.g. moving over the deck
+        let able = self.holding & contact & !rolling;
+        st.gross_slide = if able != 0 {
+            able & !slipping == 0
+        } else {
+            contact != 0 && v.xy().norm() > DRIFT_SPEED_MPS
+        };
         let m_b = rot.tr_mul(&moment);
         let domega_b = m_b.component_mul(&self.inv_inertia);
         Eval { force_h: force, moment_h: moment, accel_h: force * self.inv_mass, domega_b, applied_h: applied }
     }
 
-    /// The mean of `points` over the holding tyres (the c.g. for a helicopter on castoring wheels only).
-    fn centroid(&self, points: &[Vector2<f64>; MAX_GEAR], cg: &Vector3<f64>) -> Vector2<f64> {
-        let n = self.holding.count_ones();
+    /// Books one internal step's slide (MODEL.md section 9): with `anchors`, `contact` and `u0` the patches,
+    /// wheels on the deck and c.g. before it, the mean move of the patches of the holding tyres on the deck
+    /// before and after (a locked tyre's patch goes with its wheel fore-aft) is added when some tyre slipped;
+    /// with no holding tyre on the deck, the c.g.'s move, when it moves faster than [`DRIFT_SPEED_MPS`].
+    fn book_slide(&self, st: &mut DynamicState, anchors: &[Vector2<f64>; MAX_GEAR], contact: Mask, u0: &Vector3<f64>) {
+        let both = self.holding & contact & st.contact;
+        let n = both.count_ones();
         if n == 0 {
-            return cg.xy();
+            if st.contact != 0 && st.velocity_mps.xy().norm() > DRIFT_SPEED_MPS {
+                st.slide_m += (st.displacement_m - u0).xy();
+            }
+            return;
         }
-        (0..self.n).filter(|i| self.holding & (1 << i) != 0).map(|i| points[i]).sum::<Vector2<f64>>() / f64::from(n)
+        if st.slipping == 0 {
+            return;
+        }
+        let moved: Vector2<f64> =
+            (0..self.n).filter(|i| both & (1 << i) != 0).map(|i| st.anchor_m[i] - anchors[i]).sum();
+        st.slide_m += moved / f64::from(n);
     }
 
-    /// How far the helicopter has slid over the deck: the distance the tyre patches' mean has moved from
-    /// where it started. It changes only when a patch slips (or a wheel lands elsewhere), never with the
-    /// helicopter's elastic rocking on its gear.
+    /// How far the helicopter has slid over the deck: the straight-line distance of the booked slide
+    /// ([`DynamicState::slide_m`]). It changes only in an internal step in which a tyre slips (or, with no
+    /// holding tyre on the deck, the helicopter drifts), never with its elastic rocking on its gear.
     pub fn slide_distance_m(&self, st: &DynamicState) -> f64 {
-        (self.centroid(&st.anchor_m, &st.displacement_m) - st.start_xy_m).norm()
+        st.slide_m.norm()
     }
 
     /// The Coriolis acceleration of a c.g. moving at `v` over the rotating deck, H axes.
@@ -748,8 +916,7 @@ impl<'a> Plant<'a> {
         let all = gear::all(self.n);
         let on_deck = st.contact != 0;
         let liftoff_active = on_deck && st.contact != all;
-        let holding_down = self.holding & st.contact;
-        let slide_active = on_deck && holding_down & !st.slipping == 0;
+        let slide_active = st.gross_slide;
         let slide_margin = if on_deck { clamp(1.0 - st.friction_use) } else { 0.0 };
         let liftoff_margin =
             clamp((0..self.n).map(|i| st.gear_force_n[i].z / self.contacts[i].preload).fold(f64::INFINITY, f64::min));
@@ -758,7 +925,9 @@ impl<'a> Plant<'a> {
             worst = worst.max(st.tension_n[j] / self.ties[j].tb);
         }
         let securing_margin = if self.nl == 0 { 1.0 } else { clamp(1.0 - worst) };
-        let status = if st.tipped {
+        let status = if st.off_deck {
+            Status::OffDeck
+        } else if st.tipped {
             Status::TippedOver
         } else if !on_deck {
             Status::Airborne
@@ -776,12 +945,13 @@ impl<'a> Plant<'a> {
             tension_n: st.tension_n,
             lashing_count: ac.lashings.len(),
             contact: st.contact,
-            slipping: st.slipping,
+            slipping: st.slipped,
             broken: st.broken,
             displacement_m: st.displacement_m,
             velocity_mps: st.velocity_mps,
             attitude_rpy_rad: Vector3::new(roll, pitch, yaw),
             slide_distance_m: self.slide_distance_m(st),
+            edge_margin_m: st.edge_margin_m,
             slide_margin,
             liftoff_margin,
             securing_margin,
@@ -790,6 +960,7 @@ impl<'a> Plant<'a> {
             liftoff_wheel: if liftoff_active { st.first_lifted.map(usize::from) } else { None },
             status,
             tipped: st.tipped,
+            off_deck: st.off_deck,
             elapsed_s: st.elapsed_s,
             damper_work_j: st.damper_work_j,
             tyre_work_j: st.tyre_work_j,

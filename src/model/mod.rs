@@ -31,7 +31,7 @@ pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound}
 pub use criteria::{
     Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, assess_with, margins, margins_at, onset,
 };
-pub use dynamic::{DynamicError, DynamicParams, DynamicReport, DynamicState, Energy, Plant};
+pub use dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Energy, Plant, default_step_s};
 pub use equilibrium::{Equilibrium, Prepared, PreparedRef, Support, solve};
 pub use frames::STANDARD_GRAVITY;
 pub use limits::{

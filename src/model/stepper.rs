@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 use super::aircraft::{Aircraft, DataError};
 use super::conditions::{Config, DeckState, Field, InputError};
 use super::criteria::{Assessment, Status, assess_with};
-use super::dynamic::{DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
+use super::dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
 use super::equilibrium::Support;
 use super::gear::Mask;
 use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
@@ -114,6 +114,8 @@ pub struct StepSettings {
     /// Compute the limit angles.
     pub limits: bool,
     pub mode: Mode,
+    /// The landing spot's distances to the deck's edges (`deck.edgeMargin`; status 5 in the dynamic mode).
+    pub edges: DeckEdges,
 }
 
 /// One step's answer: the deck state the model used (rates derived where asked), the assessment, and the
@@ -128,6 +130,11 @@ pub struct StepResult {
     pub dynamic: Option<DynamicReport>,
     /// The helicopter tipped over during this step (dynamic mode; reported once).
     pub tipped_now: bool,
+    /// A wheel went past a deck edge during this step (dynamic mode; reported once).
+    pub off_deck_now: bool,
+    /// The quasi-steady solution's least distance of a wheel's contact point to a deck edge, m (the static
+    /// contact points moved by the solved displacement and rotation).
+    pub edge_margin_m: f64,
 }
 
 /// What one step reports, whichever the mode: the dynamic mode's motion where it ran, else the
@@ -146,6 +153,8 @@ pub struct StepOutputs<'a> {
     pub velocity_mps: Vector3<f64>,
     /// How far the tyre patches have slid (dynamic mode; 0 quasi-steady).
     pub slide_distance_m: f64,
+    /// Least distance of a wheel's contact point to a deck edge, m (negative past one).
+    pub edge_margin_m: f64,
     pub slide_margin: f64,
     pub liftoff_margin: f64,
     pub slide_active: bool,
@@ -171,6 +180,7 @@ impl StepResult {
                     displacement_m: a.displacement_m,
                     velocity_mps: Vector3::zeros(),
                     slide_distance_m: 0.0,
+                    edge_margin_m: self.edge_margin_m,
                     slide_margin: a.margins.slide,
                     liftoff_margin: a.margins.liftoff,
                     slide_active: a.slide_active,
@@ -188,6 +198,7 @@ impl StepResult {
                 displacement_m: d.displacement_m,
                 velocity_mps: d.velocity_mps,
                 slide_distance_m: d.slide_distance_m,
+                edge_margin_m: d.edge_margin_m,
                 slide_margin: d.slide_margin,
                 liftoff_margin: d.liftoff_margin,
                 slide_active: d.slide_active,
@@ -344,6 +355,7 @@ impl Stepper {
         memory: &mut StepMemory,
     ) -> Result<StepResult, StepError> {
         settings.config.validate()?;
+        settings.edges.validate()?;
         let mut deck = *deck;
         if settings.differentiate_angles {
             let derived = match step {
@@ -383,16 +395,23 @@ impl Stepper {
         let assessment = assess_with(&self.aircraft, support, cfg, &deck);
         let mut dynamic = None;
         let mut tipped_now = false;
+        let mut off_deck_now = false;
+        let (u, r) = (assessment.displacement_m, assessment.rotation_rad);
+        let edge_margin_m = settings.edges.least_margin(
+            cfg.heading_rad,
+            support.gears.as_slice().iter().map(|g| (g.point_m + u + r.cross(&g.point_m)).xy()),
+        );
         if let Mode::Dynamic(params) = &settings.mode {
             params.validate()?;
-            let plant = Plant::on(&self.aircraft, cfg, support, &deck);
+            let plant = Plant::on(&self.aircraft, cfg, support, &deck).with_edges(settings.edges);
             plant.check_step(params.step_s)?;
             let mut state =
                 if memory.dynamic.started { memory.dynamic } else { plant.start(&self.aircraft, cfg, &deck, params) };
             if let Some(h) = step {
-                let before = state.tipped;
+                let before = (state.tipped, state.off_deck);
                 plant.advance(&mut state, h, params.step_s)?;
-                tipped_now = state.tipped && !before;
+                tipped_now = state.tipped && !before.0;
+                off_deck_now = state.off_deck && !before.1;
                 memory.dynamic = state;
             }
             dynamic = Some(plant.report(&self.aircraft, &state));
@@ -402,7 +421,7 @@ impl Stepper {
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }
-        Ok(StepResult { deck, assessment, limits, dynamic, tipped_now })
+        Ok(StepResult { deck, assessment, limits, dynamic, tipped_now, off_deck_now, edge_margin_m })
     }
 }
 
@@ -433,6 +452,7 @@ mod tests {
             differentiate_angles,
             limits: true,
             mode: Mode::QuasiSteady,
+            edges: DeckEdges::FRIGATE,
         }
     }
 
@@ -490,7 +510,13 @@ mod tests {
                 if let Some(m) = mass {
                     s.set_mass_kg(m).unwrap();
                 }
-                let set = StepSettings { config, differentiate_angles: false, limits: true, mode: Mode::QuasiSteady };
+                let set = StepSettings {
+                    config,
+                    differentiate_angles: false,
+                    limits: true,
+                    mode: Mode::QuasiSteady,
+                    edges: DeckEdges::FRIGATE,
+                };
                 let seed = s.memory().seed;
                 let got = s.step(&set, &deck, 0.5).unwrap();
                 let at_mass = s.aircraft().clone();

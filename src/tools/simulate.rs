@@ -5,8 +5,7 @@ use clap::ValueEnum;
 use helideck::analysis::dynamic::{Comparison, DynamicSummary, compare, summarize_dynamic, touchdown_trace};
 use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, SampleError, Summary, run_parallel, summarize};
-use helideck::model::dynamic::DEFAULT_STEP_S;
-use helideck::model::{DynamicParams, Field, Mode, Plant, StepSettings};
+use helideck::model::{DeckEdges, DynamicParams, Field, Mode, Plant, StepSettings, default_step_s};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -61,13 +60,19 @@ pub struct Args {
     /// quasi-steady, dynamic, or both (the comparison) [FMU: model.mode].
     #[arg(long, value_enum, default_value_t = RunMode::QuasiSteady)]
     pub mode: RunMode,
-    /// Dynamic mode: longest internal step, s, in [1e-6, 0.01] [FMU: dynamic.stepSize; default 0.002].
+    /// Dynamic mode: longest internal step, s, in [1e-6, 0.01] [FMU: dynamic.stepSize; default: the
+    /// aircraft's, min(0.002, 0.067 / w_max of its gear): 0.002 for the SH-2F].
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub step_size: Option<f64>,
     /// Dynamic mode: > 0 starts a touchdown, wheels just touching, the c.g. closing on the deck at M m/s,
     /// in [0, 10]; the plot is then the touchdown figure (the first second) [FMU: landing.sinkRate; default 0].
     #[arg(long, value_name = "M", allow_hyphen_values = true)]
     pub sink_rate: Option<f64>,
+    /// The landing spot's distances to the flight deck's forward (hangar face), aft, port and starboard
+    /// edges, m, each in [0.01, 500]; a wheel past one is status 5 in the dynamic mode
+    /// [FMU: deck.edgeForward, deck.edgeAft, deck.edgePort, deck.edgeStarboard; default 10,12,7,7, a frigate's].
+    #[arg(long, value_name = "FWD,AFT,PORT,STBD", allow_hyphen_values = true)]
+    pub deck_edges: Option<String>,
     /// Ship-motion CSV (`time`, `ship.roll` and optionally the other FMU inputs, SI; --lat-accel-g and
     /// --vert-accel-g add a steady offset to its accelerations) [default: the embedded case: sea state 5,
     /// 30 min, beam seas, 20 kt wind from 60 deg].
@@ -181,7 +186,8 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let table = super::aircraft_table(args.condition.aircraft.as_deref())?;
     super::thresholds::check_wind(args.wind_speed_kt, args.wind_dir_deg)?;
     // Every output checked and staged before any work; renamed into place together at the end.
-    let params = dynamic_params(args)?;
+    let params = dynamic_params(args, &ac)?;
+    let edges = deck_edges(args.deck_edges.as_deref())?;
     let mut out = args.out.as_deref().map(|p| Target::new("--out", p, Format::Text)).transpose()?;
     let mut plot = args.plot.as_deref().map(|p| Target::new("--plot", p, Format::Png)).transpose()?;
     let Input { mut samples, lines, label, default_wind } = input(args)?;
@@ -210,6 +216,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         differentiate_angles: args.differentiate_angles,
         limits: with_limits,
         mode: Mode::QuasiSteady,
+        edges,
     };
 
     let runs = if args.mode == RunMode::Both { 2 } else { 1 };
@@ -340,9 +347,27 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     Ok(())
 }
 
+/// The deck edges of `--deck-edges FWD,AFT,PORT,STBD` (m; a frigate's without it), refused with exit 2
+/// naming the option unless four numbers each in the declared range (positive).
+fn deck_edges(text: Option<&str>) -> Result<DeckEdges, ToolError> {
+    let Some(text) = text else { return Ok(DeckEdges::FRIGATE) };
+    let refuse = |why: String| ToolError::input(format!("option --deck-edges {text}: refused: {why}"));
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|x| x.trim().parse::<f64>().map_err(|_| refuse(format!("\"{}\" is not a number", x.trim()))))
+        .collect::<Result<_, _>>()?;
+    let [forward_m, aft_m, port_m, starboard_m] = values[..] else {
+        return Err(refuse(format!("expected 4 distances FWD,AFT,PORT,STBD in metres, got {}", values.len())));
+    };
+    let e = DeckEdges { forward_m, aft_m, port_m, starboard_m };
+    e.validate().map_err(|e| refuse(format!("the {} {} is not {}", e.field.describe(), e.value, e.expected)))?;
+    Ok(e)
+}
+
 /// The dynamic parameters of `--step-size` and `--sink-rate` (`None` in quasi-steady mode), refused with
-/// exit 2 naming the option outside their declared ranges or without a dynamic run.
-fn dynamic_params(args: &Args) -> Result<Option<DynamicParams>, ToolError> {
+/// exit 2 naming the option outside their declared ranges or without a dynamic run. Without `--step-size`
+/// the aircraft's default step ([`default_step_s`], the per-aircraft FMU's start value).
+fn dynamic_params(args: &Args, ac: &helideck::model::Aircraft) -> Result<Option<DynamicParams>, ToolError> {
     if args.mode == RunMode::QuasiSteady {
         for (name, v) in [("--step-size", args.step_size), ("--sink-rate", args.sink_rate)] {
             if let Some(v) = v {
@@ -354,7 +379,7 @@ fn dynamic_params(args: &Args) -> Result<Option<DynamicParams>, ToolError> {
         return Ok(None);
     }
     let p = DynamicParams {
-        step_s: args.step_size.unwrap_or(DEFAULT_STEP_S),
+        step_s: args.step_size.unwrap_or_else(|| default_step_s(ac)),
         sink_rate_mps: args.sink_rate.unwrap_or(0.0),
     };
     p.validate().map_err(|e| {
@@ -438,7 +463,14 @@ fn print_dynamic(d: &DynamicSummary, gears: &[String]) -> Result<(), ToolError> 
         }
     };
     outln!("{:<22} {offs}", "wheel-off events")?;
-    outln!("{:<22} {}", "tipped over", d.tipped_over_s.map_or("no".into(), |t| format!("at {t:.2} s (status 4)")))
+    outln!("{:<22} {}", "tipped over", d.tipped_over_s.map_or("no".into(), |t| format!("at {t:.2} s (status 4)")))?;
+    outln!(
+        "{:<22} {}",
+        "off the deck",
+        d.off_deck_s.map_or(format!("no (least deck.edgeMargin {:.3} m)", d.min_edge_margin_m), |t| format!(
+            "at {t:.2} s (status 5: a wheel past a deck edge)"
+        ))
+    )
 }
 
 fn print_comparison(c: &Comparison) -> Result<(), ToolError> {
@@ -565,6 +597,8 @@ fn dynamic_json(d: &DynamicSummary, gears: &[String], p: &DynamicParams) -> serd
             "start_s": e.start_s, "duration_s": e.duration_s, "wheel": e.wheel.map(|w| gear_name(gears, w)),
         })).collect::<Vec<_>>(),
         "tipped_over_s": d.tipped_over_s,
+        "off_deck_s": d.off_deck_s,
+        "min_edge_margin_m": d.min_edge_margin_m,
         "max_wheel_load_n": d.max_wheel_load_n,
         "max_wheel_load_lbf": n_to_lbf(d.max_wheel_load_n),
         "max_wheel_load_gear": gear_name(gears, d.max_wheel_load_gear),

@@ -45,6 +45,7 @@ fn bench(c: &mut Criterion) {
         differentiate_angles: false,
         limits: false,
         mode: Mode::Dynamic(DynamicParams::default()),
+        edges: helideck::model::DeckEdges::FRIGATE,
     };
     let mut group = c.benchmark_group("dynamic");
     group.sample_size(10);

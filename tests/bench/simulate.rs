@@ -39,6 +39,7 @@ fn bench(c: &mut Criterion) {
         differentiate_angles: false,
         limits: true,
         mode: helideck::model::Mode::QuasiSteady,
+        edges: helideck::model::DeckEdges::FRIGATE,
     };
     let off = StepSettings { limits: false, ..on };
     let samples = hour_of_motion(20.0);
