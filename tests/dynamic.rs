@@ -30,16 +30,18 @@ struct Run<'a> {
     params: DynamicParams,
     state: DynamicState,
     t: f64,
+    /// The deck's edges (a frigate's unless a test widens them).
+    edges: helideck::model::DeckEdges,
 }
 
 impl<'a> Run<'a> {
     fn new(ac: &'a Aircraft, cfg: Config, deck: &DeckState, params: DynamicParams) -> Run<'a> {
         let state = Plant::new(ac, &cfg, deck).start(ac, &cfg, deck, &params);
-        Run { ac, cfg, params, state, t: 0.0 }
+        Run { ac, cfg, params, state, t: 0.0, edges: helideck::model::DeckEdges::FRIGATE }
     }
 
     fn step(&mut self, deck: &DeckState, h: f64) -> DynamicReport {
-        let plant = Plant::new(self.ac, &self.cfg, deck);
+        let plant = Plant::new(self.ac, &self.cfg, deck).with_edges(self.edges);
         plant.advance(&mut self.state, h, self.params.step_s).expect("a stable step");
         self.t += h;
         plant.report(self.ac, &self.state)
@@ -159,6 +161,8 @@ fn frictionless_deck_the_cg_slides_down_at_g_sin_roll() {
         let phi = f64::to_radians(roll_deg);
         let deck = DeckState { roll_rad: phi, ..Default::default() };
         let mut run = Run::new(&ac, reference_cfg(&ac, 0.0), &deck, params(0.002));
+        // 8 m in 2 s at 25 deg: past a frigate's edges (status 5), so a deck as wide as the model allows
+        run.edges = helideck::model::DeckEdges { forward_m: 500.0, aft_m: 500.0, port_m: 500.0, starboard_m: 500.0 };
         let y0 = run.state.displacement_m.y;
         let mut r = run.step(&deck, 0.0);
         for _ in 0..40 {
@@ -497,4 +501,146 @@ fn a_gear_too_stiff_for_the_step_is_refused_never_integrated() {
     let r = s.step(&ok, &deck, 0.1).expect("a stable step").dynamic.expect("dynamic");
     assert!(r.gear_force_n.iter().all(|f| f.iter().all(|x| x.is_finite())));
     assert!((r.gear_force_n.iter().map(|f| f.z).sum::<f64>() - ac.weight_n).abs() < 1e-3 * ac.weight_n);
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Gross sliding in every direction (MODEL.md section 9)
+
+/// The deck angle on `ramp` at which the quasi-steady solution's in-plane load on the tyres reaches what the
+/// braked tyres alone can hold, `|sum F_xy| = eta mu sum_braked N_i`: the slide onset of a load the locked
+/// tyres cannot take (fore-aft), by bisection to 1e-6 rad.
+fn braked_share_onset(ac: &Aircraft, cfg: &Config, ramp: common::Ramp) -> f64 {
+    let braked: Vec<usize> =
+        (0..ac.gear_names().len()).filter(|&i| ac.gear_tyre(i) == helideck::model::Tyre::Braked).collect();
+    let excess = |a: f64| {
+        let s = assess(ac, cfg, &ramp.deck(a));
+        let f = s.gear_forces();
+        let load: Vector3<f64> = f.iter().sum();
+        load.xy().norm() - cfg.friction_efficiency * cfg.friction * braked.iter().map(|&i| f[i].z).sum::<f64>()
+    };
+    let (mut lo, mut hi) = (0.0, 60f64.to_radians().copysign(ramp.rate_radps));
+    for _ in 0..60 {
+        let m = 0.5 * (lo + hi);
+        if excess(m) < 0.0 { lo = m } else { hi = m }
+    }
+    lo
+}
+
+/// The deck angle on `ramp` at which the quasi-steady `slide.margin` crosses zero (the lumped criterion).
+fn qs_margin_zero(ac: &Aircraft, cfg: &Config, ramp: common::Ramp) -> f64 {
+    let (mut lo, mut hi) = (0.0, 60f64.to_radians().copysign(ramp.rate_radps));
+    for _ in 0..60 {
+        let m = 0.5 * (lo + hi);
+        if assess(ac, cfg, &ramp.deck(m)).margins.slide > 0.0 { lo = m } else { hi = m }
+    }
+    lo
+}
+
+#[test]
+fn a_bow_down_pitch_ramp_flags_its_fore_aft_slide_where_the_mains_alone_reach_their_friction() {
+    // SH-2F, friction 0.5, 0.2 deg/s bow down. The locked tail wheel rolls fore-aft and holds nothing in
+    // that direction: only the braked mains can hold the fore-aft load, so the slide starts where the load
+    // reaches eta mu times the mains' normal loads (less than the lumped eta mu N: the tail carries its
+    // share of N). From that step on slide.active and status 1, while it accelerates forward.
+    let ac = Aircraft::sh2f();
+    let cfg = reference_cfg(&ac, 0.5);
+    let ramp = common::Ramp { axis: common::RampAxis::Pitch, rate_radps: 0.2f64.to_radians() };
+    let onset = common::dynamic_first_gross_slide(&ac, &cfg, ramp).expect("a gross slide");
+    let mains = braked_share_onset(&ac, &cfg, ramp);
+    let lumped = qs_margin_zero(&ac, &cfg, ramp);
+    eprintln!(
+        "pitch ramp: first gross slide {:.3} deg; mains' friction reached {:.3} deg; lumped slide.margin 0 at {:.3} deg (atan(eta mu) {:.3})",
+        onset.to_degrees(),
+        mains.to_degrees(),
+        lumped.to_degrees(),
+        (cfg.friction_efficiency * cfg.friction).atan().to_degrees()
+    );
+    assert!((onset - mains).abs() < 0.5f64.to_radians(), "onset {} vs {} deg", onset.to_degrees(), mains.to_degrees());
+    assert!(((cfg.friction_efficiency * cfg.friction).atan() - lumped).abs() < 1e-4, "lumped: tan(theta) = eta mu");
+    // from the onset on: sliding, status 1, moving forward ever faster
+    let params = params(0.002);
+    let start = ramp.deck(0.0);
+    let mut st = Plant::new(&ac, &cfg, &start).start(&ac, &cfg, &start, &params);
+    let (h, mut t, mut seen, mut speed) = (common::RAMP_STEP_S, 0.0, false, 0.0);
+    while t < (onset + 2f64.to_radians()) / ramp.rate_radps {
+        let deck = ramp.deck(ramp.rate_radps * (t + h));
+        let plant = Plant::new(&ac, &cfg, &deck);
+        plant.advance(&mut st, h, params.step_s).unwrap();
+        t += h;
+        let r = plant.report(&ac, &st);
+        if ramp.rate_radps * t >= onset - 1e-9 {
+            seen = true;
+            assert!(r.slide_active && r.status == Status::Sliding, "{:.3} deg: {r:?}", (ramp.rate_radps * t).to_degrees());
+            assert!(r.velocity_mps.x > speed, "accelerating forward");
+            speed = r.velocity_mps.x;
+            assert!(r.slipping & 0b011 == 0b011, "both mains slip");
+        }
+    }
+    assert!(seen && speed > 0.1 && st.slide_m.norm() > 0.05, "it slid forward: {speed} m/s");
+}
+
+#[test]
+fn a_frictionless_level_deck_in_a_head_wind_flags_sliding() {
+    // mu = 0: no tyre holds anything; the 20 m/s head wind's drag pushes the helicopter aft over the deck.
+    let ac = Aircraft::sh2f();
+    let cfg = reference_cfg(&ac, 0.0);
+    let deck = DeckState { wind_speed_mps: 20.0, wind_direction_rad: 0.0, ..Default::default() };
+    let mut run = Run::new(&ac, cfg, &deck, params(0.002));
+    let mut r = run.step(&deck, 0.5);
+    for _ in 0..3 {
+        r = run.step(&deck, 0.5);
+        assert!(r.slide_active && r.status == Status::Sliding, "{r:?}");
+    }
+    assert!(r.velocity_mps.x < -0.1, "moving aft: {} m/s", r.velocity_mps.x);
+    assert!(r.slide_distance_m > 0.1, "slide.distance counts it: {} m", r.slide_distance_m);
+}
+
+#[test]
+fn a_roll_ramp_at_heading_90_flags_the_fore_aft_slide_of_the_mains() {
+    // Heading 90 deg: the deck's roll is a fore-aft load on the helicopter. The dynamic mode flags its gross
+    // slide where the mains alone reach their friction (issue 19 measured the first gross motion at 14.26 deg
+    // against limit.slideRoll 19.29 deg).
+    let ac = Aircraft::sh2f();
+    let cfg = Config { heading_rad: 90f64.to_radians(), ..reference_cfg(&ac, 0.5) };
+    let ramp = common::Ramp { axis: common::RampAxis::Roll, rate_radps: 0.2f64.to_radians() };
+    let onset = common::dynamic_first_gross_slide(&ac, &cfg, ramp).expect("a gross slide");
+    let mains = braked_share_onset(&ac, &cfg, ramp);
+    eprintln!("heading 90 roll ramp: first gross slide {:.3} deg, mains' friction reached {:.3} deg", onset.to_degrees(), mains.to_degrees());
+    assert!((onset - mains).abs() < 0.5f64.to_radians(), "onset {} vs {} deg", onset.to_degrees(), mains.to_degrees());
+    // heading 0: the side load every tyre holds; the lumped criterion's roll
+    let cfg0 = reference_cfg(&ac, 0.5);
+    let side = common::dynamic_first_gross_slide(&ac, &cfg0, ramp).expect("a gross slide");
+    assert!((side - qs_margin_zero(&ac, &cfg0, ramp)).abs() < 0.5f64.to_radians(), "heading 0: {} deg", side.to_degrees());
+}
+
+#[test]
+fn slide_distance_grows_only_in_steps_in_which_a_tyre_slips() {
+    // Two minutes of sea state 6 on a wet deck (friction 0.3) at 10 Hz through the stepping core: every
+    // step in which slide.distance grows reports some gear.*.slipping (the SH-2F always has braked mains on
+    // the deck here, so no rolling-only drift counts), and the run slides.
+    let ac = Aircraft::sh2f();
+    let settings = StepSettings {
+        config: reference_cfg(&ac, 0.3),
+        differentiate_angles: false,
+        limits: false,
+        mode: Mode::Dynamic(params(0.002)),
+        edges: helideck::model::DeckEdges::FRIGATE,
+    };
+    let record = common::beam_sea_record(6, 120.0, 0.1);
+    let mut s = Stepper::new(ac.clone());
+    let mut last = s.evaluate(&settings, &record[0]).unwrap().dynamic.unwrap().slide_distance_m;
+    let (mut grew, mut slipped_steps) = (0, 0);
+    for d in &record {
+        let r = s.step(&settings, d, 0.1).unwrap().dynamic.unwrap();
+        if r.slipping != 0 {
+            slipped_steps += 1;
+        }
+        if r.slide_distance_m != last {
+            grew += 1;
+            assert!(r.slipping != 0, "slide.distance {last} -> {} m with no tyre slipping", r.slide_distance_m);
+        }
+        last = r.slide_distance_m;
+    }
+    eprintln!("sea state 6: slide.distance changed in {grew} of {} steps, tyres slipped in {slipped_steps}; final {last:.4} m", record.len());
+    assert!(grew > 10 && last > 0.01, "the record slides the helicopter");
 }

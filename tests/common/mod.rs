@@ -267,3 +267,67 @@ pub fn beam_sea_record(sea_state: u32, seconds: f64, dt_s: f64) -> Vec<helideck:
     let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
     g.series(seconds, dt_s).iter().map(|m| m.deck_state()).collect()
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// Slow deck ramps through the dynamic mode (the dynamic half of the slide-onset harness)
+
+/// Which deck angle a [`Ramp`] turns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum RampAxis {
+    /// `ship.roll`, starboard side down for a positive rate.
+    Roll,
+    /// `ship.pitch`, bow down for a positive rate.
+    Pitch,
+}
+
+/// A deck turned from level at a steady rate (the rate given as the input it is), every other input the
+/// configuration's and calm; the heading is the configuration's `heading_rad`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ramp {
+    pub axis: RampAxis,
+    pub rate_radps: f64,
+}
+
+impl Ramp {
+    /// The deck at `angle_rad` on this ramp.
+    pub fn deck(&self, angle_rad: f64) -> helideck::model::DeckState {
+        let mut d = helideck::model::DeckState::default();
+        match self.axis {
+            RampAxis::Roll => (d.roll_rad, d.roll_rate_radps) = (angle_rad, self.rate_radps),
+            RampAxis::Pitch => (d.pitch_rad, d.pitch_rate_radps) = (angle_rad, self.rate_radps),
+        }
+        d
+    }
+}
+
+/// The communication step of [`dynamic_first_gross_slide`], s (inputs held over it, as an FMU's).
+pub const RAMP_STEP_S: f64 = 0.05;
+
+/// The deck angle (rad, signed as the ramp's) at the first communication step whose end reports a gross
+/// slide (`slide.active`) in the dynamic mode, from rest on the level deck, at the aircraft's default
+/// internal step; `None` when the helicopter tips over, goes off the deck or reaches 60 deg first.
+pub fn dynamic_first_gross_slide(
+    ac: &helideck::model::Aircraft,
+    cfg: &helideck::model::Config,
+    ramp: Ramp,
+) -> Option<f64> {
+    use helideck::model::{DynamicParams, Plant};
+    let params = DynamicParams { step_s: helideck::model::default_step_s(ac), sink_rate_mps: 0.0 };
+    let start = ramp.deck(0.0);
+    let mut state = Plant::new(ac, cfg, &start).start(ac, cfg, &start, &params);
+    let mut t = 0.0;
+    loop {
+        let angle = ramp.rate_radps * (t + RAMP_STEP_S);
+        let deck = ramp.deck(angle);
+        let plant = Plant::new(ac, cfg, &deck);
+        plant.advance(&mut state, RAMP_STEP_S, params.step_s).expect("a stable step");
+        t += RAMP_STEP_S;
+        let r = plant.report(ac, &state);
+        if r.slide_active {
+            return Some(angle);
+        }
+        if r.tipped || r.off_deck || angle.abs() > 60f64.to_radians() {
+            return None;
+        }
+    }
+}
