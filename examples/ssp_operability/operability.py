@@ -12,10 +12,11 @@ one heading to the waves (the SSD's own parameter set `seaState5Beam` with those
 helicopter's to the chosen mode and deck friction.
 
 - `--mode dynamic` (the default; helo `model.mode = 2`, MODEL.md section 9): the helicopter moves over the
-  deck. A slide event is a rising edge of slide.active (every tyre slipping), a lift-off event one of
-  liftoff.active (a wheel off the deck); the slide distance is how far its tyre patches travelled over the
-  deck (slide.distance at the end). A tip-over (status 4) ends the count: the cell is marked and the time
-  is written to the CSV.
+  deck. A slide event is a rising edge of slide.active (gross sliding in any direction: every tyre able to
+  hold in the direction it moves slipping), a lift-off event one of liftoff.active (a wheel off the deck);
+  the slide distance is how far its tyre patches travelled over the deck (slide.distance at the end). A
+  tip-over (status 4) or a wheel past a deck edge (status 5, off the deck) ends the count: the cell is
+  marked (X tipped over, O off the deck) and the time is written to the CSV.
 - `--mode quasi-steady` (helo `model.mode = 1`): the verdicts of MODEL.md sections 4-5 at each step, events
   only (nothing moves, so no distance).
 
@@ -41,6 +42,7 @@ import numpy as np
 STEP = 0.1
 MODES = {"quasi-steady": 1, "dynamic": 2}  # helo model.mode
 TIPPED_OVER = 4  # helo status
+OFF_DECK = 5  # helo status: a wheel past a deck edge (latched, like the tip-over)
 _SSP = {}  # sha256 -> path of the SSP written on this worker
 
 
@@ -96,8 +98,10 @@ def run_case(ssp_bytes, case):
     r = r[:steps]
     status = np.asarray(r["helo.status"])
     tipped = np.flatnonzero(status == TIPPED_OVER)
-    # after a tip-over the helicopter's outputs hold (latched): count only up to it
-    counted = int(tipped[0]) + 1 if len(tipped) else steps
+    off = np.flatnonzero(status == OFF_DECK)
+    # after a tip-over or a wheel off the deck the helicopter's outputs hold (latched): count only up to it
+    ends = [int(x[0]) for x in (tipped, off) if len(x)]
+    counted = min(ends) + 1 if ends else steps
     hours = steps * STEP / 3600.0
     slide, lift = r["helo.slide.active"][:counted], r["helo.liftoff.active"][:counted]
     dynamic = case["mode"] == "dynamic"
@@ -110,6 +114,7 @@ def run_case(ssp_bytes, case):
                 liftoff_events_per_h=_rising_edges(lift) / hours,
                 slide_m_per_h=float(r["helo.slide.distance"][counted - 1]) / hours if dynamic else "",
                 tipped_over_s=round(float(r["time"][tipped[0]]) + STEP, 6) if len(tipped) else "",  # the row is the step's start
+                off_deck_s=round(float(r["time"][off[0]]) + STEP, 6) if len(off) else "",
                 min_slide_margin=float(np.min(r["helo.slide.margin"][:counted])))
 
 
@@ -136,8 +141,9 @@ def polar_chart(rows, sea_states, headings, path):
         for row in rows:
             i, j = sea_states.index(row["sea_state"]), headings.index(row["heading_to_waves_deg"])
             grid[i, j] = row[key]
-            if row["tipped_over_s"] != "":
-                ax.text(theta_edges[j] + width / 2, i + 0.5, "X", ha="center", va="center", color="tab:blue",
+            mark = "O" if row.get("off_deck_s", "") != "" else "X" if row["tipped_over_s"] != "" else ""
+            if mark:
+                ax.text(theta_edges[j] + width / 2, i + 0.5, mark, ha="center", va="center", color="tab:blue",
                         fontsize=13, fontweight="bold")
         mesh = ax.pcolormesh(theta_edges, r_edges, grid, cmap="magma_r", vmin=0, vmax=max(1.0, grid.max()),
                              shading="flat")
@@ -152,7 +158,7 @@ def polar_chart(rows, sea_states, headings, path):
         ax.grid(color="0.6", lw=0.4)
         fig.colorbar(mesh, ax=ax, shrink=0.7, pad=0.1)
     r0 = rows[0]
-    what = ("dynamic mode (X: tipped over)" if dynamic else "quasi-steady verdicts")
+    what = ("dynamic mode (X: tipped over, O: off the deck)" if dynamic else "quasi-steady verdicts")
     fig.suptitle(f"helideck-frigate.ssp: SH-2F on a frigate's deck, 15 kt, calm air, deck friction {r0['friction']:g}, "
                  f"{what}, {r0['duration_s']:g} s per cell, seed {r0['seed']}\n"
                  "angle = heading to the waves (0 following, 90 beam from port, 180 head), radius = sea state",
@@ -212,12 +218,13 @@ def main(argv=None):
     print(f"{len(rows)} co-simulations of {args.duration:g} s in {wall:.1f} s wall; {args.out}, {args.figure}")
     dynamic = args.mode == "dynamic"
     print(f"{'SS':>3} {'waves':>6} {'max roll':>9} {'slides/h':>9} {'lifts/h':>8}"
-          + (f" {'slide m/h':>10} {'tipped':>7}" if dynamic else "") + f" {'min slide margin':>17}")
+          + (f" {'slide m/h':>10} {'tipped':>7} {'off deck':>8}" if dynamic else "") + f" {'min slide margin':>17}")
     for r in rows:
         extra = ""
         if dynamic:
             tip = f"{r['tipped_over_s']:.1f}s" if r["tipped_over_s"] != "" else "-"
-            extra = f" {r['slide_m_per_h']:>10.3f} {tip:>7}"
+            off = f"{r['off_deck_s']:.1f}s" if r["off_deck_s"] != "" else "-"
+            extra = f" {r['slide_m_per_h']:>10.3f} {tip:>7} {off:>8}"
         print(f"{r['sea_state']:>3} {r['heading_to_waves_deg']:>6g} {r['max_abs_roll_deg']:>8.2f}d"
               f" {r['slide_events_per_h']:>9.1f} {r['liftoff_events_per_h']:>8.1f}{extra} {r['min_slide_margin']:>17.3f}")
 
