@@ -152,6 +152,10 @@ fn bad_dynamic_options_are_refused_naming_them_before_any_work() {
         (vec!["--step-size", "0.001"], "--step-size"),
         (vec!["--mode", "quasi-steady", "--sink-rate", "1"], "--sink-rate"),
         (vec!["--mode", "sideways"], "--mode"),
+        (vec!["--mode", "dynamic", "--deck-edges", "0,12,7,7"], "--deck-edges"),
+        (vec!["--mode", "dynamic", "--deck-edges", "10,-1,7,7"], "--deck-edges"),
+        (vec!["--deck-edges", "10,12,7"], "--deck-edges"),
+        (vec!["--deck-edges", "10,12,seven,7"], "--deck-edges"),
     ] {
         let o = helideck(&[&["simulate", "--motion", s(&deck), "--out", s(&out)][..], &args[..]].concat());
         let err = String::from_utf8_lossy(&o.stderr);
@@ -205,4 +209,37 @@ fn a_steep_ramp_in_a_beam_wind_lifts_a_wheel_and_tips_over_as_the_csv_shows() {
     let total: f64 = offs.iter().map(|e| e["duration_s"].as_f64().unwrap()).sum();
     assert!((total - lifted_time).abs() < 1e-9, "wheel-off durations {total} s, CSV {lifted_time} s");
     assert!(std::fs::read(&plot).unwrap().starts_with(b"\x89PNG"));
+}
+
+#[test]
+fn a_bow_down_pitch_ramp_is_a_counted_slide_whose_path_covers_the_final_slide_distance() {
+    // SH-2F, friction 0.5, the deck pitched bow down at 1 deg/s to 25 deg (past the 17.9 deg fore-aft slide
+    // onset) and held: the summary counts gross slides, a slide speed, and their path is at least the final
+    // slide.distance (a straight line is never longer than the path; the c.g.'s elastic offset from the
+    // tyre patches, centimetres, is the slack). A deck long enough that it stays on.
+    let path = scratch("pitch-ramp.csv");
+    let mut text = String::from("time,ship.roll,ship.pitch\n");
+    for k in 0..=90 {
+        let t = k as f64 / 3.0;
+        text += &format!("{t},0,{}\n", (t.min(25.0)).to_radians());
+    }
+    std::fs::write(&path, text).unwrap();
+    let j = json(&helideck(&[
+        "simulate", "--motion", s(&path), "--mode", "dynamic", "--no-limits", "--deck-edges", "400,400,400,400", "--json",
+    ]));
+    let d = &j["dynamic"];
+    let events = d["slide_events"].as_array().unwrap().len();
+    let (speed, total, last) = (
+        d["max_slide_speed_mps"].as_f64().unwrap(),
+        d["total_slide_m"].as_f64().unwrap(),
+        d["final_slide_distance_m"].as_f64().unwrap(),
+    );
+    eprintln!("pitch ramp: {events} gross slides, largest speed {speed:.3} m/s, path {total:.3} m, final slide.distance {last:.3} m");
+    assert!(events >= 1 && speed > 1.0 && last > 5.0, "{d}");
+    assert!(total >= last - 0.05, "path {total} m against slide.distance {last} m");
+    assert!(d["off_deck_s"].is_null(), "{d}");
+    // the frigate's deck: the same ramp goes off its forward edge (status 5), the summary says when
+    let j = json(&helideck(&["simulate", "--motion", s(&path), "--mode", "dynamic", "--no-limits", "--json"]));
+    let off = j["dynamic"]["off_deck_s"].as_f64().expect("off the deck");
+    assert!(off > 17.0 / 1.0 && off < 30.0, "off the deck at {off} s");
 }
