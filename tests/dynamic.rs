@@ -484,14 +484,13 @@ fn a_gear_too_stiff_for_the_step_is_refused_never_integrated() {
     let plant = Plant::new(&ac, &cfg, &deck);
     let limit = plant.step_limit_s();
     assert!(limit < 0.002 && limit > 1e-6, "limit {limit} s");
-    let settings =
-        StepSettings {
-            config: cfg,
-            differentiate_angles: false,
-            limits: false,
-            mode: Mode::Dynamic(params(0.002)),
-            edges: helideck::model::DeckEdges::FRIGATE,
-        };
+    let settings = StepSettings {
+        config: cfg,
+        differentiate_angles: false,
+        limits: false,
+        mode: Mode::Dynamic(params(0.002)),
+        edges: helideck::model::DeckEdges::FRIGATE,
+    };
     let mut s = Stepper::new(ac.clone());
     let e = s.step(&settings, &deck, 0.1).unwrap_err();
     assert!(matches!(e, helideck::model::StepError::Dynamic(helideck::model::DynamicError::Unstable { .. })), "{e}");
@@ -570,7 +569,11 @@ fn a_bow_down_pitch_ramp_flags_its_fore_aft_slide_where_the_mains_alone_reach_th
         let r = plant.report(&ac, &st);
         if ramp.rate_radps * t >= onset - 1e-9 {
             seen = true;
-            assert!(r.slide_active && r.status == Status::Sliding, "{:.3} deg: {r:?}", (ramp.rate_radps * t).to_degrees());
+            assert!(
+                r.slide_active && r.status == Status::Sliding,
+                "{:.3} deg: {r:?}",
+                (ramp.rate_radps * t).to_degrees()
+            );
             assert!(r.velocity_mps.x > speed, "accelerating forward");
             speed = r.velocity_mps.x;
             assert!(r.slipping & 0b011 == 0b011, "both mains slip");
@@ -605,12 +608,20 @@ fn a_roll_ramp_at_heading_90_flags_the_fore_aft_slide_of_the_mains() {
     let ramp = common::Ramp { axis: common::RampAxis::Roll, rate_radps: 0.2f64.to_radians() };
     let onset = common::dynamic_first_gross_slide(&ac, &cfg, ramp).expect("a gross slide");
     let mains = braked_share_onset(&ac, &cfg, ramp);
-    eprintln!("heading 90 roll ramp: first gross slide {:.3} deg, mains' friction reached {:.3} deg", onset.to_degrees(), mains.to_degrees());
+    eprintln!(
+        "heading 90 roll ramp: first gross slide {:.3} deg, mains' friction reached {:.3} deg",
+        onset.to_degrees(),
+        mains.to_degrees()
+    );
     assert!((onset - mains).abs() < 0.5f64.to_radians(), "onset {} vs {} deg", onset.to_degrees(), mains.to_degrees());
     // heading 0: the side load every tyre holds; the lumped criterion's roll
     let cfg0 = reference_cfg(&ac, 0.5);
     let side = common::dynamic_first_gross_slide(&ac, &cfg0, ramp).expect("a gross slide");
-    assert!((side - qs_margin_zero(&ac, &cfg0, ramp)).abs() < 0.5f64.to_radians(), "heading 0: {} deg", side.to_degrees());
+    assert!(
+        (side - qs_margin_zero(&ac, &cfg0, ramp)).abs() < 0.5f64.to_radians(),
+        "heading 0: {} deg",
+        side.to_degrees()
+    );
 }
 
 #[test]
@@ -641,6 +652,9 @@ fn slide_distance_grows_only_in_steps_in_which_a_tyre_slips() {
         }
         last = r.slide_distance_m;
     }
-    eprintln!("sea state 6: slide.distance changed in {grew} of {} steps, tyres slipped in {slipped_steps}; final {last:.4} m", record.len());
+    eprintln!(
+        "sea state 6: slide.distance changed in {grew} of {} steps, tyres slipped in {slipped_steps}; final {last:.4} m",
+        record.len()
+    );
     assert!(grew > 10 && last > 0.01, "the record slides the helicopter");
 }

@@ -225,7 +225,15 @@ fn a_bow_down_pitch_ramp_is_a_counted_slide_whose_path_covers_the_final_slide_di
     }
     std::fs::write(&path, text).unwrap();
     let j = json(&helideck(&[
-        "simulate", "--motion", s(&path), "--mode", "dynamic", "--no-limits", "--deck-edges", "400,400,400,400", "--json",
+        "simulate",
+        "--motion",
+        s(&path),
+        "--mode",
+        "dynamic",
+        "--no-limits",
+        "--deck-edges",
+        "400,400,400,400",
+        "--json",
     ]));
     let d = &j["dynamic"];
     let events = d["slide_events"].as_array().unwrap().len();
@@ -234,7 +242,9 @@ fn a_bow_down_pitch_ramp_is_a_counted_slide_whose_path_covers_the_final_slide_di
         d["total_slide_m"].as_f64().unwrap(),
         d["final_slide_distance_m"].as_f64().unwrap(),
     );
-    eprintln!("pitch ramp: {events} gross slides, largest speed {speed:.3} m/s, path {total:.3} m, final slide.distance {last:.3} m");
+    eprintln!(
+        "pitch ramp: {events} gross slides, largest speed {speed:.3} m/s, path {total:.3} m, final slide.distance {last:.3} m"
+    );
     assert!(events >= 1 && speed > 1.0 && last > 5.0, "{d}");
     assert!(total >= last - 0.05, "path {total} m against slide.distance {last} m");
     assert!(d["off_deck_s"].is_null(), "{d}");

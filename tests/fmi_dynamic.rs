@@ -273,7 +273,12 @@ fn stiff_skid(k: f64) -> String {
              stiffness = {{ value = [{k}, {k}, 8.0e5], unit = \"N/m\", origin = \"test\" }}\ntyre = \"braked\"\n"
         )
     };
-    let gears = [point("skid_fl", 1.5, 1.2), point("skid_fr", 1.5, -1.2), point("skid_rl", -1.5, 1.2), point("skid_rr", -1.5, -1.2)];
+    let gears = [
+        point("skid_fl", 1.5, 1.2),
+        point("skid_fr", 1.5, -1.2),
+        point("skid_rl", -1.5, 1.2),
+        point("skid_rr", -1.5, -1.2),
+    ];
     format!("{}{}\n{}", &nh90[..start], gears.concat(), &nh90[end..])
 }
 
@@ -318,12 +323,22 @@ fn a_stiff_skid_packages_with_a_default_step_it_can_take_and_runs_the_dynamic_mo
     assert_eq!(inst.get_real(&[step_vr]).1[0], step, "the instance starts with the declared step");
     assert_eq!(inst.set_real(&[vr::SHIP_ROLL], &[0.1]), fmi2OK);
     assert_eq!(inst.do_step(0.0, 0.02), fmi2OK, "{}", inst.last_message());
-    let total: f64 = ac.gear_names().iter().map(|g| inst.real(table.by_name(&format!("gear.{g}.normalForce")).unwrap().vr)).sum();
+    let total: f64 =
+        ac.gear_names().iter().map(|g| inst.real(table.by_name(&format!("gear.{g}.normalForce")).unwrap().vr)).sum();
     assert!(total > 0.5 * ac.weight_n && total.is_finite(), "the gear carries the helicopter: {total} N");
     // and simulate --mode dynamic without --step-size
     let motion = common::scratch_file("fmi_dynamic", "skid_motion.csv");
     std::fs::write(&motion, "time,ship.roll\n0,0\n0.1,0.02\n0.2,0.04\n").unwrap();
-    let o = common::helideck(&["simulate", "--aircraft", common::s(&file), "--mode", "dynamic", "--motion", common::s(&motion), "--no-limits"]);
+    let o = common::helideck(&[
+        "simulate",
+        "--aircraft",
+        common::s(&file),
+        "--mode",
+        "dynamic",
+        "--motion",
+        common::s(&motion),
+        "--no-limits",
+    ]);
     let out = common::ok(&o);
     assert!(out.contains(&format!("internal step {step} s")), "{out}");
 }

@@ -332,14 +332,13 @@ fn chunked_parallel_run_equals_the_sequential_run_bit_for_bit() {
     let cfg = Config::reference(ac.friction_efficiency);
     // With ship.differentiateAngles each chunk must also start from the right angle history.
     for differentiate_angles in [false, true] {
-        let settings =
-            StepSettings {
-                config: cfg,
-                differentiate_angles,
-                limits: true,
-                mode: helideck::model::Mode::QuasiSteady,
-                edges: helideck::model::DeckEdges::FRIGATE,
-            };
+        let settings = StepSettings {
+            config: cfg,
+            differentiate_angles,
+            limits: true,
+            mode: helideck::model::Mode::QuasiSteady,
+            edges: helideck::model::DeckEdges::FRIGATE,
+        };
         let a = run(&ac, &settings, &samples, |_| {}).unwrap();
         let b = run_parallel(&ac, &settings, &samples, 23, &|_| {}).unwrap();
         assert_eq!(a.len(), samples.len());

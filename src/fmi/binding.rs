@@ -5,8 +5,8 @@
 //! what the FMU reports.
 
 use crate::model::{
-    Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError, StepOutputs,
-    StepResult, StepSettings,
+    Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, StepError,
+    StepOutputs, StepResult, StepSettings,
 };
 use nalgebra::Vector3;
 

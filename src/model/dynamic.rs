@@ -817,11 +817,8 @@ impl<'a> Plant<'a> {
         // gross sliding: every tyre on the deck able to hold in the direction its patch moves (braked ones
         // always, locked ones unless rolling) slips; with none able, the c.g. moving over the deck
         let able = self.holding & contact & !rolling;
-        st.gross_slide = if able != 0 {
-            able & !slipping == 0
-        } else {
-            contact != 0 && v.xy().norm() > DRIFT_SPEED_MPS
-        };
+        st.gross_slide =
+            if able != 0 { able & !slipping == 0 } else { contact != 0 && v.xy().norm() > DRIFT_SPEED_MPS };
         let m_b = rot.tr_mul(&moment);
         let domega_b = m_b.component_mul(&self.inv_inertia);
         Eval { force_h: force, moment_h: moment, accel_h: force * self.inv_mass, domega_b, applied_h: applied }
