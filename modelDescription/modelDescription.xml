@@ -277,7 +277,8 @@
     <!-- index 64 --><ScalarVariable name="slide.distance" valueReference="56" causality="output" variability="continuous" initial="calculated"
       description="Dynamic mode: how far the helicopter has slid over the deck from where it started (straight line), measured by its tyre patches: grows only in an internal step in which a tyre slips, by the mean move of the holding tyres' patches (a locked tyre's patch goes with its wheel fore-aft); with no holding tyre on the deck, by the c.g.'s move while faster than 0.01 m/s. The elastic rocking of the c.g. on the gear does not count; 0 in quasi-steady mode">
       <Real unit="m" min="0"/></ScalarVariable>
-    <!-- Deck edges and the wheels' distance to them (MODEL.md section 9) -->
+
+    <!-- Parameters -->
     <!-- index 65 --><ScalarVariable name="deck.edgeForward" valueReference="58" causality="parameter" variability="fixed" initial="exact"
       description="Distance in the deck plane from the landing spot (the deck point below the c.g. in its level static state) to the flight deck's forward edge (the hangar face), along deck x; forward. Start 10 m: a frigate's flight deck, about 20-25 m long and 13-15 m wide (estimate). Declared range 0.01 to 500 m; a non-positive distance is refused at fmi2Set* (fmi2Error naming variable and value)">
       <Real unit="m" start="10" min="0.01" max="500"/></ScalarVariable>
@@ -290,6 +291,8 @@
     <!-- index 68 --><ScalarVariable name="deck.edgeStarboard" valueReference="61" causality="parameter" variability="fixed" initial="exact"
       description="Distance in the deck plane from the landing spot (the deck point below the c.g. in its level static state) to the flight deck's starboard edge, along deck y; to starboard. Start 7 m: a frigate's flight deck, about 20-25 m long and 13-15 m wide (estimate). Declared range 0.01 to 500 m; a non-positive distance is refused at fmi2Set* (fmi2Error naming variable and value)">
       <Real unit="m" start="7" min="0.01" max="500"/></ScalarVariable>
+
+    <!-- Outputs: the quasi-steady equilibrium for the inputs held over the last step -->
     <!-- index 69 --><ScalarVariable name="deck.edgeMargin" valueReference="62" causality="output" variability="continuous" initial="calculated"
       description="Least distance in the deck plane from any wheel's contact point to the nearest deck edge (deck.edge*), the helicopter's heading turning its wheel positions into deck axes; negative once past an edge. Quasi-steady mode: the static contact points moved by the solved displacement and rotation; dynamic mode: the moving contact points, and a wheel at or past an edge is status 5 (off the deck, latched)">
       <Real unit="m"/></ScalarVariable>
