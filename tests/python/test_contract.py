@@ -39,6 +39,8 @@ PARAMETERS = [
     ("model.mode", "Integer", None, "fixed", 1),
     ("dynamic.stepSize", "Real", "s", "fixed", 0.002),
     ("landing.sinkRate", "Real", "m/s", "fixed", 0.0),
+    ("deck.edgeForward", "Real", "m", "fixed", 10.0), ("deck.edgeAft", "Real", "m", "fixed", 12.0),
+    ("deck.edgePort", "Real", "m", "fixed", 7.0), ("deck.edgeStarboard", "Real", "m", "fixed", 7.0),
 ]
 OUTPUTS = (
     [(f"gear.{w}.{q}", "Real", "N") for q in ("normalForce", "sideForce", "dragForce")
@@ -54,6 +56,7 @@ OUTPUTS = (
     + [("securing.margin", "Real", None)]
     + [(f"helo.{a}", "Real", "m/s") for a in ("vx", "vy", "vz")]
     + [("slide.distance", "Real", "m")]
+    + [("deck.edgeMargin", "Real", "m")]
 )
 # INTERFACE.md / FMI-NOTES.md: display unit and factor (display value = factor x SI value) per SI unit.
 DISPLAY = {
