@@ -24,6 +24,8 @@ pub enum Status {
     /// Dynamic mode only (MODEL.md section 9): the c.g. has passed over the line of the wheels still on
     /// the deck; latched.
     TippedOver = 4,
+    /// Dynamic mode only (MODEL.md section 9): a wheel's contact point has passed a deck edge; latched.
+    OffDeck = 5,
 }
 
 impl Status {
@@ -34,6 +36,7 @@ impl Status {
             Status::Tipping => "tipping",
             Status::Airborne => "airborne",
             Status::TippedOver => "tipped over",
+            Status::OffDeck => "off the deck",
         }
     }
 }
