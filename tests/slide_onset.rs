@@ -22,7 +22,12 @@ const AGREE_DEG: f64 = 0.5;
 /// 0.05 deg, then bisection to 1e-6 deg), or `None` when a wheel lifts first or nothing slides by 45 deg.
 fn quasi_steady_onset(ac: &Aircraft, cfg: &Config, ramp: Ramp) -> Option<f64> {
     let sign = ramp.rate_radps.signum();
-    let at = |a: f64| assess(ac, cfg, &ramp.deck(sign * a));
+    let at = |a: f64| {
+        let mut m = assess(ac, cfg, &ramp.deck(sign * a));
+        // lashed: a chain past its breaking load ends the holding as a slide does
+        m.margins.slide = m.margins.slide.min(m.securing_margin);
+        m
+    };
     let step = 0.05f64.to_radians();
     let mut lo = 0.0;
     loop {
@@ -66,7 +71,12 @@ fn cases() -> Vec<Case> {
 fn ramps() -> [(&'static str, f64, Ramp); 4] {
     let roll = Ramp { axis: RampAxis::Roll, rate_radps: RATE_RADPS };
     let pitch = Ramp { axis: RampAxis::Pitch, rate_radps: RATE_RADPS };
-    [("roll, heading 0", 0.0, roll), ("roll, heading 45", 45.0, roll), ("roll, heading 90", 90.0, roll), ("pitch", 0.0, pitch)]
+    [
+        ("roll, heading 0", 0.0, roll),
+        ("roll, heading 45", 45.0, roll),
+        ("roll, heading 90", 90.0, roll),
+        ("pitch", 0.0, pitch),
+    ]
 }
 
 fn compare(case: &Case, criterion: SlideCriterion) -> Vec<(String, Option<f64>, Option<f64>)> {
@@ -118,5 +128,26 @@ fn the_sh2f_lumped_verdict_is_the_motions_at_heading_0_and_later_where_its_tail_
     for i in [2, 3] {
         // heading 90 (roll is fore-aft) and the pitch ramp: the locked tail wheel rolls, the mains alone hold
         assert!(diff(i) < -AGREE_DEG, "{}: the lumped verdict must be later than the motion: {}", rows[i].0, diff(i));
+    }
+}
+
+#[test]
+fn lashed_the_per_tyre_verdict_on_the_tyres_share_is_never_later_than_the_motion() {
+    // taut chains and tyres share the in-plane load indeterminately: judging the spring solution's share of
+    // the tyres per tyre is conservative, since tyres that start to slip may hand load to the chains. The NH90
+    // moves where the verdict says; the SH-60B's tyres hold 12 deg longer, to the chains' break (recorded in
+    // tests/records/SLIDE.md: a known conservatism, MODEL.md section 10)
+    for (name, text) in [("SH-60B lashed", SH60B_TOML), ("NH90 lashed", NH90_TOML)] {
+        let case = Case { name, ac: load(text) };
+        let cfg = Config { lashed: true, ..Config::reference(case.ac.friction_efficiency) };
+        let ramp = Ramp { axis: RampAxis::Roll, rate_radps: RATE_RADPS };
+        let qs = quasi_steady_onset(&case.ac, &cfg, ramp).map(f64::to_degrees);
+        let dynamic = dynamic_first_gross_slide(&case.ac, &cfg, ramp).map(f64::to_degrees);
+        println!("| {name} | roll, heading 0 | {qs:?} | {dynamic:?} |");
+        let (Some(q), Some(d)) = (qs, dynamic) else { panic!("{name}: quasi-steady {qs:?}, dynamic {dynamic:?}") };
+        assert!(q <= d + AGREE_DEG, "{name}: quasi-steady {q:.3} deg later than the motion's {d:.3} deg");
+        if name.starts_with("NH90") {
+            assert!((d - q).abs() <= AGREE_DEG, "{name}: quasi-steady {q:.3} deg, dynamic {d:.3} deg");
+        }
     }
 }

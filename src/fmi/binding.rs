@@ -6,8 +6,7 @@
 
 use crate::model::{
     Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, SlideCriterion,
-    StepError,
-    StepOutputs, StepResult, StepSettings,
+    StepError, StepOutputs, StepResult, StepSettings,
 };
 use nalgebra::Vector3;
 

@@ -160,6 +160,8 @@ pub fn margins_with(ac: &Aircraft, gears: &GearSet, cfg: &Config, eq: &Equilibri
     } else {
         (slide_margin(cfg, &eq.load_n), -eq.load_n.z)
     };
+    // with taut lashings the tyres' share of the spring solution is judged: conservative, since tyres that
+    // start to slip may hand load to the chains (MODEL.md section 10, tests/slide_onset.rs)
     if eq.converged && ac.slide_criterion_in(cfg) == SlideCriterion::Tyres {
         slide = per_tyre_slide_margin(cfg, gears, eq);
         if pressing_n.is_nan() || pressing_n <= 0.0 {
