@@ -69,20 +69,16 @@ pub fn describe_step(e: &StepError) -> String {
     }
 }
 
+/// An Integer parameter's code as the model's value, or its refusal naming the variable.
+fn coded<T>(v: &Values, field: Field, from: fn(i32) -> Option<T>, expected: &'static str) -> Result<T, InputError> {
+    let code = v.integer[variable(field).slot];
+    from(code).ok_or(InputError { field, value: f64::from(code), expected })
+}
+
 /// The parameters as a model configuration, validated.
 pub fn config(v: &Values) -> Result<Config, InputError> {
-    let code = v.integer[slot::ROTOR_STATE];
-    let rotor = RotorState::from_code(code).ok_or(InputError {
-        field: Field::RotorState,
-        value: f64::from(code),
-        expected: "1 (turning), 2 (stopped) or 3 (folded)",
-    })?;
-    let code = v.integer[slot::SLIDE_CRITERION];
-    let slide_criterion = SlideCriterion::from_code(code).ok_or(InputError {
-        field: Field::SlideCriterion,
-        value: f64::from(code),
-        expected: "1 (lumped) or 2 (tyres)",
-    })?;
+    let rotor = coded(v, Field::RotorState, RotorState::from_code, "1 (turning), 2 (stopped) or 3 (folded)")?;
+    let slide_criterion = coded(v, Field::SlideCriterion, SlideCriterion::from_code, "1 (lumped) or 2 (tyres)")?;
     let cfg = Config {
         friction: v.real[slot::DECK_FRICTION],
         friction_efficiency: v.real[slot::DECK_FRICTION_EFFICIENCY],

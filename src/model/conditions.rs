@@ -71,31 +71,21 @@ pub const BOUNDS: [Bound; 25] = [
         max: super::dynamic::SINK_RATE_RANGE_MPS.1,
         expected: "in [0, 10] m/s",
     },
-    Bound {
-        field: Field::DeckEdgeForward,
-        min: super::dynamic::EDGE_RANGE_M.0,
-        max: super::dynamic::EDGE_RANGE_M.1,
-        expected: "in [0.01, 500] m (a positive distance)",
-    },
-    Bound {
-        field: Field::DeckEdgeAft,
-        min: super::dynamic::EDGE_RANGE_M.0,
-        max: super::dynamic::EDGE_RANGE_M.1,
-        expected: "in [0.01, 500] m (a positive distance)",
-    },
-    Bound {
-        field: Field::DeckEdgePort,
-        min: super::dynamic::EDGE_RANGE_M.0,
-        max: super::dynamic::EDGE_RANGE_M.1,
-        expected: "in [0.01, 500] m (a positive distance)",
-    },
-    Bound {
-        field: Field::DeckEdgeStarboard,
-        min: super::dynamic::EDGE_RANGE_M.0,
-        max: super::dynamic::EDGE_RANGE_M.1,
-        expected: "in [0.01, 500] m (a positive distance)",
-    },
+    edge_bound(Field::DeckEdgeForward),
+    edge_bound(Field::DeckEdgeAft),
+    edge_bound(Field::DeckEdgePort),
+    edge_bound(Field::DeckEdgeStarboard),
 ];
+
+/// A deck edge's declared range ([`super::dynamic::EDGE_RANGE_M`]).
+const fn edge_bound(field: Field) -> Bound {
+    Bound {
+        field,
+        min: super::dynamic::EDGE_RANGE_M.0,
+        max: super::dynamic::EDGE_RANGE_M.1,
+        expected: "in [0.01, 500] m (a positive distance)",
+    }
+}
 
 /// The declared range of `field`, if it has one.
 pub fn bound(field: Field) -> Option<&'static Bound> {
