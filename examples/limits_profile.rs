@@ -3,17 +3,22 @@
 //!
 //! `cargo build --release --example limits_profile && valgrind --tool=callgrind
 //! target/release/examples/limits_profile calm 2000` (cases: `calm`, level deck in calm air; `wind`, 30 kt
-//! port beam, rotor turning, the deck rolling as in tests/bench/fmu_step.rs).
+//! port beam, rotor turning, the deck rolling as in tests/bench/fmu_step.rs; `nh90-tyres` and `nh90-lumped`,
+//! the shipped NH90 on a level calm deck under each slide criterion).
 
-use helideck::model::{Aircraft, Config, DeckState, limit_angles};
+use helideck::model::{Aircraft, Config, DeckState, NH90_TOML, SlideCriterion, limit_angles};
 use std::hint::black_box;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let case = args.get(1).map_or("calm", |s| s.as_str());
     let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(2000);
-    let ac = Aircraft::sh2f();
-    let cfg = Config::reference(ac.friction_efficiency);
+    let (ac, criterion) = match case {
+        "nh90-tyres" => (Aircraft::from_toml_str(NH90_TOML).expect("NH90"), Some(SlideCriterion::Tyres)),
+        "nh90-lumped" => (Aircraft::from_toml_str(NH90_TOML).expect("NH90"), Some(SlideCriterion::Lumped)),
+        _ => (Aircraft::sh2f(), None),
+    };
+    let cfg = Config { slide_criterion: criterion, ..Config::reference(ac.friction_efficiency) };
     let mut seed = None;
     let (mut solves, mut fallbacks, mut sum) = (0u64, 0u64, 0.0);
     for k in 0..n {
