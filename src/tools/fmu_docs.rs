@@ -279,6 +279,14 @@ pub fn index_html_for(table: &Table, resource: &str, glibc: Option<&str>, win64:
     } else {
         "friction-utilisation factor from the aircraft data file"
     };
+    let criterion = if table.start_values().integer[helideck::fmi::variables::slot::SLIDE_CRITERION] == 1 {
+        "by default the slide criterion is lumped over the gear, |F_xy| against eta mu N (<code>slide.criterion</code> = 2 \
+         judges each tyre within its own capacity and law)"
+    } else {
+        "by default the slide criterion is per tyre: the helicopter slides when no tyre forces within each tyre's eta mu N \
+         and law (braked, locked, castoring) hold the in-plane load and yaw moment (<code>slide.criterion</code> = 1: \
+         lumped over the gear)"
+    };
     let past_liftoff = if table.gear_names.len() >= 4 {
         "With four or more contact points a point whose load would pull is taken off the deck and the rest re-solved \
          while they give a stable support (MODEL.md section 10); when the support is lost the last supported solution \
@@ -342,7 +350,7 @@ by backward differences over the previous step (rates 0 on the first step, accel
 <h2>Limits of the model</h2>
 <ul>
 <li>Quasi-steady mode: no gear or helicopter dynamics. Gear natural frequencies are far above ship-motion frequencies, so each step is a static equilibrium.
-Sliding is a verdict, not a motion: loads are those of the tyres holding; the slide criterion is lumped over the gear ({eta}).
+Sliding is a verdict, not a motion: loads are those of the tyres holding; {criterion} ({eta}).
 {past_liftoff}</li>
 <li>Dynamic mode: a rigid airframe on its gear; gear damping is estimated where the data file gives none;
 static and kinetic friction are equal; inputs are held, not interpolated, over a communication step; a
