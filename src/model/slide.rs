@@ -85,7 +85,7 @@ pub fn hold_factor(tyres: &[TyreHold], force_n: Vector2<f64>, moment_nm: f64) ->
     if wn == 0.0 {
         return f64::INFINITY;
     }
-    if !(total > 0.0) || !wn.is_finite() {
+    if total.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) || !wn.is_finite() {
         return 0.0;
     }
     let what = w / wn;
