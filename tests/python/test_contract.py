@@ -41,6 +41,7 @@ PARAMETERS = [
     ("landing.sinkRate", "Real", "m/s", "fixed", 0.0),
     ("deck.edgeForward", "Real", "m", "fixed", 10.0), ("deck.edgeAft", "Real", "m", "fixed", 12.0),
     ("deck.edgePort", "Real", "m", "fixed", 7.0), ("deck.edgeStarboard", "Real", "m", "fixed", 7.0),
+    ("slide.criterion", "Integer", None, "tunable", 1),
 ]
 OUTPUTS = (
     [(f"gear.{w}.{q}", "Real", "N") for q in ("normalForce", "sideForce", "dragForce")
