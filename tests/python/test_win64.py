@@ -275,7 +275,9 @@ def test_the_win64_binary_in_the_dynamic_mode_gives_the_linux64_motion(built, gu
     first = next(float(r[1]) for r in ramp if r[slide_col] == "1")
     assert 16.5 < first < 18.5, first
     distance = [float(r[2 + n_real - 1]) for r in ramp]
-    assert distance[int(first / 0.1) - 10] < 0.05 and distance[-1] > 10.0, (distance[:5], distance[-1])
+    # it slides until a wheel passes the starboard deck edge, 7 m from the spot by default (status 5, the state
+    # frozen): the patches' travel then stays at about 7 m less the main wheels' half-track
+    assert distance[int(first / 0.1) - 10] < 0.05 and 4.0 < distance[-1] < 7.0, (distance[:5], distance[-1])
     assert all(d1 >= d0 for d0, d1 in zip(distance, distance[1:]))
     for label in ("restored", "deserialized"):
         repeat = [r for r in a if r[0] == label]
