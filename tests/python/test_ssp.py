@@ -47,12 +47,17 @@ NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
 
 
+def packaged(path, how: str) -> str:
+    """The packaged system at `path`, or the test fails saying how to make it."""
+    if not path.is_file():
+        pytest.fail(f"missing {path}: run {how}", pytrace=False)
+    return str(path)
+
+
 @pytest.fixture(scope="module")
 def ssp() -> str:
-    if not SSP_PATH.is_file():
-        pytest.fail(f"missing {SSP_PATH}: run `cargo build --release -p shipmotion --target-dir target/shipmotion "
-                    "&& cargo run --release -- package`", pytrace=False)
-    return str(SSP_PATH)
+    return packaged(SSP_PATH, "`cargo build --release -p shipmotion --target-dir target/shipmotion "
+                              "&& cargo run --release -- package`")
 
 
 @pytest.fixture(scope="module")
@@ -373,10 +378,8 @@ NH90_SSP = h.REPO / "target" / "ssp" / "nh90-frigate.ssp"
 
 @pytest.fixture(scope="module")
 def nh90_ssp() -> str:
-    if not NH90_SSP.is_file():
-        pytest.fail(f"missing {NH90_SSP}: run `cargo run --release -- package --aircraft src/model/data/nh90.toml` "
-                    "(after the shipmotion build)", pytrace=False)
-    return str(NH90_SSP)
+    return packaged(NH90_SSP, "`cargo run --release -- package --aircraft src/model/data/nh90.toml` "
+                              "(after the shipmotion build)")
 
 
 def test_an_aircraft_files_system_lists_its_gear_and_lashings_and_fmpy_runs_it_with_physical_loads(nh90_ssp):
