@@ -2,7 +2,7 @@
 //! that FMU's variables: `modelDescription.xml` for helideck, `shipmotion.xml` for the ship-motion FMU),
 //! checks it against the FMI 2.0 rules that importers enforce (docs/FMI-NOTES.md) and generates
 //! `$OUT_DIR/<model>_model_description.rs` (helideck's: `fmi_model_description.rs`, included by
-//! `src/fmi/variables.rs`; shipmotion's by `src/fmi/shipmotion.rs`): the GUID, the model identifier, the
+//! `src/models/helideck/fmu/variables.rs`; shipmotion's by `src/models/shipmotion/fmu.rs`): the GUID, the model identifier, the
 //! log categories and the value-reference table (value reference, name, type, causality, variability,
 //! initial, start, unit) with one named constant per variable.
 //!

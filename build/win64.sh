@@ -12,11 +12,9 @@
 #   apt-get install --no-install-recommends rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64
 # Only the libraries are built, without default features: the FMUs need none of the tools crates (clap,
 # plotters, rayon, ...). Cargo's output is target/win64/x86_64-pc-windows-gnu/release/<model>.dll (its own
-# target folder keeps it apart from the native build: another compiler, another fingerprint); the FMU gets
-# target/win64/<model>.dll, that DLL stripped of its symbol table. The ship's DLL is built first: building
-# it also writes a helideck.dll, of the crate without its FMI exports (a dependency of the shipmotion
-# cdylib), which the helideck build after it replaces; each DLL is copied out right after its own build,
-# and checked for its 34 exports.
+# target folder keeps it apart from the native build: another compiler, another fingerprint): the workspace
+# members src/fmus/<model> (packages <model>-fmu) in one cargo call, which writes <model>_fmu.dll; the FMU
+# gets target/win64/<model>.dll, that DLL stripped of its symbol table, checked for its 34 exports.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -51,7 +49,7 @@ if [[ ${1:-} == --test ]]; then
     log=$(mktemp)
     trap 'rm -f "$log"' EXIT
     t0=$EPOCHREALTIME
-    env "${CROSS_ENV[@]}" "$CARGO" test --release --locked --lib --no-default-features --features exports --no-run \
+    env "${CROSS_ENV[@]}" "$CARGO" test --release --locked --lib --no-default-features --no-run \
         -Z build-std=std,panic_unwind,test --target "$TRIPLE" --target-dir "$TARGET_DIR" 2>&1 | tee "$log"
     awk -v a="$t0" -v b="$EPOCHREALTIME" 'BEGIN { printf "win64 unit-test cross build: %.1f s\n", b - a }'
     exe=$(sed -n 's/^ *Executable unittests src\/lib.rs (\(.*\))$/\1/p' "$log" | tail -n 1)
@@ -66,15 +64,17 @@ if [[ ${1:-} == --test ]]; then
     exit
 fi
 
-# build_dll PACKAGE FEATURE-ARGS...: cross-builds PACKAGE's cdylib, strips it into $TARGET_DIR/PACKAGE.dll
-# and checks that it exports the 34 FMI 2.0 functions
-build_dll() {
-    local package=$1
-    shift
-    local built=$TARGET_DIR/$TRIPLE/release/$package.dll out=$TARGET_DIR/$package.dll t0=$EPOCHREALTIME
-    env "${CROSS_ENV[@]}" "$CARGO" build --release --locked -p "$package" --lib --no-default-features "$@" \
-        -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
-    local t1=$EPOCHREALTIME
+# Both members in one cross build, without default features (the library without the tools)
+t0=$EPOCHREALTIME
+env "${CROSS_ENV[@]}" "$CARGO" build --release --locked -p helideck-fmu -p shipmotion-fmu --lib --no-default-features \
+    -Z build-std=std,panic_unwind --target "$TRIPLE" --target-dir "$TARGET_DIR"
+t1=$EPOCHREALTIME
+
+# ship_dll MODEL: strips MODEL's DLL into $TARGET_DIR/MODEL.dll and checks that it exports the 34 FMI 2.0
+# functions
+ship_dll() {
+    local model=$1
+    local built=$TARGET_DIR/$TRIPLE/release/${model}_fmu.dll out=$TARGET_DIR/$model.dll
     test -s "$built" || { echo "build/win64.sh: cargo wrote no $built" >&2; exit 1; }
     x86_64-w64-mingw32-strip -o "$out" "$built"
     local exports
@@ -83,12 +83,12 @@ build_dll() {
         echo "build/win64.sh: $out exports $exports FMI 2.0 functions, not 34" >&2
         exit 1
     fi
-    awk -v a="$t0" -v b="$t1" -v f="$out" -v s="$(stat -c %s "$out")" \
-        'BEGIN { printf "win64 cross build: %.1f s; %s, %d bytes, 34 fmi2 exports\n", b - a, f, s }'
+    awk -v f="$out" -v s="$(stat -c %s "$out")" 'BEGIN { printf "%s, %d bytes, 34 fmi2 exports\n", f, s }'
 }
 
-build_dll shipmotion
-build_dll helideck --features exports
+awk -v a="$t0" -v b="$t1" 'BEGIN { printf "win64 cross build: %.1f s\n", b - a }'
+ship_dll shipmotion
+ship_dll helideck
 
 if [[ ${1:-} == --dll-only ]]; then
     exit 0

@@ -1,4 +1,4 @@
-//! Profiling aid for one FMU step through the C ABI (not a benchmark): the cdylib `libhelideck.so` loaded with
+//! Profiling aid for one FMU step through the C ABI (not a benchmark): the cdylib `libhelideck_fmu.so` loaded with
 //! dlopen, as tests/bench/fmu_step.rs loads it, and N steps of one case driven in a loop, for callgrind's
 //! instruction counts, which are repeatable under load. The per-step figure is the difference of two runs
 //! (e.g. 1,000 and 3,000 steps) over the difference in steps, so loading and instantiation drop out.
@@ -7,14 +7,14 @@
 //! target/release/examples/fmu_step_profile calm_on 3000` (cases as in tests/bench/fmu_step.rs: `calm_off`,
 //! `calm_on`, level deck in calm air, `set_roll(0)` + `doStep`; `wind_off`, `wind_on`, 30 kt port beam,
 //! rotor turning, the deck rolling 0.2 sin(0.1 k) rad; `master`, all 12 inputs set, one step, all 20 Real
-//! outputs read, limits off). The library is `target/release/libhelideck.so` (from `cargo build --release`),
+//! outputs read, limits off). The library is `target/release/libhelideck_fmu.so` (from `cargo build --release`),
 //! or the path given as the third argument.
 
 #[path = "../src/tools/fmu.rs"]
 mod fmu;
 
-use helideck::fmi::types::fmi2OK;
-use helideck::fmi::variables::{Causality, VARIABLES, VarType, vr};
+use helideck::fmi::fmi2::types::fmi2OK;
+use helideck::models::helideck::fmu::variables::{Causality, VARIABLES, VarType, vr};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -24,13 +24,14 @@ fn main() {
     let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(3000);
     let lib_path = args.get(3).map(PathBuf::from).unwrap_or_else(|| {
         let exe = std::env::current_exe().expect("executable path");
-        exe.parent().and_then(|d| d.parent()).expect("target/release").join("libhelideck.so")
+        exe.parent().and_then(|d| d.parent()).expect("target/release").join("libhelideck_fmu.so")
     });
     let lib = fmu::Library::load(&lib_path).unwrap_or_else(|e| panic!("{e}"));
     let dir = std::env::temp_dir().join(format!("helideck-fmu-step-profile-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("resources folder");
-    std::fs::write(dir.join(helideck::model::RESOURCE_FILE_NAME), helideck::model::SH2F_TOML).expect("sh2f.toml");
-    let inst = fmu::Instance::new(&lib, case, helideck::fmi::GUID, &fmu::file_uri(&dir), false)
+    std::fs::write(dir.join(helideck::models::helideck::RESOURCE_FILE_NAME), helideck::models::helideck::SH2F_TOML)
+        .expect("sh2f.toml");
+    let inst = fmu::Instance::new(&lib, case, helideck::models::helideck::fmu::GUID, &fmu::file_uri(&dir), false)
         .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"));
     let limits = case.ends_with("_on");
     let wind = case.starts_with("wind");

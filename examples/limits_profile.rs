@@ -6,7 +6,7 @@
 //! port beam, rotor turning, the deck rolling as in tests/bench/fmu_step.rs; `nh90-tyres` and `nh90-lumped`,
 //! the shipped NH90 on a level calm deck under each slide criterion).
 
-use helideck::model::{Aircraft, Config, DeckState, NH90_TOML, SlideCriterion, limit_angles};
+use helideck::models::helideck::{Aircraft, Config, DeckState, NH90_TOML, SlideCriterion, limit_angles};
 use std::hint::black_box;
 
 fn main() {

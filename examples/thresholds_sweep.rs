@@ -8,7 +8,7 @@
 //! cell. The model works in SI (rad, m/s, N); degrees and knots exist only here, at the edge.
 
 use helideck::analysis::thresholds::thresholds;
-use helideck::model::{Aircraft, Config, DeckState, Side};
+use helideck::models::helideck::{Aircraft, Config, DeckState, Side};
 
 /// m/s per kt.
 use helideck::units::MPS_PER_KT;

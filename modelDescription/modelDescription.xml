@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  helideck FMU interface for the built-in Kaman SH-2F (src/model/data/sh2f.toml): the one source of truth
+  helideck FMU interface for the built-in Kaman SH-2F (src/models/helideck/data/sh2f.toml): the one source of truth
   for its variables. build/main.rs reads this file, checks it and generates the default value-reference
-  table of src/fmi; src/fmi/table.rs derives the table of any aircraft file from it (gear and lashing
-  variables named after the file's), and src/fmi/description.rs writes this text for any aircraft:
+  table of src/fmi; src/models/helideck/fmu/table.rs derives the table of any aircraft file from it (gear and lashing
+  variables named after the file's), and src/models/helideck/fmu/description.rs writes this text for any aircraft:
   tests/fmu_aircraft.rs proves that this file is, byte for byte, what it writes for sh2f.toml (the part
   before ModelVariables is kept as written here, but for the modelName, guid and description, which
   follow the aircraft; another aircraft's file gets a header comment of its own). Names, units and signs
@@ -17,7 +17,7 @@
   guid="9fa7218d-a401-8db2-b9dc-3606b9f9f7a4"
   description="Helicopter on 3 linear-spring landing-gear contact points (right, left, tail) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed; quasi-steady (model.mode = 1: the equilibrium for each step's inputs) or dynamic (model.mode = 2: its 6-DOF motion over the deck through time): wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: Kaman SH-2F Seasprite, 12,800 lb mission gross weight"
   version="0.1.0"
-  generationTool="helideck (src/fmi/description.rs from the aircraft data file; checked by build/main.rs)"
+  generationTool="helideck (src/models/helideck/fmu/description.rs from the aircraft data file; checked by build/main.rs)"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
 

@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  shipmotion FMU interface: the ship-motion generator of docs/MOTION.md (src/analysis/motion.rs) as an FMU,
+  shipmotion FMU interface: the ship-motion generator of docs/MOTION.md (src/models/shipmotion/mod.rs) as an FMU,
   the one source of truth for its variables. build/main.rs reads this file, checks it and generates the
-  value-reference table of src/fmi/shipmotion.rs; `helideck package` ships it unchanged as the FMU's
+  value-reference table of src/models/shipmotion/fmu.rs; `helideck package` ships it unchanged as the FMU's
   modelDescription.xml. The outputs carry exactly the names, units and frames of helideck's inputs
   (modelDescription.xml), so that an SSP system connects ship.* and wind.* by name (docs/INTERFACE.md,
   "Second FMU and the system"). Value references are unique across all types.
@@ -86,7 +86,7 @@
       description="Wave heading relative to the bow, beta (MOTION.md): pi = head seas, pi/2 = beam seas from port, 0 = following seas. Declared range +-720 deg">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="-12.566370614359172" max="12.566370614359172"/></ScalarVariable>
     <!-- index 6 --><ScalarVariable name="ship.speed" valueReference="5" causality="parameter" variability="fixed" initial="exact"
-      description="Ship speed through the water (15 kt: the frigate data file's value, src/analysis/data/frigate.toml). Declared range [0, 60] kt, as `helideck motion --speed-kt`">
+      description="Ship speed through the water (15 kt: the frigate data file's value, src/models/shipmotion/data/frigate.toml). Declared range [0, 60] kt, as `helideck motion --speed-kt`">
       <Real unit="m/s" displayUnit="kn" start="7.7166667" min="0" max="30.866666666666667"/></ScalarVariable>
     <!-- index 7 --><ScalarVariable name="wind.trueSpeed" valueReference="6" causality="parameter" variability="tunable" initial="exact"
       description="True wind speed. Declared range [0, 150] m/s, so that the relative wind stays within helideck's wind.speed range">

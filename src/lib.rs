@@ -1,18 +1,19 @@
 //! helideck: when a helicopter standing on a moving ship deck will slide or tip.
 //!
-//! Rooms (see README): [`model`] is the physics (pure, allocation-free per solve); [`analysis`] answers
-//! analyst questions on top of it (thresholds, calibration); `fmi` is the FMI 2.0 Co-Simulation C ABI.
+//! Rooms, each importing only the ones listed before it (docs/CONTRIBUTING.md):
+//! - [`units`]: the unit conversions of the edges (degrees, knots, pounds);
+//! - [`fmi`]: the version-neutral FMI core and its FMI 2.0 face; it knows no model;
+//! - [`models`]: one folder per model behind an FMU (physics, FMU binding, variable table): the helicopter
+//!   on its deck ([`models::helideck`]) and the ship-motion generator ([`models::shipmotion`]);
+//! - [`analysis`]: analyst questions answered with the models (thresholds, calibration, envelopes).
+//!
+//! The FMU binaries are thin cdylibs over this library, one per model (`src/fmus/<model>`); the command
+//! line is `src/main.rs` over `src/tools`.
 //!
 //! Citations such as "MODEL.md section 5", "INTERFACE.md", "MOTION.md" and "FMI-NOTES.md" in this crate's
 //! comments mean the repository's own `docs/` files (docs/MODEL.md and so on).
 
 pub mod analysis;
 pub mod fmi;
-pub mod model;
+pub mod models;
 pub mod units;
-
-// The helideck model's 34 FMI functions, exported from this crate's cdylib (binaries/linux64/helideck.so).
-// Another model's cdylib (src/fmus/shipmotion) links this crate without them: a shared library exports
-// one model's functions only.
-#[cfg(feature = "exports")]
-export_fmi2!(crate::fmi::helideck::Helideck);

@@ -28,7 +28,7 @@ enum Command {
     Report(tools::report::Args),
     /// Print the estimated stopped- and folded-rotor tables of a shipped data file, as TOML.
     EstimateTables {
-        /// Shipped data file whose tables to print (src/model/data/NAME.toml).
+        /// Shipped data file whose tables to print (src/models/helideck/data/NAME.toml).
         #[arg(long, default_value = "sh2f",
               value_parser = clap::builder::PossibleValuesParser::new(helideck::analysis::estimates::AIRCRAFT_NAMES))]
         aircraft: String,

@@ -5,7 +5,7 @@
 mod common;
 
 use common::helideck;
-use helideck::model::{Aircraft, Config, Criterion, DeckState, NH90_TOML, Side, first_root};
+use helideck::models::helideck::{Aircraft, Config, Criterion, DeckState, NH90_TOML, Side, first_root};
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = helideck(args);
@@ -15,7 +15,7 @@ fn json(args: &[&str]) -> serde_json::Value {
 
 #[test]
 fn thresholds_name_each_gear_of_the_file_and_agree_with_the_model() {
-    let path = common::repo_path("src/model/data/nh90.toml");
+    let path = common::repo_path("src/models/helideck/data/nh90.toml");
     let v = json(&["thresholds", "--aircraft", path.to_str().unwrap(), "--json"]);
     let lift = &v["liftoff"];
     for key in ["nose_lbf", "right_lbf", "left_lbf"] {

@@ -3,9 +3,9 @@
 //! `min`/`max` of modelDescription.xml (what the FMU refuses at fmi2Set*), and the gear's stability limit is
 //! the closed form of a stiff-gear roll: `W h` equal to the roll stiffness about the c.g. height.
 
-use helideck::fmi::binding::variable;
-use helideck::fmi::variables::VARIABLES;
-use helideck::model::{Aircraft, BOUNDS, Config, DeckState, STANDARD_GRAVITY, StabilityAxis, assess};
+use helideck::models::helideck::fmu::binding::variable;
+use helideck::models::helideck::fmu::variables::VARIABLES;
+use helideck::models::helideck::{Aircraft, BOUNDS, Config, DeckState, STANDARD_GRAVITY, StabilityAxis, assess};
 use nalgebra::Vector3;
 
 #[test]
@@ -63,8 +63,8 @@ fn sh2f_stability_limit_is_about_78000_lbf_in_roll() {
     let err = ac.with_mass_kg(lim.weight_n / STANDARD_GRAVITY).unwrap_err();
     assert!(err.message.contains("stability limit"), "{err}");
     // A data file at 80,000 lbf (355,858 N) is refused by the loader, naming the field.
-    let text = helideck::model::SH2F_TOML.replacen("value = 56937.24,", "value = 355858.0,", 1);
-    assert_ne!(text, helideck::model::SH2F_TOML);
+    let text = helideck::models::helideck::SH2F_TOML.replacen("value = 56937.24,", "value = 355858.0,", 1);
+    assert_ne!(text, helideck::models::helideck::SH2F_TOML);
     let err = Aircraft::from_toml_str(&text).unwrap_err();
     assert_eq!(err.field, "mass.weight", "{err}");
 }

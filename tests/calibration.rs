@@ -4,7 +4,7 @@
 use helideck::analysis::calibration::{
     Tolerance, calibration_record, compare, comparison_markdown, parse_reference, refit,
 };
-use helideck::model::Aircraft;
+use helideck::models::helideck::Aircraft;
 
 mod common;
 

@@ -289,7 +289,8 @@ fn weight_at_the_gear_stability_limit_is_refused_and_a_heavy_one_warned_about() 
     // the data-file loader refuses it too, naming the field
     let dir = scratch("weight");
     let file = dir.join("heavy.toml");
-    std::fs::write(&file, helideck::model::SH2F_TOML.replacen("value = 56937.24,", "value = 355858.0,", 1)).unwrap();
+    std::fs::write(&file, helideck::models::helideck::SH2F_TOML.replacen("value = 56937.24,", "value = 355858.0,", 1))
+        .unwrap();
     let o = run(&["thresholds", "--aircraft", file.to_str().unwrap()]);
     refused(&o, &["heavy.toml", "mass.weight", "stability limit"], "data file past the limit");
 }

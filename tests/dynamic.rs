@@ -10,8 +10,8 @@
 mod common;
 
 use helideck::analysis::calibration::{REFERENCE_TABLES_CSV, parse_reference};
-use helideck::model::dynamic::Plant;
-use helideck::model::{
+use helideck::models::helideck::dynamic::Plant;
+use helideck::models::helideck::{
     Aircraft, Config, Criterion, DeckState, DynamicParams, DynamicReport, DynamicState, GearLayout, Mode,
     STANDARD_GRAVITY, Status, StepSettings, Stepper, assess, limit_angles,
 };
@@ -31,13 +31,13 @@ struct Run<'a> {
     state: DynamicState,
     t: f64,
     /// The deck's edges (a frigate's unless a test widens them).
-    edges: helideck::model::DeckEdges,
+    edges: helideck::models::helideck::DeckEdges,
 }
 
 impl<'a> Run<'a> {
     fn new(ac: &'a Aircraft, cfg: Config, deck: &DeckState, params: DynamicParams) -> Run<'a> {
         let state = Plant::new(ac, &cfg, deck).start(ac, &cfg, deck, &params);
-        Run { ac, cfg, params, state, t: 0.0, edges: helideck::model::DeckEdges::FRIGATE }
+        Run { ac, cfg, params, state, t: 0.0, edges: helideck::models::helideck::DeckEdges::FRIGATE }
     }
 
     fn step(&mut self, deck: &DeckState, h: f64) -> DynamicReport {
@@ -47,7 +47,7 @@ impl<'a> Run<'a> {
         plant.report(self.ac, &self.state)
     }
 
-    fn energy(&self, deck: &DeckState) -> helideck::model::Energy {
+    fn energy(&self, deck: &DeckState) -> helideck::models::helideck::Energy {
         Plant::new(self.ac, &self.cfg, deck).energy(&self.state)
     }
 }
@@ -125,8 +125,8 @@ fn static_equivalence_the_motion_settles_to_the_quasi_steady_equilibrium() {
     let mut worst: f64 = 0.0;
     for (name, ac) in [
         ("sh2f", Aircraft::sh2f()),
-        ("sh60b", Aircraft::from_toml_str(helideck::model::SH60B_TOML).unwrap()),
-        ("nh90", Aircraft::from_toml_str(helideck::model::NH90_TOML).unwrap()),
+        ("sh60b", Aircraft::from_toml_str(helideck::models::helideck::SH60B_TOML).unwrap()),
+        ("nh90", Aircraft::from_toml_str(helideck::models::helideck::NH90_TOML).unwrap()),
     ] {
         for lashed in [false, true] {
             for deck in &conditions {
@@ -162,7 +162,8 @@ fn frictionless_deck_the_cg_slides_down_at_g_sin_roll() {
         let deck = DeckState { roll_rad: phi, ..Default::default() };
         let mut run = Run::new(&ac, reference_cfg(&ac, 0.0), &deck, params(0.002));
         // 8 m in 2 s at 25 deg: past a frigate's edges (status 5), so a deck as wide as the model allows
-        run.edges = helideck::model::DeckEdges { forward_m: 500.0, aft_m: 500.0, port_m: 500.0, starboard_m: 500.0 };
+        run.edges =
+            helideck::models::helideck::DeckEdges { forward_m: 500.0, aft_m: 500.0, port_m: 500.0, starboard_m: 500.0 };
         let y0 = run.state.displacement_m.y;
         let mut r = run.step(&deck, 0.0);
         for _ in 0..40 {
@@ -410,7 +411,7 @@ fn a_state_saved_mid_slide_restores_bit_for_bit() {
         differentiate_angles: true,
         limits: false,
         mode: Mode::Dynamic(params(0.002)),
-        edges: helideck::model::DeckEdges::FRIGATE,
+        edges: helideck::models::helideck::DeckEdges::FRIGATE,
     };
     let record = sea_state_6(40.0);
     let mut a = Stepper::new(ac.clone());
@@ -489,11 +490,17 @@ fn a_gear_too_stiff_for_the_step_is_refused_never_integrated() {
         differentiate_angles: false,
         limits: false,
         mode: Mode::Dynamic(params(0.002)),
-        edges: helideck::model::DeckEdges::FRIGATE,
+        edges: helideck::models::helideck::DeckEdges::FRIGATE,
     };
     let mut s = Stepper::new(ac.clone());
     let e = s.step(&settings, &deck, 0.1).unwrap_err();
-    assert!(matches!(e, helideck::model::StepError::Dynamic(helideck::model::DynamicError::Unstable { .. })), "{e}");
+    assert!(
+        matches!(
+            e,
+            helideck::models::helideck::StepError::Dynamic(helideck::models::helideck::DynamicError::Unstable { .. })
+        ),
+        "{e}"
+    );
     assert!(e.to_string().contains("too long for this gear"), "{e}");
     // at the limit it runs, and stays finite
     let ok = StepSettings { mode: Mode::Dynamic(params(limit)), ..settings };
@@ -510,7 +517,7 @@ fn a_gear_too_stiff_for_the_step_is_refused_never_integrated() {
 /// tyres cannot take (fore-aft), by bisection to 1e-6 rad.
 fn braked_share_onset(ac: &Aircraft, cfg: &Config, ramp: common::Ramp) -> f64 {
     let braked: Vec<usize> =
-        (0..ac.gear_names().len()).filter(|&i| ac.gear_tyre(i) == helideck::model::Tyre::Braked).collect();
+        (0..ac.gear_names().len()).filter(|&i| ac.gear_tyre(i) == helideck::models::helideck::Tyre::Braked).collect();
     let excess = |a: f64| {
         let s = assess(ac, cfg, &ramp.deck(a));
         let f = s.gear_forces();
@@ -635,7 +642,7 @@ fn slide_distance_grows_only_in_steps_in_which_a_tyre_slips() {
         differentiate_angles: false,
         limits: false,
         mode: Mode::Dynamic(params(0.002)),
-        edges: helideck::model::DeckEdges::FRIGATE,
+        edges: helideck::models::helideck::DeckEdges::FRIGATE,
     };
     let record = common::beam_sea_record(6, 120.0, 0.1);
     let mut s = Stepper::new(ac.clone());

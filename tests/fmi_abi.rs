@@ -7,9 +7,9 @@ mod common;
 
 use common::fmu::{Instance, LogBook, callbacks, file_uri};
 use common::{instance, library, resources_dir, resources_uri};
-use helideck::fmi::types::*;
-use helideck::fmi::variables::{self, VARIABLES, VarType, vr};
-use helideck::model::{Aircraft, Config, DeckState, STANDARD_GRAVITY, assess, limit_angles};
+use helideck::fmi::fmi2::types::*;
+use helideck::models::helideck::fmu::variables::{self, VARIABLES, VarType, vr};
+use helideck::models::helideck::{Aircraft, Config, DeckState, STANDARD_GRAVITY, assess, limit_angles};
 use std::ffi::{CStr, CString, c_char};
 use std::ptr::{null, null_mut};
 
@@ -432,7 +432,7 @@ fn refusal_reason(kind: fmi2Type, guid: &str, uri: Option<&str>, name: &str) -> 
 
 #[test]
 fn instantiation_refuses_a_wrong_guid_model_exchange_and_missing_callbacks_with_the_reason() {
-    let guid = helideck::fmi::GUID;
+    let guid = helideck::models::helideck::fmu::GUID;
     let uri = resources_uri();
     let why = refusal_reason(fmi2CoSimulation, "00000000-0000-0000-0000-000000000000", Some(&uri), "g");
     assert!(why.contains("GUID") && why.contains(guid), "{why}");
@@ -470,12 +470,12 @@ fn resource_location_forms_all_find_the_aircraft_file() {
         format!("FILE://{bare}/"),
         path.clone(),
     ] {
-        let inst =
-            Instance::new(library(), "uri", helideck::fmi::GUID, &uri, false).unwrap_or_else(|e| panic!("{uri}: {e}"));
+        let inst = Instance::new(library(), "uri", helideck::models::helideck::fmu::GUID, &uri, false)
+            .unwrap_or_else(|e| panic!("{uri}: {e}"));
         assert_eq!(inst.initialize(), fmi2OK, "{uri}");
     }
     assert!(file_uri(&dir).contains("%20"));
-    let guid = helideck::fmi::GUID;
+    let guid = helideck::models::helideck::fmu::GUID;
     let why = refusal_reason(fmi2CoSimulation, guid, Some("file:///nonexistent/helideck/resources"), "missing");
     assert!(why.contains("sh2f.toml") && why.contains("/nonexistent/helideck/resources"), "{why}");
     assert!(refusal_reason(fmi2CoSimulation, guid, Some("http://example.org/resources"), "http").contains("scheme"));
@@ -486,13 +486,15 @@ fn resource_location_forms_all_find_the_aircraft_file() {
 fn a_malformed_aircraft_file_is_refused_naming_the_field() {
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bad resources");
     std::fs::create_dir_all(&dir).unwrap();
-    let bad = helideck::model::SH2F_TOML.replacen("value = 56937.24", "value = -5.0", 1);
-    assert_ne!(bad, helideck::model::SH2F_TOML, "the weight line is where the test expects it");
+    let bad = helideck::models::helideck::SH2F_TOML.replacen("value = 56937.24", "value = -5.0", 1);
+    assert_ne!(bad, helideck::models::helideck::SH2F_TOML, "the weight line is where the test expects it");
     std::fs::write(dir.join("sh2f.toml"), bad).unwrap();
-    let why = refusal_reason(fmi2CoSimulation, helideck::fmi::GUID, Some(&file_uri(&dir)), "bad weight");
+    let why =
+        refusal_reason(fmi2CoSimulation, helideck::models::helideck::fmu::GUID, Some(&file_uri(&dir)), "bad weight");
     assert!(why.contains("weight"), "{why}");
     std::fs::write(dir.join("sh2f.toml"), "this is = not [toml").unwrap();
-    let why = refusal_reason(fmi2CoSimulation, helideck::fmi::GUID, Some(&file_uri(&dir)), "bad syntax");
+    let why =
+        refusal_reason(fmi2CoSimulation, helideck::models::helideck::fmu::GUID, Some(&file_uri(&dir)), "bad syntax");
     assert!(why.contains("sh2f.toml"), "{why}");
 }
 
@@ -524,7 +526,7 @@ fn a_saved_state_restores_bit_for_bit_in_the_same_and_in_a_fresh_instance() {
     let (s, mut state) = a.get_state();
     assert_eq!(s, fmi2OK);
     let bytes = a.serialize(state).expect("serializes");
-    assert_eq!(bytes.len(), helideck::fmi::SERIALIZED_STATE_SIZE);
+    assert_eq!(bytes.len(), helideck::models::helideck::fmu::SERIALIZED_STATE_SIZE);
     drive(&a, 10, 20);
     let continued = snapshot(&a);
     // back in the same instance
@@ -575,7 +577,7 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
         seed ^= seed << 17;
         *b = seed as u8;
     }
-    let next = helideck::fmi::STATE_FORMAT_VERSION + 1;
+    let next = helideck::models::helideck::fmu::STATE_FORMAT_VERSION + 1;
     let mut version_next = good.clone();
     version_next[8..12].copy_from_slice(&next.to_le_bytes());
     let version_text = format!("version {next}");
@@ -608,9 +610,9 @@ fn truncated_random_corrupted_and_foreign_serialized_states_are_refused() {
     // a state made with other aircraft data (another file is another FMU: its GUID follows the file's bytes)
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("other aircraft");
     std::fs::create_dir_all(&dir).unwrap();
-    let copy = format!("# a copy with a different comment\n{}", helideck::model::SH2F_TOML);
+    let copy = format!("# a copy with a different comment\n{}", helideck::models::helideck::SH2F_TOML);
     std::fs::write(dir.join("sh2f.toml"), &copy).unwrap();
-    let other_guid = helideck::fmi::guid_for(copy.as_bytes());
+    let other_guid = helideck::models::helideck::fmu::guid_for(copy.as_bytes());
     let other = Instance::new(library(), "other data", &other_guid, &file_uri(&dir), true).expect("a valid file");
     let (s, st) = other.deserialize(&good);
     assert_refused(&other, s, &["other aircraft data"]);

@@ -5,9 +5,9 @@
 
 mod common;
 
-use helideck::fmi::types::*;
-use helideck::fmi::variables::{VARIABLES, VarType, vr};
-use helideck::model::{Aircraft, Config, DeckState, DynamicParams, Mode, StepSettings, Stepper};
+use helideck::fmi::fmi2::types::*;
+use helideck::models::helideck::fmu::variables::{VARIABLES, VarType, vr};
+use helideck::models::helideck::{Aircraft, Config, DeckState, DynamicParams, Mode, StepSettings, Stepper};
 
 use common::{DECK_INPUTS as INPUTS, deck_values};
 
@@ -20,7 +20,9 @@ fn record() -> Vec<DeckState> {
 fn real_outputs() -> Vec<u32> {
     VARIABLES
         .iter()
-        .filter(|v| v.ty == VarType::Real && v.causality == helideck::fmi::variables::Causality::Output)
+        .filter(|v| {
+            v.ty == VarType::Real && v.causality == helideck::models::helideck::fmu::variables::Causality::Output
+        })
         .map(|v| v.vr)
         .collect()
 }
@@ -47,7 +49,7 @@ fn the_fmu_reports_the_model_rooms_motion_bit_for_bit() {
         differentiate_angles: false,
         limits: false,
         mode: Mode::Dynamic(DynamicParams::default()),
-        edges: helideck::model::DeckEdges::FRIGATE,
+        edges: helideck::models::helideck::DeckEdges::FRIGATE,
     };
     let mut stepper = Stepper::new(ac.clone());
     let mut slid = 0.0;
@@ -265,7 +267,7 @@ fn a_slide_past_the_starboard_edge_latches_status_5_warns_once_and_the_outputs_h
 
 /// A skid aircraft file: the NH90's file with four braked skid points of tyre stiffness `k` N/m (in-plane).
 fn stiff_skid(k: f64) -> String {
-    let nh90 = std::fs::read_to_string(common::repo_path("src/model/data/nh90.toml")).unwrap();
+    let nh90 = std::fs::read_to_string(common::repo_path("src/models/helideck/data/nh90.toml")).unwrap();
     let (start, end) = (nh90.find("[[gear]]").unwrap(), nh90.find("[friction]").unwrap());
     let point = |name: &str, x: f64, y: f64| {
         format!(
@@ -287,16 +289,16 @@ fn a_stiff_skid_packages_with_a_default_step_it_can_take_and_runs_the_dynamic_mo
     // Tyre stiffness 4e8 N/m: the gear's step limit 1 / w_max is far below 0.002 s. The packaged FMU declares
     // dynamic.stepSize start = min(0.002, 0.125 / w_max) (its stiffest configuration), an instance starts with
     // it, the dynamic mode runs at it, and simulate --mode dynamic does without --step-size.
-    use helideck::fmi::table::Table;
+    use helideck::models::helideck::fmu::table::Table;
     let text = stiff_skid(4e8);
     let ac = Aircraft::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}"));
     let cfg = Config::reference(ac.friction_efficiency);
-    let limit = helideck::model::Plant::new(&ac, &cfg, &DeckState::default()).step_limit_s();
-    let step = helideck::model::default_step_s(&ac);
+    let limit = helideck::models::helideck::Plant::new(&ac, &cfg, &DeckState::default()).step_limit_s();
+    let step = helideck::models::helideck::default_step_s(&ac);
     eprintln!("stiff skid: step limit {limit:.4e} s, default step {step:.4e} s");
     assert!(limit < 0.002, "the gear cannot take 0.002 s ({limit} s)");
     assert!(step <= 0.125 * limit * (1.0 + 1e-12) && step > 0.0, "default {step} s against the limit {limit} s");
-    assert_eq!(helideck::model::default_step_s(&Aircraft::sh2f()), 0.002, "the SH-2F keeps 0.002 s");
+    assert_eq!(helideck::models::helideck::default_step_s(&Aircraft::sh2f()), 0.002, "the SH-2F keeps 0.002 s");
     // packaged: the modelDescription's start value
     let file = common::scratch_file("fmi_dynamic", "stiff_skid.toml");
     std::fs::write(&file, &text).unwrap();
@@ -304,7 +306,7 @@ fn a_stiff_skid_packages_with_a_default_step_it_can_take_and_runs_the_dynamic_mo
     let o = common::helideck(&["package", "--aircraft", common::s(&file), "--out", common::s(&fmu)]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let table = Table::new(&ac, text.as_bytes());
-    let md = helideck::fmi::description::model_description_xml(&table);
+    let md = helideck::models::helideck::fmu::description::model_description_xml(&table);
     let row = md.find("name=\"dynamic.stepSize\"").expect("the step's row");
     let tail = &md[row..];
     let at = tail.find("start=\"").expect("a start value") + 7;
@@ -313,7 +315,7 @@ fn a_stiff_skid_packages_with_a_default_step_it_can_take_and_runs_the_dynamic_mo
     // an instance of it starts with that step and runs the dynamic mode
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("stiff skid resources");
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join(helideck::fmi::helideck::AIRCRAFT_RESOURCE), &text).unwrap();
+    std::fs::write(dir.join(helideck::models::helideck::fmu::AIRCRAFT_RESOURCE), &text).unwrap();
     let inst = common::fmu::Instance::new(common::library(), "skid", &table.guid, &common::fmu::file_uri(&dir), true)
         .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(inst.set_integer(&[vr::MODEL_MODE], &[2]), fmi2OK);

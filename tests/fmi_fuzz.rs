@@ -16,9 +16,9 @@
 mod common;
 
 use common::fmu::Instance;
-use helideck::fmi::shipmotion;
-use helideck::fmi::types::*;
-use helideck::fmi::variables::{self, VARIABLES, VarType, vr};
+use helideck::fmi::fmi2::types::*;
+use helideck::models::helideck::fmu::variables::{self, VARIABLES, VarType, vr};
+use helideck::models::shipmotion::fmu as shipmotion;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 use std::ffi::CString;

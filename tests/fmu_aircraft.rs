@@ -10,16 +10,16 @@ mod common;
 
 use common::fmu::{Instance, LogBook, callbacks, file_uri};
 use common::{library, repo_path};
-use helideck::fmi::types::*;
-use helideck::fmi::variables::{VARIABLES, VarType, vr};
-use helideck::fmi::{AIRCRAFT_RESOURCE, MODEL_DESCRIPTION_XML, Table, model_description_xml};
-use helideck::model::{Aircraft, Config, DeckState, STANDARD_GRAVITY, assess};
+use helideck::fmi::fmi2::types::*;
+use helideck::models::helideck::fmu::variables::{VARIABLES, VarType, vr};
+use helideck::models::helideck::fmu::{AIRCRAFT_RESOURCE, MODEL_DESCRIPTION_XML, Table, model_description_xml};
+use helideck::models::helideck::{Aircraft, Config, DeckState, STANDARD_GRAVITY, assess};
 use std::collections::HashSet;
 use std::ffi::CString;
 use std::path::PathBuf;
 
 fn data_file(name: &str) -> String {
-    let p = repo_path(&format!("src/model/data/{name}.toml"));
+    let p = repo_path(&format!("src/models/helideck/data/{name}.toml"));
     std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
@@ -79,7 +79,7 @@ fn the_committed_model_description_is_what_the_writer_gives_for_the_built_in_sh2
 
 #[test]
 fn sh60b_and_nh90_tables_have_the_names_of_their_files_and_no_duplicate_value_references() {
-    let (_, default_lashings) = helideck::fmi::table::default_names();
+    let (_, default_lashings) = helideck::models::helideck::fmu::table::default_names();
     for name in ["sh60b", "nh90"] {
         let (ac, t) = aircraft(name);
         let gears = ac.gear_names();
@@ -118,8 +118,8 @@ fn sh60b_and_nh90_tables_have_the_names_of_their_files_and_no_duplicate_value_re
         assert!(!names.contains("gear.tail.normalForce") || gears.contains(&"tail"));
         assert_eq!(t.by_name("liftoff.wheel").unwrap().max, Some(gears.len() as f64));
         let mass = t.by_name("aircraft.mass").unwrap().start;
-        assert_eq!(mass, Some(helideck::fmi::variables::Value::Real(ac.weight_n / STANDARD_GRAVITY)));
-        assert_ne!(t.guid, helideck::fmi::GUID);
+        assert_eq!(mass, Some(helideck::models::helideck::fmu::variables::Value::Real(ac.weight_n / STANDARD_GRAVITY)));
+        assert_ne!(t.guid, helideck::models::helideck::fmu::GUID);
         // the writer's text for this aircraft holds every variable once
         let xml = model_description_xml(&t);
         assert_eq!(xml.matches("<ScalarVariable ").count(), t.variables.len());
@@ -337,7 +337,7 @@ fn a_guid_that_does_not_match_the_aircraft_file_is_refused_naming_both() {
     let cb = callbacks(&book);
     let (n, g, u) = (
         CString::new("wrong guid").unwrap(),
-        CString::new(helideck::fmi::GUID).unwrap(),
+        CString::new(helideck::models::helideck::fmu::GUID).unwrap(),
         CString::new(file_uri(&dir)).unwrap(),
     );
     let c = unsafe {
@@ -348,7 +348,10 @@ fn a_guid_that_does_not_match_the_aircraft_file_is_refused_naming_both() {
     assert_eq!(r.len(), 1);
     assert_eq!(r[0].status, fmi2Error);
     let why = &r[0].message;
-    assert!(why.contains(helideck::fmi::GUID) && why.contains(&t.guid) && why.contains(AIRCRAFT_RESOURCE), "{why}");
+    assert!(
+        why.contains(helideck::models::helideck::fmu::GUID) && why.contains(&t.guid) && why.contains(AIRCRAFT_RESOURCE),
+        "{why}"
+    );
 }
 
 #[test]
@@ -359,7 +362,11 @@ fn a_state_of_another_aircraft_is_refused_and_an_own_one_restores() {
     assert_eq!(sh60b.do_step(0.0, 0.25), fmi2OK);
     let (_, mut st) = sh60b.get_state();
     let bytes = sh60b.serialize(st).unwrap();
-    assert_eq!(bytes.len(), helideck::fmi::SERIALIZED_STATE_SIZE, "every aircraft's state has one size");
+    assert_eq!(
+        bytes.len(),
+        helideck::models::helideck::fmu::SERIALIZED_STATE_SIZE,
+        "every aircraft's state has one size"
+    );
     let (s, other) = nh90.deserialize(&bytes);
     assert_eq!(s, fmi2Error);
     assert!(other.is_null());
@@ -384,7 +391,7 @@ fn zip_entry(fmu: &std::path::Path, name: &str) -> Vec<u8> {
 
 #[test]
 fn package_aircraft_writes_that_files_fmu_and_refuses_a_bad_file_before_writing_anything() {
-    let file = repo_path("src/model/data/nh90.toml");
+    let file = repo_path("src/models/helideck/data/nh90.toml");
     let out = common::scratch_file("fmu_aircraft", "nh90.fmu");
     let o = common::helideck(&["package", "--aircraft", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -414,7 +421,7 @@ fn simulate_aircraft_writes_the_columns_of_that_files_fmu_and_lashed_the_tension
     let motion = common::scratch_file("fmu_aircraft", "roll.csv");
     std::fs::write(&motion, "time,ship.roll\n0,0\n0.5,0.1\n1,0.2\n1.5,0.25\n").unwrap();
     let csv = common::scratch_file("fmu_aircraft", "nh90.csv");
-    let file = repo_path("src/model/data/nh90.toml");
+    let file = repo_path("src/models/helideck/data/nh90.toml");
     let args = ["simulate", "--aircraft", file.to_str().unwrap(), "--motion", motion.to_str().unwrap()];
     let o = common::helideck(&[&args[..], &["--lashed", "--no-limits", "--out", csv.to_str().unwrap()]].concat());
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -434,7 +441,7 @@ fn simulate_aircraft_writes_the_columns_of_that_files_fmu_and_lashed_the_tension
 
 #[test]
 fn a_file_without_lashings_accepts_securing_lashed_and_it_changes_nothing() {
-    let sh2f = helideck::model::SH2F_TOML;
+    let sh2f = helideck::models::helideck::SH2F_TOML;
     let text = &sh2f[..sh2f.find("[[lashing]]").expect("sh2f.toml lists lashings")];
     let ac = Aircraft::from_toml_str(text).unwrap();
     assert!(ac.lashings.is_empty());

@@ -69,10 +69,10 @@ fn each_fmus_documentation_lists_its_own_variables_modes_and_misuse_rows() {
     }
     assert!(!helo.contains("The shipmotion FMU under misuse"), "helideck's page carries the ship's rows");
     let ship = fmu_docs::shipmotion_index_html(Some("2.34"), true);
-    for v in helideck::fmi::shipmotion::ShipMotion::new().variables() {
+    for v in helideck::models::shipmotion::fmu::ShipMotion::new().variables() {
         assert!(ship.contains(&format!("<code>{}</code>", v.name)), "shipmotion's page lacks {}", v.name);
     }
-    assert!(ship.contains(helideck::fmi::shipmotion::GUID) && ship.contains("glibc 2.34 or newer"));
+    assert!(ship.contains(helideck::models::shipmotion::fmu::GUID) && ship.contains("glibc 2.34 or newer"));
     assert!(ship.contains("<code>binaries/win64</code>") && ship.contains("not a shipmotion FMU state"));
     assert!(!ship.contains("rotor.state") && !ship.contains("gear.right"), "helideck's rows on the ship's page");
 }

@@ -5,14 +5,14 @@
 
 mod common;
 
-use helideck::model::{
+use helideck::models::helideck::{
     Aircraft, Config, Criterion, DeckState, Prepared, RotorState, Side, SlideCriterion, Status, assess, first_root,
     limit_angles,
 };
 use nalgebra::Vector3;
 
-const NH90: &str = include_str!("../src/model/data/nh90.toml");
-const SH60B: &str = include_str!("../src/model/data/sh60b.toml");
+const NH90: &str = include_str!("../src/models/helideck/data/nh90.toml");
+const SH60B: &str = include_str!("../src/models/helideck/data/sh60b.toml");
 
 /// The NH90 file with its `[[gear]]` and `[[lashing]]` blocks replaced.
 fn schema2(gears: &str, lashings: &str) -> String {

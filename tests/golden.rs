@@ -1,7 +1,7 @@
 //! The model against `tests/data/golden_quasi_steady.csv`: the documented model's converged answers
 //! at 40 conditions (docs/MODEL.md section 6). A faithful implementation agrees to about 0.1 N and 1e-6 rad.
 
-use helideck::model::{Aircraft, Config, DeckState, assess};
+use helideck::models::helideck::{Aircraft, Config, DeckState, assess};
 use nalgebra::Vector3;
 
 mod common;

@@ -9,7 +9,7 @@
 //! directions in aircraft axes are the same at every heading, and the deck-fixed form at heading psi is the
 //! aircraft form whose rings are the deck rings seen from the helicopter at psi.
 
-use helideck::model::{
+use helideck::models::helideck::{
     Aircraft, Config, DeckPointAxes, DeckState, NH90_TOML, RotorState, Side, first_roots, limit_angles,
 };
 
@@ -45,7 +45,7 @@ fn roots_deg(ac: &Aircraft, cfg: &Config, side: Side) -> [f64; 2] {
 fn the_shipped_lashings_are_given_in_aircraft_axes_and_the_file_default_is_aircraft_axes() {
     let ac = nh90();
     assert!(ac.lashings.iter().all(|l| l.deck_point_axes == DeckPointAxes::Aircraft));
-    let sh60b = Aircraft::from_toml_str(helideck::model::SH60B_TOML).unwrap();
+    let sh60b = Aircraft::from_toml_str(helideck::models::helideck::SH60B_TOML).unwrap();
     assert!(sh60b.lashings.iter().all(|l| l.deck_point_axes == DeckPointAxes::Aircraft));
     // no key: aircraft axes
     let bare = NH90_TOML.replace("deck_point_axes = \"aircraft\"\n", "");

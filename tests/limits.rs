@@ -1,7 +1,7 @@
 //! The limit-angle search (MODEL.md section 5): the fast path against the grid search it replaces, the tie
 //! rule under mirroring, the fallback, history independence.
 
-use helideck::model::{
+use helideck::models::helideck::{
     Aircraft, Config, Criterion, DeckState, RotorState, SEARCH_BOUND_RAD, Side, assess, first_roots, limit_angles,
     limit_angles_by_grid,
 };
@@ -300,8 +300,8 @@ fn a_level_calm_step_costs_five_solves_and_no_fallback() {
 #[test]
 fn fast_search_agrees_with_the_grid_for_the_other_aircraft_free_and_lashed() {
     let aircraft = [
-        ("sh60b", Aircraft::from_toml_str(helideck::model::SH60B_TOML).unwrap()),
-        ("nh90", Aircraft::from_toml_str(helideck::model::NH90_TOML).unwrap()),
+        ("sh60b", Aircraft::from_toml_str(helideck::models::helideck::SH60B_TOML).unwrap()),
+        ("nh90", Aircraft::from_toml_str(helideck::models::helideck::NH90_TOML).unwrap()),
         ("sh2f", Aircraft::sh2f()),
     ];
     let mut rng = Rng(0xA0761D6478BD642F);

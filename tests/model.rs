@@ -1,7 +1,7 @@
 //! Physics checks of the model room (issue 2): closed form, balance, symmetry, limit search, aerodynamic
 //! sets, tail-wheel modes, data-file validation.
 
-use helideck::model::{
+use helideck::models::helideck::{
     Aircraft, Config, Criterion, DeckState, FoldedEstimate, RotorState, Side, Status, StripEstimate, Wheel, assess,
     first_root, limit_angles, solve,
 };
@@ -446,7 +446,7 @@ fn shipped_estimated_tables_are_what_their_estimates_give() {
 }
 
 fn refused(edit: impl Fn(&str) -> String, field: &str) {
-    let text = edit(helideck::model::SH2F_TOML);
+    let text = edit(helideck::models::helideck::SH2F_TOML);
     let e = Aircraft::from_toml_str(&text).expect_err("the edited file must be refused");
     println!("{e}");
     assert!(e.field.starts_with(field), "error names `{}`, expected `{field}`: {e}", e.field);
@@ -474,7 +474,7 @@ fn malformed_or_impossible_data_files_are_refused_naming_the_field() {
         "rotor.stopped.table",
     );
     refused(|t| t.replacen("[air]", "[air]\nhumidity = 0.5", 1), "air");
-    let broken = format!("{}\n[[[broken", helideck::model::SH2F_TOML);
+    let broken = format!("{}\n[[[broken", helideck::models::helideck::SH2F_TOML);
     let e = Aircraft::from_toml_str(&broken).expect_err("a syntax error is refused");
     let last_line = broken.lines().count();
     assert!(e.field.contains(&format!("line {last_line}")), "a syntax error names its line: {e}");
@@ -492,13 +492,17 @@ fn gravity_and_inertia_h(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> (Vect
     let a_cg = deck.accel_deck_mps2 + alpha.cross(&r_s) + omega.cross(&omega.cross(&r_s));
     let (c, s) = (cfg.heading_rad.cos(), cfg.heading_rad.sin());
     let d_to_h = |v: Vector3<f64>| Vector3::new(c * v.x + s * v.y, -s * v.x + c * v.y, v.z);
-    let force = ac.weight_n * d_to_h(g_d - a_cg / helideck::model::STANDARD_GRAVITY);
+    let force = ac.weight_n * d_to_h(g_d - a_cg / helideck::models::helideck::STANDARD_GRAVITY);
     let moment = -(ac.inertia_matrix() * d_to_h(alpha));
     (force, moment)
 }
 
 /// The reported state seen from the deck side: the reported wheel forces of `out` at the gear points.
-fn reported_totals(ac: &Aircraft, cfg: &Config, out: &helideck::model::Assessment) -> (Vector3<f64>, Vector3<f64>) {
+fn reported_totals(
+    ac: &Aircraft,
+    cfg: &Config,
+    out: &helideck::models::helideck::Assessment,
+) -> (Vector3<f64>, Vector3<f64>) {
     let gears = ac.gears(cfg.tail_wheel_locked);
     let f: Vector3<f64> = out.gear_forces().iter().sum();
     let m: Vector3<f64> = gears.as_slice().iter().zip(&out.gear_force_n).map(|(g, f)| g.point_m.cross(f)).sum();

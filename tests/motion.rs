@@ -2,7 +2,7 @@
 //! heading trends, analytic derivatives, deck-point kinematics, and the `helideck motion` command
 //! (columns, units, reproducibility, refused options).
 
-use helideck::analysis::motion::{
+use helideck::models::shipmotion::{
     DeckMotion, FRIGATE_TOML, MotionGenerator, Seaway, ShipModel, Spreading, Synthesis, predict, significant_amplitude,
     spot_acceleration,
 };

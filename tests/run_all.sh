@@ -98,9 +98,8 @@ fi
 "$VENV/bin/python" -c 'import fmpy, libcosimpy.CosimExecution, ecospy, pytest; print("fmpy", fmpy.__version__, "| pytest", pytest.__version__)'
 
 section "build"
+# the command line and both FMU binaries (the workspace members src/fmus/*), in one target folder
 cargo build --release --locked
-# the second FMU binary, in its own target folder (src/fmus/shipmotion; Cargo.toml says why)
-cargo build --release --locked -p shipmotion --target-dir target/shipmotion
 
 section "lint"
 cargo fmt --check
@@ -115,7 +114,7 @@ done
 ls -l target/fmu/helideck.fmu target/fmu/shipmotion.fmu target/ssp/helideck-frigate.ssp
 # an FMU per shipped aircraft file (tests/python/test_fmpy_aircraft.py packages its own copies too)
 for aircraft in sh60b nh90; do
-    cargo run --release --locked -- package --aircraft "src/model/data/$aircraft.toml"
+    cargo run --release --locked -- package --aircraft "src/models/helideck/data/$aircraft.toml"
     for f in "target/fmu/$aircraft.fmu" "target/ssp/$aircraft-frigate.ssp"; do
         test -s "$f" || { echo "package --aircraft wrote no $f"; exit 1; }
     done
@@ -158,7 +157,7 @@ section "standalone"
 # A clone with nothing beside it (no ../shared, no .venv, no target/) must pass the Rust part of this test
 # command and run `helideck report` with its built-in reference data. It tests the committed HEAD: commit
 # first. CARGO_TARGET_DIR reuses this checkout's compiled dependencies (the crate itself recompiles, and its
-# unhashed outputs, target/release/helideck and libhelideck.so, are then the clone's build of HEAD).
+# unhashed outputs, target/release/helideck and lib*_fmu.so, are then the clone's build of HEAD).
 ALONE=$(mktemp -d "${TMPDIR:-/tmp}/helideck-standalone.XXXXXX")
 git clone -q --no-local "$ROOT" "$ALONE/helideck"
 git -C "$ALONE/helideck" log -1 --format='cloned %h %s'

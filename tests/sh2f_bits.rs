@@ -12,7 +12,7 @@
 mod common;
 
 use common::Lcg;
-use helideck::model::{Aircraft, Config, DeckState, RotorState, assess, limit_angles};
+use helideck::models::helideck::{Aircraft, Config, DeckState, RotorState, assess, limit_angles};
 use nalgebra::Vector3;
 
 struct Fnv(u64);

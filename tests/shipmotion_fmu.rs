@@ -1,4 +1,4 @@
-//! The shipmotion FMU (src/fmi/shipmotion.rs over the generic FMI layer; the cdylib of src/fmus/shipmotion)
+//! The shipmotion FMU (src/models/shipmotion/fmu.rs over the generic FMI layer; the cdylib of src/fmus/shipmotion)
 //! through its real C ABI: its records equal `helideck motion`'s bit for bit at the same times for the same
 //! seed and parameters, at the motion file's 1/3 s step and at the system's 0.1 s step; the relative wind
 //! is the vector sum of the true wind and the ship's speed; and the misuse rows of the README hold for it
@@ -10,8 +10,8 @@ mod common;
 
 use common::fmu::Instance;
 use common::{helideck, read_numeric_csv, scratch_file, ship_instance};
-use helideck::fmi::shipmotion::{GUID, vr};
-use helideck::fmi::types::*;
+use helideck::fmi::fmi2::types::*;
+use helideck::models::shipmotion::fmu::{GUID, vr};
 use std::ffi::CString;
 use std::ptr::null_mut;
 
@@ -280,7 +280,7 @@ fn another_models_instance_pointer_and_a_wrong_guid_are_refused() {
     assert_eq!(unsafe { (ship_lib.api.fmi2DoStep)(helo.c, 0.0, 0.1, fmi2True) }, fmi2Error);
     assert_eq!(helo.initialize(), fmi2OK, "the helideck instance is untouched");
     // helideck's GUID is not shipmotion's
-    match Instance::new(ship_lib, "wrong", helideck::fmi::GUID, &common::resources_uri(), true) {
+    match Instance::new(ship_lib, "wrong", helideck::models::helideck::fmu::GUID, &common::resources_uri(), true) {
         Ok(_) => panic!("shipmotion accepted helideck's GUID"),
         Err(e) => assert!(e.contains("does not match") && e.contains(GUID), "{e}"),
     }

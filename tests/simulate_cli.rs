@@ -3,9 +3,9 @@
 //! at the `thresholds` angles; wind brings sliding earlier), the summary's counts, and that bad files
 //! are refused naming the file, line and column.
 
-use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{Sample, run, run_parallel};
-use helideck::model::{Aircraft, Config, DeckState, StepSettings, assess};
+use helideck::models::helideck::{Aircraft, Config, DeckState, StepSettings, assess};
+use helideck::models::shipmotion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
@@ -336,8 +336,8 @@ fn chunked_parallel_run_equals_the_sequential_run_bit_for_bit() {
             config: cfg,
             differentiate_angles,
             limits: true,
-            mode: helideck::model::Mode::QuasiSteady,
-            edges: helideck::model::DeckEdges::FRIGATE,
+            mode: helideck::models::helideck::Mode::QuasiSteady,
+            edges: helideck::models::helideck::DeckEdges::FRIGATE,
         };
         let a = run(&ac, &settings, &samples, |_| {}).unwrap();
         let b = run_parallel(&ac, &settings, &samples, 23, &|_| {}).unwrap();

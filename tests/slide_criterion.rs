@@ -5,10 +5,10 @@
 mod common;
 
 use common::{Lcg, instance};
-use helideck::fmi::types::*;
-use helideck::fmi::variables::vr;
-use helideck::model::slide::{TyreHold, hold_factor};
-use helideck::model::{Aircraft, Config, DeckState, SlideCriterion, limit_angles};
+use helideck::fmi::fmi2::types::*;
+use helideck::models::helideck::fmu::variables::vr;
+use helideck::models::helideck::slide::{TyreHold, hold_factor};
+use helideck::models::helideck::{Aircraft, Config, DeckState, SlideCriterion, limit_angles};
 use nalgebra::{Vector2, Vector3};
 
 /// The power of the load over the friction dissipated, for one rigid in-plane motion (twist) `d =
@@ -123,7 +123,7 @@ fn at_heading_90_the_sh2f_slides_when_its_mains_alone_no_longer_hold_the_fore_af
         ..Config::reference(ac.friction_efficiency)
     };
     let phi = limit_angles(&ac, &cfg, &DeckState::default(), None).slide_roll_rad;
-    let out = helideck::model::assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
+    let out = helideck::models::helideck::assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
     let mains = out.gear_forces()[0].z + out.gear_forces()[1].z;
     let eta_mu = cfg.friction_efficiency * cfg.friction;
     let along = ac.weight_n * phi.abs().sin();

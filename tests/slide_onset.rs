@@ -10,7 +10,7 @@ mod common;
 
 use common::layouts::{four_wheel_text, load, skids_text, tricycle_text};
 use common::{Ramp, RampAxis, dynamic_first_gross_slide};
-use helideck::model::{Aircraft, Config, NH90_TOML, SH60B_TOML, SlideCriterion, assess};
+use helideck::models::helideck::{Aircraft, Config, NH90_TOML, SH60B_TOML, SlideCriterion, assess};
 
 /// The ramp rate, 0.05 deg/s: slow against the gear's modes (the helicopter follows the deck
 /// quasi-statically to within a few hundredths of a degree).

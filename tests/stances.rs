@@ -8,8 +8,8 @@ mod common;
 
 use common::helideck;
 use common::layouts::{H_M, four_wheel_nh90_text, four_wheel_text, load, skids_text};
-use helideck::model::equilibrium::{Blocks, MAX_STANCE_ROTATION_RAD};
-use helideck::model::{
+use helideck::models::helideck::equilibrium::{Blocks, MAX_STANCE_ROTATION_RAD};
+use helideck::models::helideck::{
     Aircraft, Config, Criterion, DeckState, Prepared, Side, Status, assess, first_root, limit_angles,
 };
 
@@ -30,7 +30,7 @@ fn finite(v: &[f64]) -> bool {
 }
 
 /// The rolls (0.1-deg steps from 0 to 45 deg on `side`, sign +1 starboard down) and the assessment at each.
-fn sweep(ac: &Aircraft, cfg: &Config, wind_mps: f64, sign: f64) -> Vec<(f64, helideck::model::Assessment)> {
+fn sweep(ac: &Aircraft, cfg: &Config, wind_mps: f64, sign: f64) -> Vec<(f64, helideck::models::helideck::Assessment)> {
     (0..=450)
         .map(|i| {
             let roll = sign * f64::to_radians(i as f64 * 0.1);
@@ -187,7 +187,7 @@ fn limit_angles_are_finite_and_agree_with_the_sweep() {
             assert!(lim.slide_roll_rad.is_finite() && lim.liftoff_roll_rad.is_finite(), "{name}: {lim:?}");
             let sign = lim.liftoff_roll_rad.signum();
             let rows = sweep(&ac, &cfg, wind, sign);
-            let first = |f: &dyn Fn(&helideck::model::Assessment) -> bool| {
+            let first = |f: &dyn Fn(&helideck::models::helideck::Assessment) -> bool| {
                 rows.iter().find(|(_, a)| f(a)).map(|(r, _)| *r).unwrap_or(f64::NAN)
             };
             let step = f64::to_radians(0.1);

@@ -3,7 +3,7 @@
 //! parameters by Levenberg-Marquardt on tolerance-normalised residuals.
 
 use crate::analysis::thresholds::{ThresholdPoint, thresholds};
-use crate::model::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
+use crate::models::helideck::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
 use nalgebra::{DMatrix, DVector, Vector3};
 
 // The reference tables are in pounds and knots.

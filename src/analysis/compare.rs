@@ -2,7 +2,7 @@
 //! sections 5 and 10): the comparison an analyst makes before choosing a securing state for a given
 //! helicopter on a given ship. Pure functions; the chart is `helideck compare`.
 
-use crate::model::{Aircraft, Config, DeckState, SEARCH_BOUND_RAD, Side, assess, limit_angles};
+use crate::models::helideck::{Aircraft, Config, DeckState, SEARCH_BOUND_RAD, Side, assess, limit_angles};
 
 /// One point of a curve: both limit angles (signed, either side, the FMU's `limit.*` with its tie rule),
 /// the roll at which a lashing reaches its breaking load (lashed only), and the allowable roll, the
@@ -91,7 +91,7 @@ pub fn allowable_vs_wind(ac: &Aircraft, cfg: &Config, direction_rad: f64, speeds
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::SHIPPED;
+    use crate::models::helideck::SHIPPED;
 
     #[test]
     fn lashing_raises_the_allowable_roll_of_every_shipped_aircraft_at_every_wind() {

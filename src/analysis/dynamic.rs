@@ -6,7 +6,7 @@
 //! reader of the CSV gets the same numbers.
 
 use super::simulate::{Record, Sample, SampleError, step_size};
-use crate::model::{Aircraft, Mode, Status, StepSettings, Stepper};
+use crate::models::helideck::{Aircraft, Mode, Status, StepSettings, Stepper};
 
 /// The time a record stands for: its communication step (up to the next record; the last one as long as
 /// the one before it), s.

@@ -7,15 +7,15 @@
 //! toward starboard, so it loads the starboard-down side.
 //!
 //! Each grid point is the first roots of both criteria on each side ([`first_roots`], equal to
-//! [`crate::model::first_root`] per criterion and side), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
+//! [`crate::models::helideck::first_root`] per criterion and side), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
 //! the order of evaluation or the number of threads. Points are evaluated in parallel with rayon.
 
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
-use crate::model::{Aircraft, Config, DeckState, Side, first_roots};
+use crate::models::helideck::{Aircraft, Config, DeckState, Side, first_roots};
 #[cfg(test)]
-use crate::model::{Criterion, first_root};
+use crate::models::helideck::{Criterion, first_root};
 
 /// The polar grid: `directions` equally spaced from 0 (wind from ahead) round the full circle, and `speeds`
 /// equally spaced from 0 to `max_speed_mps` inclusive.

@@ -1,8 +1,8 @@
 //! The estimated aerodynamic tables of the shipped data files, written out as TOML so that the numbers in
-//! `src/model/data/{sh2f,sh60b,nh90}.toml` are regenerated from their stated estimate, never typed by hand
+//! `src/models/helideck/data/{sh2f,sh60b,nh90}.toml` are regenerated from their stated estimate, never typed by hand
 //! (`helideck estimate-tables --aircraft NAME` prints them; a test checks the shipped files against them).
 
-use crate::model::{AeroTable, FoldedEstimate, StripEstimate};
+use crate::models::helideck::{AeroTable, FoldedEstimate, StripEstimate};
 
 /// Azimuth step of the generated tables, deg.
 pub const TABLE_STEP_DEG: f64 = 5.0;
@@ -40,7 +40,7 @@ pub fn table_toml(header: &str, origin: &str, table: &AeroTable) -> String {
     s
 }
 
-/// Names of the shipped data files (`src/model/data/<name>.toml`) whose rotor tables are estimated.
+/// Names of the shipped data files (`src/models/helideck/data/<name>.toml`) whose rotor tables are estimated.
 pub const AIRCRAFT_NAMES: [&str; 3] = ["sh2f", "sh60b", "nh90"];
 
 /// The stopped- and folded-rotor estimates of a shipped data file, by its name ([`AIRCRAFT_NAMES`]).
@@ -75,9 +75,9 @@ mod tests {
     /// The shipped files, read as plain TOML (not through `Aircraft`), by name.
     fn shipped(name: &str) -> &'static str {
         match name {
-            "sh2f" => include_str!("../model/data/sh2f.toml"),
-            "sh60b" => include_str!("../model/data/sh60b.toml"),
-            "nh90" => include_str!("../model/data/nh90.toml"),
+            "sh2f" => include_str!("../models/helideck/data/sh2f.toml"),
+            "sh60b" => include_str!("../models/helideck/data/sh60b.toml"),
+            "nh90" => include_str!("../models/helideck/data/nh90.toml"),
             _ => panic!("no shipped file {name}"),
         }
     }

@@ -6,6 +6,5 @@ pub mod compare;
 pub mod dynamic;
 pub mod envelope;
 pub mod estimates;
-pub mod motion;
 pub mod simulate;
 pub mod thresholds;

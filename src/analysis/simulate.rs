@@ -2,7 +2,7 @@
 //! steps it (one quasi-steady assessment per sample, the limit search seeded by the previous step), and the summary
 //! an analyst reads (first slide, first lift-off, time at risk, minimum margins, events per hour).
 
-use crate::model::{Aircraft, DeckState, Status, StepError, StepOutputs, StepResult, StepSettings, Stepper};
+use crate::models::helideck::{Aircraft, DeckState, Status, StepError, StepOutputs, StepResult, StepSettings, Stepper};
 
 /// One input sample: time and the FMU inputs held from it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,7 +115,7 @@ pub fn run_parallel(
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<Vec<Record>, SampleError> {
     use rayon::prelude::*;
-    if matches!(settings.mode, crate::model::Mode::Dynamic(_)) {
+    if matches!(settings.mode, crate::models::helideck::Mode::Dynamic(_)) {
         // the motion carries from step to step: one chunk
         return run(ac, settings, samples, progress);
     }

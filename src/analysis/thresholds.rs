@@ -1,7 +1,9 @@
 //! Threshold rolls for one condition: the ship roll at which the helicopter starts to slide and at which a
 //! wheel lifts, each with the helicopter's roll and wheel loads there (the reference analysis's tables).
 
-use crate::model::{Aircraft, Config, Criterion, DeckState, MAX_GEAR, MAX_LASHING, Side, assess, first_root};
+use crate::models::helideck::{
+    Aircraft, Config, Criterion, DeckState, MAX_GEAR, MAX_LASHING, Side, assess, first_root,
+};
 
 /// The state at one threshold.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,7 +2,7 @@
 //! and lashed, as one line chart (PNG) and a CSV. The physics is `analysis::compare`.
 
 use helideck::analysis::compare::allowable_vs_wind;
-use helideck::model::Config;
+use helideck::models::helideck::Config;
 use std::path::PathBuf;
 
 use super::linechart::{self, BLACK_INK, BLUE, Figure, GREEN, Line, Panel, VERMILION};

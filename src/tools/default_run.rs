@@ -9,8 +9,10 @@
 
 use std::path::Path;
 
-use helideck::fmi::types::fmi2OK;
-use helideck::fmi::variables::{Causality, DEFAULT_STEP_SIZE, GUID, MODEL_IDENTIFIER, VARIABLES, VarType, vr};
+use helideck::fmi::fmi2::types::fmi2OK;
+use helideck::models::helideck::fmu::variables::{
+    Causality, DEFAULT_STEP_SIZE, GUID, MODEL_IDENTIFIER, VARIABLES, VarType, vr,
+};
 
 use super::ToolError;
 use super::fmu::{Instance, Library, file_uri};
@@ -51,6 +53,7 @@ struct Onset {
 }
 
 pub fn run() -> Result<(), ToolError> {
+    package::build_fmu_binaries()?;
     let library = package::locate_library()?;
     let dir = package::fmu_dir();
     let fmu = dir.join(format!("{MODEL_IDENTIFIER}.fmu"));

@@ -52,7 +52,7 @@ fn write(target: &mut Target, draw: impl FnOnce(&Area<'_>) -> Result<(), Box<dyn
     })
 }
 
-fn dyn_of(o: &Record) -> helideck::model::DynamicReport {
+fn dyn_of(o: &Record) -> helideck::models::helideck::DynamicReport {
     o.result.dynamic.expect("a dynamic-mode record")
 }
 

@@ -3,7 +3,7 @@
 
 use clap::ValueEnum;
 use helideck::analysis::envelope::{Envelope, Grid, Limiter, SideChoice, envelope};
-use helideck::model::Side;
+use helideck::models::helideck::Side;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -97,7 +97,11 @@ fn deg(v: Option<f64>) -> String {
 }
 
 /// The condition in one line (chart subtitle, CSV header comment).
-pub fn condition_line(c: &ConditionArgs, ac: &helideck::model::Aircraft, cfg: &helideck::model::Config) -> String {
+pub fn condition_line(
+    c: &ConditionArgs,
+    ac: &helideck::models::helideck::Aircraft,
+    cfg: &helideck::models::helideck::Config,
+) -> String {
     format!(
         "friction {} (eta {:.3}), rotor {}, heading on deck {} deg, {}, lateral accel {} g, vertical accel {} g, {:.0} lbf",
         c.friction,

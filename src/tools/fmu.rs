@@ -3,7 +3,7 @@
 //! scenario of `helideck` runs the packaged FMU through it, and the ABI tests and benchmarks include
 //! this file (`#[path]`), so there is one loader.
 //!
-//! Self-contained on purpose (std, libc and `helideck::fmi::types` only).
+//! Self-contained on purpose (std, libc and `helideck::fmi::fmi2::types` only).
 //!
 //! The logger it hands the FMU is declared with six fixed arguments `(env, instance, status,
 //! category, format, arg)`: the FMU's logger type is variadic, and on Linux x86_64 and aarch64 a
@@ -11,7 +11,7 @@
 //! a format other than `"%s"` is recorded verbatim.
 #![allow(dead_code, non_snake_case)]
 
-use helideck::fmi::types::*;
+use helideck::fmi::fmi2::types::*;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
 use std::sync::Mutex;

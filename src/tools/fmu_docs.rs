@@ -1,5 +1,5 @@
 //! The FMU's documentation (`documentation/index.html`) and the README's variable table, both
-//! generated from the aircraft's variable table (`helideck::fmi::Table`, derived from the table
+//! generated from the aircraft's variable table (`helideck::models::helideck::fmu::Table`, derived from the table
 //! modelDescription.xml generates; the README's is the built-in SH-2F's). The misuse table is the README's "FMU behaviour under misuse" section,
 //! taken in at compile time, so it too exists once.
 //!
@@ -7,9 +7,9 @@
 //! that the README's table is current.
 #![allow(dead_code)]
 
-use helideck::fmi::shipmotion;
-use helideck::fmi::variables::{Causality, DEFAULT_STEP_SIZE, DisplayUnits, UNITS, Value};
-use helideck::fmi::{DEFAULT_RESOURCE, Table, TableVariable};
+use helideck::models::helideck::fmu::variables::{Causality, DEFAULT_STEP_SIZE, DisplayUnits, UNITS, Value};
+use helideck::models::helideck::fmu::{DEFAULT_RESOURCE, Table, TableVariable};
+use helideck::models::shipmotion::fmu as shipmotion;
 
 /// The README, as compiled in.
 pub const README: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"));
@@ -273,13 +273,15 @@ pub fn index_html_for(table: &Table, resource: &str, glibc: Option<&str>, win64:
             html_escape(&table.lashing_names.join(", "))
         )
     };
-    let sh2f = table.guid == helideck::fmi::variables::GUID;
+    let sh2f = table.guid == helideck::models::helideck::fmu::variables::GUID;
     let eta = if sh2f {
         "friction-utilisation factor fitted to the reference data"
     } else {
         "friction-utilisation factor from the aircraft data file"
     };
-    let criterion = if table.start_values().integer[helideck::fmi::variables::slot::SLIDE_CRITERION] == 1 {
+    let criterion = if table.start_values().integer[helideck::models::helideck::fmu::variables::slot::SLIDE_CRITERION]
+        == 1
+    {
         "by default the slide criterion is lumped over the gear, |F_xy| against eta mu N (<code>slide.criterion</code> = 2 \
          judges each tyre within its own capacity and law)"
     } else {
@@ -370,7 +372,7 @@ tip-over is latched when the c.g. passes the line of the wheels still on the dec
         lashings = lashings,
         resource = resource,
         frames = FRAMES_HTML,
-        size = helideck::fmi::SERIALIZED_STATE_SIZE,
+        size = helideck::models::helideck::fmu::SERIALIZED_STATE_SIZE,
         step = DEFAULT_STEP_SIZE,
         guid = table.guid,
         inputs = count(Causality::Input),

@@ -63,7 +63,7 @@ impl From<std::io::Error> for ToolError {
 /// that is not a file; a file that cannot be read, or is not UTF-8, is refused (exit 2) naming it.
 fn aircraft_text(p: &std::path::Path) -> Result<std::borrow::Cow<'static, str>, ToolError> {
     if !p.exists() {
-        if let Some((_, text)) = helideck::model::SHIPPED.iter().find(|(n, _)| p.as_os_str() == *n) {
+        if let Some((_, text)) = helideck::models::helideck::SHIPPED.iter().find(|(n, _)| p.as_os_str() == *n) {
             return Ok(std::borrow::Cow::Borrowed(text));
         }
     }
@@ -75,24 +75,24 @@ fn aircraft_text(p: &std::path::Path) -> Result<std::borrow::Cow<'static, str>, 
 
 /// Reads an aircraft data file, or the built-in SH-2F when `path` is `None`; a shipped name (`sh2f`, `sh60b`,
 /// `nh90`) that is not a file reads the shipped data.
-pub fn load_aircraft(path: Option<&std::path::Path>) -> Result<helideck::model::Aircraft, ToolError> {
+pub fn load_aircraft(path: Option<&std::path::Path>) -> Result<helideck::models::helideck::Aircraft, ToolError> {
     match path {
-        None => Ok(helideck::model::Aircraft::sh2f()),
-        Some(p) => helideck::model::Aircraft::from_toml_str(&aircraft_text(p)?)
+        None => Ok(helideck::models::helideck::Aircraft::sh2f()),
+        Some(p) => helideck::models::helideck::Aircraft::from_toml_str(&aircraft_text(p)?)
             .map_err(|e| ToolError::input(format!("{}: {e}", p.display()))),
     }
 }
 
 /// The variable table of the FMU for an aircraft data file (or shipped name, as [`load_aircraft`]), or the
 /// built-in SH-2F's when `path` is `None` (the columns of `helideck simulate --out`).
-pub fn aircraft_table(path: Option<&std::path::Path>) -> Result<helideck::fmi::Table, ToolError> {
+pub fn aircraft_table(path: Option<&std::path::Path>) -> Result<helideck::models::helideck::fmu::Table, ToolError> {
     match path {
-        None => Ok(helideck::fmi::Table::sh2f()),
+        None => Ok(helideck::models::helideck::fmu::Table::sh2f()),
         Some(p) => {
             let text = aircraft_text(p)?;
-            let ac = helideck::model::Aircraft::from_toml_str(&text)
+            let ac = helideck::models::helideck::Aircraft::from_toml_str(&text)
                 .map_err(|e| ToolError::input(format!("{}: {e}", p.display())))?;
-            Ok(helideck::fmi::Table::new(&ac, text.as_bytes()))
+            Ok(helideck::models::helideck::fmu::Table::new(&ac, text.as_bytes()))
         }
     }
 }
@@ -100,8 +100,8 @@ pub fn aircraft_table(path: Option<&std::path::Path>) -> Result<helideck::fmi::T
 /// A model refusal in the command line's words: the option that set the quantity and its value in the
 /// option's unit (degrees, knots, g, pounds); a quantity no option sets is named by its FMU variable, as
 /// a motion file's column is.
-pub fn option_error(e: &helideck::model::InputError) -> ToolError {
-    use helideck::model::{Field, STANDARD_GRAVITY};
+pub fn option_error(e: &helideck::models::helideck::InputError) -> ToolError {
+    use helideck::models::helideck::{Field, STANDARD_GRAVITY};
     let (name, value) = match e.field {
         Field::Friction => ("--friction", e.value),
         Field::FrictionEfficiency => ("--friction-efficiency", e.value),
@@ -112,7 +112,7 @@ pub fn option_error(e: &helideck::model::InputError) -> ToolError {
         Field::ShipAccelY => ("--lat-accel-g", e.value / STANDARD_GRAVITY),
         Field::ShipAccelZ => ("--vert-accel-g", e.value / STANDARD_GRAVITY),
         Field::Mass => ("--weight-lbf", units::n_to_lbf(e.value * STANDARD_GRAVITY)),
-        other => (helideck::fmi::binding::variable(other).name, e.value),
+        other => (helideck::models::helideck::fmu::binding::variable(other).name, e.value),
     };
     let what = e.field.describe().split(" (").next().unwrap_or_default();
     ToolError::input(format!("option {name} {value}: refused, expected {} ({what})", e.expected))

@@ -2,7 +2,7 @@
 //! to the waves (MOTION.md), written as CSV with the FMU's input names in SI units.
 
 use clap::ValueEnum;
-use helideck::analysis::motion::{
+use helideck::models::shipmotion::{
     MIN_COMPONENTS, MotionGenerator, Seaway, ShipModel, Spreading, Synthesis, predict, sea_state, significant_amplitude,
 };
 use std::io::{BufWriter, Write};
@@ -173,7 +173,7 @@ fn heading_words(beta_deg: f64) -> &'static str {
 
 pub fn run(args: &Args) -> Result<(), ToolError> {
     if args.print_ship {
-        return output::print(helideck::analysis::motion::FRIGATE_TOML);
+        return output::print(helideck::models::shipmotion::FRIGATE_TOML);
     }
     let r = args.resolve()?;
     // The output checked and staged before any work; renamed into place once written.
@@ -202,7 +202,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     let max_roll = record.iter().map(|m| m.roll_rad.abs()).fold(0.0, f64::max);
     let max_ay = record.iter().map(|m| m.accel_spot_mps2.y.abs()).fold(0.0, f64::max);
     let max_az = record.iter().map(|m| m.accel_spot_mps2.z.abs()).fold(0.0, f64::max);
-    let g = helideck::model::STANDARD_GRAVITY;
+    let g = helideck::models::helideck::STANDARD_GRAVITY;
     let mut text = String::new();
     text += &format!(
         "{}: Hs {} m, Tp {} s (Bretschneider), waves at {} deg ({}), {}; {} at {:.1} kt; {} components, seed {}\n",

@@ -2,8 +2,9 @@
 //! holding
 //!
 //! - `modelDescription.xml`: modelDescription/modelDescription.xml, byte for byte (with `--aircraft FILE`:
-//!   the one `helideck::fmi::model_description_xml` writes for that file's variable table);
-//! - `binaries/linux64/helideck.so`: the cdylib cargo builds next to this binary (`libhelideck.so`);
+//!   the one `helideck::models::helideck::fmu::model_description_xml` writes for that file's variable table);
+//! - `binaries/linux64/helideck.so`: the cdylib of src/fmus/helideck, which `cargo build --release` writes
+//!   next to this program (`libhelideck_fmu.so`; run through `cargo run`, this command builds it first);
 //! - `binaries/win64/helideck.dll` with `--win64 FILE`: the same library cross-built for Windows x86_64
 //!   (`bash build/win64.sh` builds it and packages both);
 //! - `resources/sh2f.toml`: the aircraft data file the FMU loads at instantiation (with `--aircraft FILE`:
@@ -19,7 +20,7 @@
 //!
 //! Without `--out` and `--library` it also writes the system (docs/INTERFACE.md, "Second FMU and the
 //! system"): `target/fmu/shipmotion.fmu` (modelDescription/shipmotion.xml, `binaries/linux64/shipmotion.so`,
-//! the cdylib [`SHIPMOTION_BUILD`] builds in `target/shipmotion/release`, `binaries/win64/shipmotion.dll`
+//! the cdylib of src/fmus/shipmotion beside this program (`libshipmotion_fmu.so`), `binaries/win64/shipmotion.dll`
 //! with `--ship-win64 FILE`, and `documentation/index.html`) and `target/ssp/helideck-frigate.ssp`
 //! ([`super::ssp`]: SystemStructure.ssd and both FMUs); with `--aircraft FILE`, `target/ssp/<file
 //! stem>-frigate.ssp` holding `<file stem>.fmu`, its connectors that aircraft's.
@@ -27,9 +28,11 @@
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
 
-use helideck::fmi::shipmotion;
-use helideck::fmi::{AIRCRAFT_RESOURCE, DEFAULT_RESOURCE, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, Table};
-use helideck::model::SH2F_TOML;
+use helideck::models::helideck::SH2F_TOML;
+use helideck::models::helideck::fmu::{
+    AIRCRAFT_RESOURCE, DEFAULT_RESOURCE, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, Table,
+};
+use helideck::models::shipmotion::fmu as shipmotion;
 use zip::write::SimpleFileOptions;
 
 use super::ToolError;
@@ -46,7 +49,7 @@ pub struct Args {
     /// the file's gear and lashings, and the file ships as resources/aircraft.toml [default: the built-in SH-2F]
     #[arg(long, value_name = "FILE")]
     pub aircraft: Option<PathBuf>,
-    /// The FMU binary to ship [libhelideck.so beside this program]
+    /// The FMU binary to ship [libhelideck_fmu.so beside this program]
     #[arg(long, value_name = "FILE")]
     pub library: Option<PathBuf>,
     /// Also ship this Windows x86_64 DLL as binaries/win64/helideck.dll (`bash build/win64.sh` cross-builds it)
@@ -86,28 +89,61 @@ pub fn fmu_dir() -> PathBuf {
     target_dir().join("fmu")
 }
 
-/// The cdylib cargo built beside this program: `target/<profile>/libhelideck.so`.
+/// The helideck FMU binary cargo built beside this program: `target/<profile>/libhelideck_fmu.so`.
 pub fn locate_library() -> Result<PathBuf, ToolError> {
-    locate_named_library(MODEL_IDENTIFIER, "cargo build --release")
+    locate_fmu_binary(MODEL_IDENTIFIER)
 }
 
-/// How the shipmotion binary is built: in its own target folder, since building it also writes a
-/// `libhelideck.so` without helideck's exports (it links this crate without its `exports` feature).
-pub const SHIPMOTION_BUILD: &str = "cargo build --release -p shipmotion --target-dir target/shipmotion";
-
-/// `target/shipmotion/release/libshipmotion.so` (or one beside this program).
+/// The shipmotion FMU binary cargo built beside this program: `target/<profile>/libshipmotion_fmu.so`.
 pub fn locate_shipmotion() -> Result<PathBuf, ToolError> {
-    let file = format!("lib{}.so", shipmotion::MODEL_IDENTIFIER);
-    let own = target_dir().join("shipmotion").join("release").join(&file);
-    if own.is_file() {
-        return Ok(own);
-    }
-    locate_named_library(shipmotion::MODEL_IDENTIFIER, SHIPMOTION_BUILD)
+    locate_fmu_binary(shipmotion::MODEL_IDENTIFIER)
 }
 
-/// The cdylib `lib<identifier>.so` cargo built beside this program; `build` says how to build it.
-pub fn locate_named_library(identifier: &str, build: &str) -> Result<PathBuf, ToolError> {
-    let file = format!("lib{identifier}.so");
+/// The workspace member of a model's FMU binary (src/fmus/<identifier>), and its cdylib's file name.
+pub fn fmu_member(identifier: &str) -> (String, String) {
+    (format!("{identifier}-fmu"), format!("lib{identifier}_fmu.so"))
+}
+
+/// The command that builds every FMU binary and this program, in one target folder.
+pub const BUILD: &str = "cargo build --release";
+
+/// Brings the FMU binaries beside this program up to date when it runs under cargo (`cargo run --release
+/// -- package`: cargo names itself in `CARGO` and the package in `CARGO_MANIFEST_DIR`), so a fresh clone
+/// packages with that one command; elsewhere (an installed program) the binaries must be there already.
+pub fn build_fmu_binaries() -> Result<(), ToolError> {
+    let (Some(cargo), Some(manifest)) = (std::env::var_os("CARGO"), std::env::var_os("CARGO_MANIFEST_DIR")) else {
+        return Ok(());
+    };
+    let exe = std::env::current_exe().map_err(|e| ToolError::new(format!("cannot locate this program: {e}")))?;
+    let profile = exe.parent().and_then(Path::file_name).and_then(|p| p.to_str()).unwrap_or("release").to_string();
+    let mut cmd = std::process::Command::new(cargo);
+    cmd.arg("build").current_dir(manifest);
+    match profile.as_str() {
+        "debug" => {}
+        "release" => {
+            cmd.arg("--release");
+        }
+        other => {
+            cmd.args(["--profile", other]);
+        }
+    }
+    for id in [MODEL_IDENTIFIER, shipmotion::MODEL_IDENTIFIER] {
+        cmd.args(["-p", &fmu_member(id).0]);
+    }
+    if std::env::var_os("CARGO_TARGET_DIR").is_none() {
+        cmd.arg("--target-dir").arg(target_dir());
+    }
+    let status =
+        cmd.status().map_err(|e| ToolError::new(format!("cannot run cargo to build the FMU binaries: {e}")))?;
+    if !status.success() {
+        return Err(ToolError::new(format!("building the FMU binaries failed ({status}): run `{BUILD}` and see why")));
+    }
+    Ok(())
+}
+
+/// The cdylib of a model's FMU member beside this program (`lib<identifier>_fmu.so`).
+pub fn locate_fmu_binary(identifier: &str) -> Result<PathBuf, ToolError> {
+    let file = fmu_member(identifier).1;
     let exe = std::env::current_exe().map_err(|e| ToolError::new(format!("cannot locate this program: {e}")))?;
     let dir = exe.parent().map(Path::to_path_buf).unwrap_or_default();
     let mut candidates = vec![dir.join(&file)];
@@ -115,12 +151,10 @@ pub fn locate_named_library(identifier: &str, build: &str) -> Result<PathBuf, To
         if let Some(up) = dir.parent() {
             candidates.push(up.join(&file));
         }
-    } else {
-        candidates.push(dir.join("deps").join(&file));
     }
     candidates.into_iter().find(|p| p.is_file()).ok_or_else(|| {
         ToolError::new(format!(
-            "the FMU binary {file} is not beside {} (cargo builds it with the library: run `{build}`, or pass --library FILE)",
+            "the FMU binary {file} is not beside {}: run `{BUILD}` (it builds every FMU binary with this program), or pass --library FILE",
             exe.display()
         ))
     })
@@ -152,11 +186,11 @@ impl Content {
     pub fn for_file(path: &Path) -> Result<Content, ToolError> {
         let name = path.display();
         let text = std::fs::read_to_string(path).map_err(|e| ToolError::input(format!("--aircraft {name}: {e}")))?;
-        let ac = helideck::model::Aircraft::from_toml_str(&text)
+        let ac = helideck::models::helideck::Aircraft::from_toml_str(&text)
             .map_err(|e| ToolError::input(format!("--aircraft {name}: {e}")))?;
         let table = Table::new(&ac, text.as_bytes());
         Ok(Content {
-            model_description: helideck::fmi::model_description_xml(&table),
+            model_description: helideck::models::helideck::fmu::model_description_xml(&table),
             resource: AIRCRAFT_RESOURCE,
             aircraft_file: text,
             table,
@@ -175,6 +209,9 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         return Err(ToolError::input(
             "--ship-win64: the shipmotion FMU is packaged with the system only (no --out or --library)",
         ));
+    }
+    if args.library.is_none() || system {
+        build_fmu_binaries()?;
     }
     let library = match &args.library {
         Some(p) => p.clone(),

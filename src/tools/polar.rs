@@ -4,7 +4,7 @@
 //! Presentation only: every number comes from the [`Envelope`].
 
 use helideck::analysis::envelope::{Envelope, Limiter, SideChoice};
-use helideck::model::SEARCH_BOUND_RAD;
+use helideck::models::helideck::SEARCH_BOUND_RAD;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;
@@ -533,9 +533,9 @@ pub fn draw(
             SideChoice::Loaded => {
                 "read on the side the wind loads (starboard down for a wind from port; smaller side for head/tail wind)"
             }
-            SideChoice::Fixed(helideck::model::Side::Starboard) => "starboard side down",
-            SideChoice::Fixed(helideck::model::Side::Port) => "port side down",
-            SideChoice::Fixed(helideck::model::Side::Both) => {
+            SideChoice::Fixed(helideck::models::helideck::Side::Starboard) => "starboard side down",
+            SideChoice::Fixed(helideck::models::helideck::Side::Port) => "port side down",
+            SideChoice::Fixed(helideck::models::helideck::Side::Both) => {
                 "either side down, whichever limit is smaller (the roll amplitude allowed)"
             }
         };

@@ -9,7 +9,7 @@ use helideck::analysis::calibration::{
     REFERENCE_TABLES_CSV, REFERENCE_TABLES_PATH, ReferenceCell, compare, comparison_section, parse_reference,
 };
 use helideck::analysis::thresholds::{Thresholds, thresholds};
-use helideck::model::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
+use helideck::models::helideck::{Aircraft, Config, Criterion, DeckState, RotorState, STANDARD_GRAVITY, Side};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};

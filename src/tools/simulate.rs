@@ -3,9 +3,9 @@
 
 use clap::ValueEnum;
 use helideck::analysis::dynamic::{Comparison, DynamicSummary, compare, summarize_dynamic, touchdown_trace};
-use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, SampleError, Summary, run_parallel, summarize};
-use helideck::model::{DeckEdges, DynamicParams, Field, Mode, Plant, StepSettings, default_step_s};
+use helideck::models::helideck::{DeckEdges, DynamicParams, Field, Mode, Plant, StepSettings, default_step_s};
+use helideck::models::shipmotion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -232,7 +232,7 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
             Some(p) => format!("{}:{}", p.display(), lines[e.index]),
             None => format!("embedded case, sample {}", e.index),
         };
-        ToolError::input(format!("{where_}: {}", helideck::fmi::binding::describe_step(&e.error)))
+        ToolError::input(format!("{where_}: {}", helideck::models::helideck::fmu::binding::describe_step(&e.error)))
     };
     let progress = |done: usize| bar.inc(done as u64);
     let qs_outputs = if args.mode == RunMode::Dynamic {
@@ -367,7 +367,7 @@ fn deck_edges(text: Option<&str>) -> Result<DeckEdges, ToolError> {
 /// The dynamic parameters of `--step-size` and `--sink-rate` (`None` in quasi-steady mode), refused with
 /// exit 2 naming the option outside their declared ranges or without a dynamic run. Without `--step-size`
 /// the aircraft's default step ([`default_step_s`], the per-aircraft FMU's start value).
-fn dynamic_params(args: &Args, ac: &helideck::model::Aircraft) -> Result<Option<DynamicParams>, ToolError> {
+fn dynamic_params(args: &Args, ac: &helideck::models::helideck::Aircraft) -> Result<Option<DynamicParams>, ToolError> {
     if args.mode == RunMode::QuasiSteady {
         for (name, v) in [("--step-size", args.step_size), ("--sink-rate", args.sink_rate)] {
             if let Some(v) = v {

@@ -15,10 +15,10 @@
 //!   sea state 5 in beam seas (sea.state = 5, ship.headingToWaves = pi/2), checked here.
 
 use helideck::fmi::FmiModel;
-use helideck::fmi::model::TableVariable;
-use helideck::fmi::shipmotion;
-use helideck::fmi::variables::{Causality, Value, VarType};
-use helideck::fmi::{MODEL_DESCRIPTION_XML, Table};
+use helideck::fmi::core::model::TableVariable;
+use helideck::models::helideck::fmu::variables::{Causality, Value, VarType};
+use helideck::models::helideck::fmu::{MODEL_DESCRIPTION_XML, Table};
+use helideck::models::shipmotion::fmu as shipmotion;
 
 /// Instance names (INTERFACE.md).
 pub const SHIP: &str = "ship";

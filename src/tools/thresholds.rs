@@ -2,14 +2,16 @@
 
 use clap::ValueEnum;
 use helideck::analysis::thresholds::{ThresholdPoint, thresholds};
-use helideck::model::{Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side, SlideCriterion, Tyre};
+use helideck::models::helideck::{
+    Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side, SlideCriterion, Tyre,
+};
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
 use super::output::outln;
 use super::units::{kt_to_mps, lbf_to_n, n_to_lbf};
 use super::{ToolError, load_aircraft};
-use helideck::model::Field;
+use helideck::models::helideck::Field;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum RotorArg {
@@ -138,13 +140,13 @@ pub fn show_value(v: f64) -> String {
 }
 
 /// Refuses an option value outside the declared range of the FMU variable it feeds (modelDescription.xml
-/// min/max, [`helideck::model::BOUNDS`]), stated in the option's unit: `si_per_unit` converts the option's
+/// min/max, [`helideck::models::helideck::BOUNDS`]), stated in the option's unit: `si_per_unit` converts the option's
 /// value to the variable's SI value. Exit 2, naming the option, the value and the range.
 pub fn check_option(option: &str, value: f64, field: Field, si_per_unit: f64, unit: &str) -> Result<(), ToolError> {
-    let b = helideck::model::bound(field).ok_or_else(|| {
+    let b = helideck::models::helideck::bound(field).ok_or_else(|| {
         ToolError::new(format!("{option}: internal fault, {} has no declared range", field.describe()))
     })?;
-    let variable = helideck::fmi::binding::variable(field).name;
+    let variable = helideck::models::helideck::fmu::binding::variable(field).name;
     let si = value * si_per_unit;
     if !(value.is_finite() && si >= b.min && si <= b.max) {
         let show = |x: f64| format!("{}", (x / si_per_unit * 1e6).round() / 1e6);
@@ -163,8 +165,8 @@ pub fn check_option(option: &str, value: f64, field: Field, si_per_unit: f64, un
 impl ConditionArgs {
     /// The aircraft, configuration and (level, calm) deck state the options describe. Every option is
     /// checked against the range of the FMU variable it feeds; a weight at or above the gear's stability
-    /// limit is refused and one past [`helideck::model::STABILITY_WARNING_FRACTION`] of it warned about.
-    pub fn resolve(&self) -> Result<(helideck::model::Aircraft, Config, DeckState), ToolError> {
+    /// limit is refused and one past [`helideck::models::helideck::STABILITY_WARNING_FRACTION`] of it warned about.
+    pub fn resolve(&self) -> Result<(helideck::models::helideck::Aircraft, Config, DeckState), ToolError> {
         let deg = 1f64.to_radians();
         check_option("--friction", self.friction, Field::Friction, 1.0, "")?;
         check_option("--heading-deg", self.heading_deg, Field::Heading, deg, "deg")?;
@@ -217,7 +219,7 @@ impl ConditionArgs {
                 limit.axis.name(),
                 n_to_lbf(limit.weight_n),
                 1.0 / (1.0 - ratio),
-                100.0 * helideck::model::STABILITY_WARNING_FRACTION
+                100.0 * helideck::models::helideck::STABILITY_WARNING_FRACTION
             ));
         }
         let cfg = Config {
@@ -247,7 +249,7 @@ impl ConditionArgs {
     }
 
     /// The condition's accelerations and weight in words (the table headers).
-    pub fn describe_loads(&self, ac: &helideck::model::Aircraft) -> String {
+    pub fn describe_loads(&self, ac: &helideck::models::helideck::Aircraft) -> String {
         format!(
             "{:.0} lbf, lateral accel {} g, vertical accel {} g",
             n_to_lbf(ac.weight_n),

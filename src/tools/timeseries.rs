@@ -1,6 +1,6 @@
 //! Time-history CSV files: ship motion in (the FMU's input names, SI) and a run's outputs out. Every
 //! column name, its kind (Real, Integer, Boolean) and its unit come from the aircraft's variable table
-//! (`helideck::fmi::Table`, derived from modelDescription.xml: gear and lashing columns named after the
+//! (`helideck::models::helideck::fmu::Table`, derived from modelDescription.xml: gear and lashing columns named after the
 //! aircraft file's), mapped to the model through the FMU's own binding, so a run's CSV holds exactly what
 //! that aircraft's FMU reports.
 //!
@@ -8,12 +8,12 @@
 //! are skipped; column names may be quoted. `time` (s, increasing) is required. Reals are written in the
 //! shortest form that reads back to the same bits.
 
-use helideck::analysis::motion::DeckMotion;
 use helideck::analysis::simulate::{Record, Sample};
-use helideck::fmi::binding;
-use helideck::fmi::variables::{Causality, VARIABLES, Values, VarType, Variable};
-use helideck::fmi::{Table, TableVariable};
-use helideck::model::Field;
+use helideck::models::helideck::Field;
+use helideck::models::helideck::fmu::binding;
+use helideck::models::helideck::fmu::variables::{Causality, VARIABLES, Values, VarType, Variable};
+use helideck::models::helideck::fmu::{Table, TableVariable};
+use helideck::models::shipmotion::DeckMotion;
 use std::io::Write;
 use std::path::Path;
 

@@ -12,9 +12,9 @@
 mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helideck::fmi::types::fmi2OK;
-use helideck::fmi::variables::vr;
-use helideck::model::{Aircraft, Config, DynamicParams, Mode, StepSettings, Stepper};
+use helideck::fmi::fmi2::types::fmi2OK;
+use helideck::models::helideck::fmu::variables::vr;
+use helideck::models::helideck::{Aircraft, Config, DynamicParams, Mode, StepSettings, Stepper};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -45,7 +45,7 @@ fn bench(c: &mut Criterion) {
         differentiate_angles: false,
         limits: false,
         mode: Mode::Dynamic(DynamicParams::default()),
-        edges: helideck::model::DeckEdges::FRIGATE,
+        edges: helideck::models::helideck::DeckEdges::FRIGATE,
     };
     let mut group = c.benchmark_group("dynamic");
     group.sample_size(10);

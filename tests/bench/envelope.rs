@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use helideck::analysis::envelope::{Grid, envelope, point};
-use helideck::model::{Aircraft, Config, DeckState};
+use helideck::models::helideck::{Aircraft, Config, DeckState};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {

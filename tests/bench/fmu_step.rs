@@ -7,8 +7,8 @@
 mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helideck::fmi::types::fmi2OK;
-use helideck::fmi::variables::{VARIABLES, VarType, vr};
+use helideck::fmi::fmi2::types::fmi2OK;
+use helideck::models::helideck::fmu::variables::{VARIABLES, VarType, vr};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -49,11 +49,16 @@ fn bench(c: &mut Criterion) {
     let inst = common::instance("master");
     assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[false]), fmi2OK);
     assert_eq!(inst.initialize(), fmi2OK);
-    let inputs: Vec<u32> =
-        VARIABLES.iter().filter(|v| v.causality == helideck::fmi::variables::Causality::Input).map(|v| v.vr).collect();
+    let inputs: Vec<u32> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == helideck::models::helideck::fmu::variables::Causality::Input)
+        .map(|v| v.vr)
+        .collect();
     let outputs: Vec<u32> = VARIABLES
         .iter()
-        .filter(|v| v.causality == helideck::fmi::variables::Causality::Output && v.ty == VarType::Real)
+        .filter(|v| {
+            v.causality == helideck::models::helideck::fmu::variables::Causality::Output && v.ty == VarType::Real
+        })
         .map(|v| v.vr)
         .collect();
     let mut values = vec![0.0; inputs.len()];

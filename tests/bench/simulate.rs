@@ -6,9 +6,9 @@
 //! tests/records/BENCHMARKS.md ("Time histories").
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Sample, run, run_parallel};
-use helideck::model::{Aircraft, Config, StepSettings};
+use helideck::models::helideck::{Aircraft, Config, StepSettings};
+use helideck::models::shipmotion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -38,8 +38,8 @@ fn bench(c: &mut Criterion) {
         config: cfg,
         differentiate_angles: false,
         limits: true,
-        mode: helideck::model::Mode::QuasiSteady,
-        edges: helideck::model::DeckEdges::FRIGATE,
+        mode: helideck::models::helideck::Mode::QuasiSteady,
+        edges: helideck::models::helideck::DeckEdges::FRIGATE,
     };
     let off = StepSettings { limits: false, ..on };
     let samples = hour_of_motion(20.0);

@@ -2,7 +2,7 @@
 //! seeded). Figures are recorded in tests/records/BENCHMARKS.md with the command that produced them.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use helideck::model::{Aircraft, Config, DeckState, SlideCriterion, assess, limit_angles, solve};
+use helideck::models::helideck::{Aircraft, Config, DeckState, SlideCriterion, assess, limit_angles, solve};
 use nalgebra::Vector3;
 use std::hint::black_box;
 
@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
 /// The slide criteria side by side on the NH90 (castoring nose): the per-tyre margin's limit-surface solve
 /// and its grid-searched limit angle against the lumped criterion in the same run (the baseline).
 fn criteria(c: &mut Criterion) {
-    let ac = Aircraft::from_toml_str(helideck::model::NH90_TOML).expect("the shipped NH90 file");
+    let ac = Aircraft::from_toml_str(helideck::models::helideck::NH90_TOML).expect("the shipped NH90 file");
     let deck = DeckState { roll_rad: 6f64.to_radians(), ..Default::default() };
     for criterion in [SlideCriterion::Lumped, SlideCriterion::Tyres] {
         let cfg = Config { slide_criterion: Some(criterion), ..Config::reference(ac.friction_efficiency) };

@@ -2,9 +2,9 @@
 //! fuselage with its gear replaced: a four-wheel file (castoring or braked noses), the same with the NH90's
 //! stiffnesses, two skids as six braked points, and a castoring-nose tricycle.
 
-use helideck::model::Aircraft;
+use helideck::models::helideck::Aircraft;
 
-pub const NH90: &str = helideck::model::NH90_TOML;
+pub const NH90: &str = helideck::models::helideck::NH90_TOML;
 
 /// The NH90 file (its mass, inertia, rotor and fuselage) with its weight, gear and lashings replaced.
 pub fn schema2(gears: &str, weight_n: f64) -> String {
@@ -32,7 +32,7 @@ pub const WEIGHT_N: f64 = 70_000.0;
 pub const H_M: f64 = 1.5;
 
 /// The four-wheel file: a nose pair at x = 2.6, y = -+0.7, braked mains at x = -1.4, y = -+1.5,
-/// h = 1.5 m, W = 70 kN. Stiffnesses scaled as the NH90 file's (src/model/data/nh90.toml): the lever rule
+/// h = 1.5 m, W = 70 kN. Stiffnesses scaled as the NH90 file's (src/models/helideck/data/nh90.toml): the lever rule
 /// gives each nose 12,250 N and each main 22,750 N; kz = preload / 0.09591 m (nose) and / 0.19278 m (main),
 /// tyre stiffness the SH-2F's per newton of preload (tail 262,690.3 N/m per 11,758 N, mains 525,380.5 N/m per
 /// 22,590 N).

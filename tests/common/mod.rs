@@ -116,27 +116,37 @@ pub fn scratch_file(group: &str, name: &str) -> PathBuf {
 // ---------------------------------------------------------------------------------------------------------
 // The FMU binary (ABI tests, FMI fuzz test, FMU bench)
 
-/// The FMU binary of this build. `cargo test` / `cargo bench` compile the library with its cdylib
-/// crate type into `target/<profile>/deps/libhelideck.so`, beside the test executable; `cargo build`
-/// copies it up to `target/<profile>/`. The newer of the two is the current one.
-pub fn library_path() -> PathBuf {
+/// The FMU binary of a model, `target/<profile>/lib<identifier>_fmu.so` (the workspace member
+/// src/fmus/<identifier>), brought up to date once per test process and model with `cargo build -p
+/// <identifier>-fmu` in this build's profile and target folder: `cargo test` builds the library's test
+/// targets, not the members' cdylibs.
+pub fn fmu_binary(identifier: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("test executable path");
-    let dir = exe.parent().expect("executable folder").to_path_buf();
-    let mut candidates = vec![dir.join("libhelideck.so")];
-    if let Some(up) = dir.parent() {
-        candidates.push(up.join("libhelideck.so"));
+    let deps = exe.parent().expect("executable folder");
+    let profile_dir = if deps.ends_with("deps") { deps.parent().expect("profile folder") } else { deps };
+    let profile = profile_dir.file_name().and_then(|p| p.to_str()).expect("profile name").to_string();
+    let target = profile_dir.parent().expect("target folder");
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.args(["build", "-p", &format!("{identifier}-fmu"), "--target-dir"]).arg(target);
+    match profile.as_str() {
+        "debug" => {}
+        "release" => {
+            cmd.arg("--release");
+        }
+        other => {
+            cmd.args(["--profile", other]);
+        }
     }
-    let newest = candidates
-        .iter()
-        .filter_map(|p| std::fs::metadata(p).and_then(|m| m.modified()).ok().map(|t| (t, p.clone())))
-        .max_by_key(|(t, _)| *t);
-    match newest {
-        Some((_, p)) => p,
-        None => panic!(
-            "libhelideck.so not found beside the test executable (looked for {:?}); cargo builds it with the library's cdylib crate type",
-            candidates
-        ),
-    }
+    let out = cmd.current_dir(env!("CARGO_MANIFEST_DIR")).output().expect("run cargo build");
+    assert!(out.status.success(), "cargo build -p {identifier}-fmu: {}", String::from_utf8_lossy(&out.stderr));
+    profile_dir.join(format!("lib{identifier}_fmu.so"))
+}
+
+/// The helideck FMU binary of this build ([`fmu_binary`]).
+pub fn library_path() -> PathBuf {
+    static PATH: OnceLock<PathBuf> = OnceLock::new();
+    PATH.get_or_init(|| fmu_binary("helideck")).clone()
 }
 
 /// The library, loaded once per test process (an importer loads an FMU binary once, too).
@@ -151,9 +161,9 @@ pub fn resources_dir() -> PathBuf {
     DIR.get_or_init(|| {
         let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu resources");
         std::fs::create_dir_all(&dir).expect("create resources folder");
-        let file = dir.join(helideck::model::RESOURCE_FILE_NAME);
-        if std::fs::read_to_string(&file).ok().as_deref() != Some(helideck::model::SH2F_TOML) {
-            std::fs::write(&file, helideck::model::SH2F_TOML).expect("write sh2f.toml");
+        let file = dir.join(helideck::models::helideck::RESOURCE_FILE_NAME);
+        if std::fs::read_to_string(&file).ok().as_deref() != Some(helideck::models::helideck::SH2F_TOML) {
+            std::fs::write(&file, helideck::models::helideck::SH2F_TOML).expect("write sh2f.toml");
         }
         dir
     })
@@ -166,7 +176,7 @@ pub fn resources_uri() -> String {
 
 /// A Co-Simulation instance with logging on, in Instantiated state.
 pub fn instance(name: &str) -> Instance<'static> {
-    Instance::new(library(), name, helideck::fmi::GUID, &resources_uri(), true)
+    Instance::new(library(), name, helideck::models::helideck::fmu::GUID, &resources_uri(), true)
         .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"))
 }
 
@@ -192,29 +202,10 @@ impl Lcg {
 // ---------------------------------------------------------------------------------------------------------
 // The second FMU binary (shipmotion, a workspace member: src/fmus/shipmotion)
 
-/// `target/shipmotion/release/libshipmotion.so`, brought up to date once per test process with `cargo build
-/// --release -p shipmotion --target-dir target/shipmotion` (cargo builds only this package's own cdylib for
-/// its tests; the ship's is a second package over the same generic FMI layer, built in its own target
-/// folder because building it also writes an export-less `libhelideck.so` beside it).
+/// The shipmotion FMU binary of this build ([`fmu_binary`]).
 pub fn shipmotion_library_path() -> PathBuf {
     static PATH: OnceLock<PathBuf> = OnceLock::new();
-    PATH.get_or_init(|| {
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let out = Command::new(cargo)
-            .args(["build", "--release", "-p", "shipmotion", "--target-dir"])
-            .arg(shipmotion_target_dir())
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .expect("run cargo build -p shipmotion");
-        assert!(out.status.success(), "cargo build --release -p shipmotion: {}", String::from_utf8_lossy(&out.stderr));
-        shipmotion_target_dir().join("release").join("libshipmotion.so")
-    })
-    .clone()
-}
-
-/// `target/shipmotion`: the shipmotion binary's own cargo target folder.
-pub fn shipmotion_target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| repo_path("target"), PathBuf::from).join("shipmotion")
+    PATH.get_or_init(|| fmu_binary("shipmotion")).clone()
 }
 
 /// The shipmotion library, loaded once per test process.
@@ -226,7 +217,7 @@ pub fn shipmotion_library() -> &'static Library {
 /// A shipmotion instance with logging on, in Instantiated state (it needs no resources; the URI given is
 /// helideck's resources folder, as an importer always passes one).
 pub fn ship_instance(name: &str) -> Instance<'static> {
-    Instance::new(shipmotion_library(), name, helideck::fmi::shipmotion::GUID, &resources_uri(), true)
+    Instance::new(shipmotion_library(), name, helideck::models::shipmotion::fmu::GUID, &resources_uri(), true)
         .unwrap_or_else(|e| panic!("fmi2Instantiate (shipmotion): {e}"))
 }
 
@@ -235,19 +226,19 @@ pub fn ship_instance(name: &str) -> Instance<'static> {
 
 /// The helideck FMU's nine deck-motion inputs, in the order of [`deck_values`].
 pub const DECK_INPUTS: [u32; 9] = [
-    helideck::fmi::variables::vr::SHIP_ROLL,
-    helideck::fmi::variables::vr::SHIP_PITCH,
-    helideck::fmi::variables::vr::SHIP_ROLL_RATE,
-    helideck::fmi::variables::vr::SHIP_PITCH_RATE,
-    helideck::fmi::variables::vr::SHIP_ROLL_ACCEL,
-    helideck::fmi::variables::vr::SHIP_PITCH_ACCEL,
-    helideck::fmi::variables::vr::SHIP_ACCEL_X,
-    helideck::fmi::variables::vr::SHIP_ACCEL_Y,
-    helideck::fmi::variables::vr::SHIP_ACCEL_Z,
+    helideck::models::helideck::fmu::variables::vr::SHIP_ROLL,
+    helideck::models::helideck::fmu::variables::vr::SHIP_PITCH,
+    helideck::models::helideck::fmu::variables::vr::SHIP_ROLL_RATE,
+    helideck::models::helideck::fmu::variables::vr::SHIP_PITCH_RATE,
+    helideck::models::helideck::fmu::variables::vr::SHIP_ROLL_ACCEL,
+    helideck::models::helideck::fmu::variables::vr::SHIP_PITCH_ACCEL,
+    helideck::models::helideck::fmu::variables::vr::SHIP_ACCEL_X,
+    helideck::models::helideck::fmu::variables::vr::SHIP_ACCEL_Y,
+    helideck::models::helideck::fmu::variables::vr::SHIP_ACCEL_Z,
 ];
 
 /// A deck state's values for [`DECK_INPUTS`].
-pub fn deck_values(d: &helideck::model::DeckState) -> [f64; 9] {
+pub fn deck_values(d: &helideck::models::helideck::DeckState) -> [f64; 9] {
     [
         d.roll_rad,
         d.pitch_rad,
@@ -262,8 +253,8 @@ pub fn deck_values(d: &helideck::model::DeckState) -> [f64; 9] {
 }
 
 /// `seconds` of a sea state in beam seas (frigate, 256 components, seed 3) sampled every `dt_s`.
-pub fn beam_sea_record(sea_state: u32, seconds: f64, dt_s: f64) -> Vec<helideck::model::DeckState> {
-    use helideck::analysis::motion::{MotionGenerator, Seaway, ShipModel, Synthesis};
+pub fn beam_sea_record(sea_state: u32, seconds: f64, dt_s: f64) -> Vec<helideck::models::helideck::DeckState> {
+    use helideck::models::shipmotion::{MotionGenerator, Seaway, ShipModel, Synthesis};
     let sea = Seaway::sea_state(sea_state, 90f64.to_radians()).expect("a tabulated sea state");
     let g = MotionGenerator::new(&ShipModel::frigate(), &sea, &Synthesis { components: 256, seed: 3 }).expect("motion");
     g.series(seconds, dt_s).iter().map(|m| m.deck_state()).collect()
@@ -291,8 +282,8 @@ pub struct Ramp {
 
 impl Ramp {
     /// The deck at `angle_rad` on this ramp.
-    pub fn deck(&self, angle_rad: f64) -> helideck::model::DeckState {
-        let mut d = helideck::model::DeckState::default();
+    pub fn deck(&self, angle_rad: f64) -> helideck::models::helideck::DeckState {
+        let mut d = helideck::models::helideck::DeckState::default();
         match self.axis {
             RampAxis::Roll => (d.roll_rad, d.roll_rate_radps) = (angle_rad, self.rate_radps),
             RampAxis::Pitch => (d.pitch_rad, d.pitch_rate_radps) = (angle_rad, self.rate_radps),
@@ -308,12 +299,12 @@ pub const RAMP_STEP_S: f64 = 0.05;
 /// slide (`slide.active`) in the dynamic mode, from rest on the level deck, at the aircraft's default
 /// internal step; `None` when the helicopter tips over, goes off the deck or reaches 60 deg first.
 pub fn dynamic_first_gross_slide(
-    ac: &helideck::model::Aircraft,
-    cfg: &helideck::model::Config,
+    ac: &helideck::models::helideck::Aircraft,
+    cfg: &helideck::models::helideck::Config,
     ramp: Ramp,
 ) -> Option<f64> {
-    use helideck::model::{DynamicParams, Plant};
-    let params = DynamicParams { step_s: helideck::model::default_step_s(ac), sink_rate_mps: 0.0 };
+    use helideck::models::helideck::{DynamicParams, Plant};
+    let params = DynamicParams { step_s: helideck::models::helideck::default_step_s(ac), sink_rate_mps: 0.0 };
     let start = ramp.deck(0.0);
     let mut state = Plant::new(ac, cfg, &start).start(ac, cfg, &start, &params);
     let mut t = 0.0;

@@ -25,7 +25,7 @@ ROLLS_DEG = (0.0, 6.0, 12.0)
 
 @pytest.fixture(scope="session")
 def aircraft_fmus(tmp_path_factory):
-    """name -> path of the FMU `helideck package --aircraft src/model/data/<name>.toml` writes."""
+    """name -> path of the FMU `helideck package --aircraft src/models/helideck/data/<name>.toml` writes."""
     h.require_artefacts()
     out = tmp_path_factory.mktemp("aircraft_fmus")
     paths = {}

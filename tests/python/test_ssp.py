@@ -8,7 +8,7 @@ What the masters share and where they differ (each difference asserted, not only
 
 - Time. libcosim counts integer nanoseconds; fmpy and ecos add 0.1 s in doubles (0.9999999999999999 after
   ten steps, 0.5 ns off after 30 min). The ship FMU reads a step's end on the microsecond grid
-  (src/fmi/shipmotion.rs), so the three sample the ship at the same times: its outputs agree bit for bit.
+  (src/models/shipmotion/fmu.rs), so the three sample the ship at the same times: its outputs agree bit for bit.
 - Coupling. All three step both FMUs, then pass the outputs on (Jacobi): the helo's step ending at t holds
   the ship's outputs at t - h. Its outputs then agree bit for bit across the masters, too, but for one
   step: fmpy's simulate_ssp starts every connection at 0.0 instead of passing on the ship's outputs after
@@ -56,8 +56,7 @@ def packaged(path, how: str) -> str:
 
 @pytest.fixture(scope="module")
 def ssp() -> str:
-    return packaged(SSP_PATH, "`cargo build --release -p shipmotion --target-dir target/shipmotion "
-                              "&& cargo run --release -- package`")
+    return packaged(SSP_PATH, "`cargo run --release -- package`")
 
 
 @pytest.fixture(scope="module")
@@ -370,7 +369,7 @@ def test_operability_example_refuses_a_friction_outside_the_fmus_range(ssp, tmp_
 
 
 # ---------------------------------------------------------------------------------------------
-# A system for an aircraft of one's own: `helideck package --aircraft src/model/data/nh90.toml` also writes
+# A system for an aircraft of one's own: `helideck package --aircraft src/models/helideck/data/nh90.toml` also writes
 # target/ssp/nh90-frigate.ssp, its helo the NH90's FMU (its gear and lashing names as connectors).
 
 NH90_SSP = h.REPO / "target" / "ssp" / "nh90-frigate.ssp"
@@ -378,7 +377,7 @@ NH90_SSP = h.REPO / "target" / "ssp" / "nh90-frigate.ssp"
 
 @pytest.fixture(scope="module")
 def nh90_ssp() -> str:
-    return packaged(NH90_SSP, "`cargo run --release -- package --aircraft src/model/data/nh90.toml` "
+    return packaged(NH90_SSP, "`cargo run --release -- package --aircraft src/models/helideck/data/nh90.toml` "
                               "(after the shipmotion build)")
 
 

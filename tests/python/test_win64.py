@@ -184,7 +184,7 @@ def test_package_without_win64_ships_linux64_and_says_how_to_add_win64(tmp_path)
 
 def test_package_refuses_a_win64_file_that_is_not_a_windows_x86_64_dll(tmp_path):
     h.require_artefacts()
-    so = h.BIN_PATH.parent / "libhelideck.so"
+    so = h.BIN_PATH.parent / "libhelideck_fmu.so"
     out = tmp_path / "refused.fmu"
     r = subprocess.run([str(h.BIN_PATH), "package", "--win64", str(so), "--out", str(out)],
                        capture_output=True, text=True)

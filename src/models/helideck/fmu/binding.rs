@@ -4,7 +4,7 @@
 //! unchanged (SI both sides). The tools use the same mapping, so `helideck simulate` writes exactly
 //! what the FMU reports.
 
-use crate::model::{
+use crate::models::helideck::{
     Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, SlideCriterion,
     StepError, StepOutputs, StepResult, StepSettings,
 };

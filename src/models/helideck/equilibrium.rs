@@ -671,7 +671,7 @@ impl<'a> RollSystem<'a> {
     /// inverse: with `F' = cos(phi) B - sin(phi) C`, differentiating `S r = d` gives
     /// `r' = -S^-1 (F' x u + A21 K11^-1 F')`, `A21 K11^-1 F' = H^T F' + F x (K11^-1 F')`, and
     /// `u' = K11^-1 F' - H r'` (the loads equal `normal_loads`' bit for bit). Used by the limit search's
-    /// Newton steps (src/model/limits.rs).
+    /// Newton steps (src/models/helideck/limits.rs).
     pub fn normal_loads_and_slopes(&self, s: f64, c: f64) -> Option<([f64; MAX_GEAR], [f64; MAX_GEAR])> {
         let force = self.load(s, c);
         let (cols, r, u) = self.schur_solve(&force)?;

@@ -10,12 +10,12 @@ use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::calls::{CallState, Function};
-use super::instance::{Answer, Instance, OK, Scalar, guid_matches};
-use super::log::{Logger, log_without_instance};
-use super::model::FmiModel;
-use super::snapshot::{Snapshot, serialized_size};
 use super::types::*;
-use super::variables::LOG_CATEGORIES;
+use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, guid_matches};
+use crate::fmi::core::log::{Logger, log_without_instance};
+use crate::fmi::core::model::FmiModel;
+use crate::fmi::core::snapshot::{Snapshot, serialized_size};
+use crate::models::helideck::fmu::variables::LOG_CATEGORIES;
 
 /// Last-resort report when there is no instance (hence no logger) to report through.
 fn report_without_logger<M: FmiModel>(function: &str, message: &str) {
@@ -198,7 +198,7 @@ pub unsafe fn fmi2Instantiate<M: FmiModel>(
             Ok(i) => i,
             Err(e) => return refuse(e),
         };
-        if inst.log.enabled(super::variables::category::LOG_EVENTS) {
+        if inst.log.enabled(crate::models::helideck::fmu::variables::category::LOG_EVENTS) {
             inst.log.event(&inst.model.instantiated_event());
         }
         Box::into_raw(Box::new(inst)) as fmi2Component
@@ -794,8 +794,8 @@ pub unsafe fn fmi2GetStringStatus<M: FmiModel>(
 
 /// Exports the 34 FMI 2.0 Co-Simulation functions of one model from the crate that invokes it (a cdylib
 /// exports exactly one model's functions: the helideck crate invokes it for
-/// [`crate::fmi::helideck::Helideck`] under its `exports` feature, `src/fmus/shipmotion` for
-/// [`crate::fmi::shipmotion::ShipMotion`]). Each is one line: the generic function of this module for
+/// [`crate::models::helideck::fmu::Helideck`] under its `exports` feature, `src/fmus/shipmotion` for
+/// [`crate::models::shipmotion::fmu::ShipMotion`]). Each is one line: the generic function of this module for
 /// `$model`.
 #[macro_export]
 macro_rules! export_fmi2 {
@@ -803,14 +803,14 @@ macro_rules! export_fmi2 {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub mod fmi2_exports {
             use ::std::ffi::c_char;
-            use $crate::fmi::types::*;
+            use $crate::fmi::fmi2::types::*;
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-                unsafe { $crate::fmi::exports::fmi2GetTypesPlatform::<$model>() }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetTypesPlatform::<$model>() }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
-                unsafe { $crate::fmi::exports::fmi2GetVersion::<$model>() }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetVersion::<$model>() }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -823,7 +823,7 @@ macro_rules! export_fmi2 {
                 loggingOn: fmi2Boolean,
             ) -> fmi2Component {
                 unsafe {
-                    $crate::fmi::exports::fmi2Instantiate::<$model>(
+                    $crate::fmi::fmi2::exports::fmi2Instantiate::<$model>(
                         instanceName,
                         fmuType,
                         fmuGUID,
@@ -836,7 +836,7 @@ macro_rules! export_fmi2 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { $crate::fmi::exports::fmi2FreeInstance::<$model>(c) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2FreeInstance::<$model>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetDebugLogging(
@@ -845,7 +845,9 @@ macro_rules! export_fmi2 {
                 nCategories: usize,
                 categories: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories) }
+                unsafe {
+                    $crate::fmi::fmi2::exports::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -857,7 +859,7 @@ macro_rules! export_fmi2 {
                 stopTime: fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    $crate::fmi::exports::fmi2SetupExperiment::<$model>(
+                    $crate::fmi::fmi2::exports::fmi2SetupExperiment::<$model>(
                         c,
                         toleranceDefined,
                         tolerance,
@@ -869,19 +871,19 @@ macro_rules! export_fmi2 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2EnterInitializationMode::<$model>(c) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2EnterInitializationMode::<$model>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2ExitInitializationMode::<$model>(c) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2ExitInitializationMode::<$model>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2Terminate::<$model>(c) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2Terminate::<$model>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2Reset::<$model>(c) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2Reset::<$model>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -890,7 +892,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetReal::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetReal::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetInteger(
@@ -899,7 +901,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetInteger::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetInteger::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetBoolean(
@@ -908,7 +910,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetBoolean::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetBoolean::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetString(
@@ -917,7 +919,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetString::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetString::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetReal(
@@ -926,7 +928,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetReal::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2SetReal::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetInteger(
@@ -935,7 +937,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *const fmi2Integer,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetInteger::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2SetInteger::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetBoolean(
@@ -944,7 +946,7 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *const fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetBoolean::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2SetBoolean::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetString(
@@ -953,19 +955,19 @@ macro_rules! export_fmi2 {
                 nvr: usize,
                 value: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetString::<$model>(c, vr, nvr, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2SetString::<$model>(c, vr, nvr, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetFMUstate::<$model>(c, FMUstate) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetFMUstate::<$model>(c, FMUstate) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetFMUstate::<$model>(c, FMUstate) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2SetFMUstate::<$model>(c, FMUstate) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2FreeFMUstate::<$model>(c, FMUstate) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2FreeFMUstate::<$model>(c, FMUstate) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
@@ -973,7 +975,7 @@ macro_rules! export_fmi2 {
                 FMUstate: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2SerializeFMUstate(
@@ -982,7 +984,9 @@ macro_rules! export_fmi2 {
                 serializedState: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size) }
+                unsafe {
+                    $crate::fmi::fmi2::exports::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
@@ -991,7 +995,9 @@ macro_rules! export_fmi2 {
                 size: usize,
                 FMUstate: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate) }
+                unsafe {
+                    $crate::fmi::fmi2::exports::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
@@ -1004,7 +1010,7 @@ macro_rules! export_fmi2 {
                 _dvUnknown: *mut fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    $crate::fmi::exports::fmi2GetDirectionalDerivative::<$model>(
+                    $crate::fmi::fmi2::exports::fmi2GetDirectionalDerivative::<$model>(
                         c,
                         _vUnknown_ref,
                         nUnknown,
@@ -1023,7 +1029,9 @@ macro_rules! export_fmi2 {
                 _order: *const fmi2Integer,
                 _value: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2SetRealInputDerivatives::<$model>(c, _vr, nvr, _order, _value) }
+                unsafe {
+                    $crate::fmi::fmi2::exports::fmi2SetRealInputDerivatives::<$model>(c, _vr, nvr, _order, _value)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
@@ -1033,7 +1041,9 @@ macro_rules! export_fmi2 {
                 _order: *const fmi2Integer,
                 _value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetRealOutputDerivatives::<$model>(c, _vr, nvr, _order, _value) }
+                unsafe {
+                    $crate::fmi::fmi2::exports::fmi2GetRealOutputDerivatives::<$model>(c, _vr, nvr, _order, _value)
+                }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -1043,7 +1053,7 @@ macro_rules! export_fmi2 {
                 noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
             ) -> fmi2Status {
                 unsafe {
-                    $crate::fmi::exports::fmi2DoStep::<$model>(
+                    $crate::fmi::fmi2::exports::fmi2DoStep::<$model>(
                         c,
                         currentCommunicationPoint,
                         communicationStepSize,
@@ -1053,7 +1063,7 @@ macro_rules! export_fmi2 {
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2CancelStep::<$model>(c) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2CancelStep::<$model>(c) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetStatus(
@@ -1061,7 +1071,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Status,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetStatus::<$model>(c, s, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetStatus::<$model>(c, s, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -1069,7 +1079,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetRealStatus::<$model>(c, s, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetRealStatus::<$model>(c, s, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetIntegerStatus(
@@ -1077,7 +1087,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 _value: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetIntegerStatus::<$model>(c, s, _value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetIntegerStatus::<$model>(c, s, _value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -1085,7 +1095,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetBooleanStatus::<$model>(c, s, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetBooleanStatus::<$model>(c, s, value) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetStringStatus(
@@ -1093,7 +1103,7 @@ macro_rules! export_fmi2 {
                 s: fmi2StatusKind,
                 value: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { $crate::fmi::exports::fmi2GetStringStatus::<$model>(c, s, value) }
+                unsafe { $crate::fmi::fmi2::exports::fmi2GetStringStatus::<$model>(c, s, value) }
             }
         }
     };
@@ -1102,12 +1112,12 @@ macro_rules! export_fmi2 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::helideck::Helideck;
-    use crate::model::Aircraft;
+    use crate::models::helideck::Aircraft;
+    use crate::models::helideck::fmu::Helideck;
 
     fn boxed() -> fmi2Component {
         let log = Logger::new(None, std::ptr::null_mut(), "unit", false);
-        let model = Helideck::new(Aircraft::sh2f(), crate::fmi::Table::sh2f(), 0, "sh2f.toml".into());
+        let model = Helideck::new(Aircraft::sh2f(), crate::models::helideck::fmu::Table::sh2f(), 0, "sh2f.toml".into());
         let inst = Instance::new(log, false, model).expect("instance");
         Box::into_raw(Box::new(inst)) as fmi2Component
     }
@@ -1122,7 +1132,7 @@ mod tests {
         let inst = unsafe { &mut *(c as *mut Instance<Helideck>) };
         assert_eq!(inst.core.state, CallState::Error);
         let mut x = 0.0;
-        let v = [super::super::variables::vr::SHIP_ROLL];
+        let v = [crate::models::helideck::fmu::variables::vr::SHIP_ROLL];
         assert_eq!(
             unsafe { fmi2GetReal::<Helideck>(c, v.as_ptr(), 1, &mut x) },
             fmi2OK,

@@ -39,13 +39,16 @@
 //! `alpha = (p', q', 0)` (Euler rates as small-angle body rates, as MODEL.md section 3 does): the FMU's
 //! `ship.accelX/Y/Z` with the spot as the measurement point (its `spot.*` stay 0).
 
+/// Its FMU: this generator over the version-neutral FMI core.
+pub mod fmu;
+
 use nalgebra::{Complex, Vector3};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::fmt;
 
-use crate::model::frames::DeckFrame;
-use crate::model::{DeckState, STANDARD_GRAVITY};
+use crate::models::helideck::frames::DeckFrame;
+use crate::models::helideck::{DeckState, STANDARD_GRAVITY};
 
 const G: f64 = STANDARD_GRAVITY;
 
@@ -168,7 +171,7 @@ impl ShipModel {
     pub fn to_toml_string(&self) -> String {
         let body = toml::to_string(self).expect("ship data serialise");
         format!(
-            "# Ship-motion model for helideck (src/analysis/motion.rs): SI units, every number with its origin.\n\
+            "# Ship-motion model for helideck (src/models/shipmotion/mod.rs): SI units, every number with its origin.\n\
              # Frames: x forward, y to port, z up; spot = landing spot from the ship's motion centre.\n{body}"
         )
     }
@@ -529,7 +532,7 @@ impl MotionGenerator {
     /// Samples at `t = i dt` for `i = 0 ..= floor(duration / dt)`; a longer record starts with the shorter
     /// one (the components do not depend on the duration). Each sample is [`MotionGenerator::sample`] at
     /// its time, evaluated exactly, so a record equals, bit for bit at the same times, what the shipmotion
-    /// FMU (src/fmi/shipmotion.rs) outputs whatever its step size (an earlier phase-rotation recurrence
+    /// FMU (src/models/shipmotion/fmu.rs) outputs whatever its step size (an earlier phase-rotation recurrence
     /// was 4 times faster but agreed only to 1e-12).
     pub fn series(&self, duration_s: f64, dt_s: f64) -> Vec<DeckMotion> {
         let steps = if duration_s > 0.0 && dt_s > 0.0 { (duration_s / dt_s + 1e-9).floor() as usize } else { 0 };

@@ -6,24 +6,31 @@
 //! - what the steps remember ([`StepMemory`]) to and from an FMU state's bytes: [`write_memory`] and
 //!   [`read_memory`], the one function each way.
 //!
-//! No physics here: every number comes from [`crate::model`].
+//! No physics here: every number comes from [`crate::models::helideck`].
+
+pub mod binding;
+pub mod description;
+pub mod table;
+pub mod variables;
+
+pub use description::model_description_xml;
+pub use table::{Table, TableVariable, guid_for};
+pub use variables::{GUID, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, VARIABLES};
 
 use std::path::PathBuf;
 
-use crate::model::{
+use crate::models::helideck::{
     Aircraft, AngleHistory, DynamicState, LimitSeed, MAX_GEAR, MAX_LASHING, RESOURCE_FILE_NAME, Status, StepMemory,
     StepResult, Stepper,
 };
 use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
 
-use super::binding;
-use super::instance::fnv1a;
-use super::log::Logger;
-use super::model::{FmiModel, TableVariable};
-use super::snapshot;
-use super::table::Table;
-use super::uri;
-use super::variables::{self, BOOLEAN_CAPACITY, INTEGER_CAPACITY, REAL_CAPACITY, Values, VarType};
+use self::variables::{BOOLEAN_CAPACITY, INTEGER_CAPACITY, REAL_CAPACITY, Values, VarType};
+use crate::fmi::core::instance::fnv1a;
+use crate::fmi::core::log::Logger;
+use crate::fmi::core::model::FmiModel;
+use crate::fmi::core::snapshot;
+use crate::fmi::core::uri;
 
 /// The aircraft data file an FMU packaged for another aircraft carries in `resources/` (`helideck package
 /// --aircraft FILE`); an instance reads it when present, else [`DEFAULT_RESOURCE`].

@@ -1,8 +1,8 @@
-//! The model room: pure Rust physics of a helicopter on three linear gear springs on a moving deck
+//! The helideck model: its physics (pure Rust of a helicopter on three linear gear springs on a moving deck
 //! (MODEL.md). No FFI, no files, no globals, no printing; every function is a function of its arguments.
 //!
 //! ```
-//! use helideck::model::{Aircraft, Config, DeckState, assess};
+//! use helideck::models::helideck::{Aircraft, Config, DeckState, assess};
 //! let ac = Aircraft::sh2f();
 //! let cfg = Config::reference(ac.friction_efficiency);
 //! let deck = DeckState { roll_rad: 10f64.to_radians(), ..Default::default() };
@@ -21,6 +21,9 @@ pub mod gear;
 pub mod limits;
 pub mod slide;
 pub mod stepper;
+
+// Its FMU: the binding of this physics to the version-neutral FMI core, and its variable table.
+pub mod fmu;
 
 pub use aero::{AeroTable, FoldedEstimate, RotorState, StripEstimate, TableFrame};
 pub use aircraft::{

@@ -87,7 +87,7 @@ fn prologue(table: &Table) -> String {
         format!("lashings {}", table.lashing_names.join(", "))
     };
     let text = format!(
-        "helideck FMU interface for the aircraft data file of {} (shipped in this FMU as resources/{AIRCRAFT_RESOURCE}), written by `helideck package` for that file (src/fmi/description.rs) from its variable table: the variables of the committed modelDescription/modelDescription.xml, the per-gear and per-lashing ones named after this file's contact points ({}) and {lashings}, with their value references by the rule of docs/INTERFACE.md \"Variables of an aircraft file\". Names, units and signs follow docs/INTERFACE.md; frames and signs are those of docs/MODEL.md section 2 (x forward, y to port, z up; deck roll positive starboard side down, deck pitch positive bow down). Value references are unique across all types.",
+        "helideck FMU interface for the aircraft data file of {} (shipped in this FMU as resources/{AIRCRAFT_RESOURCE}), written by `helideck package` for that file (src/models/helideck/fmu/description.rs) from its variable table: the variables of the committed modelDescription/modelDescription.xml, the per-gear and per-lashing ones named after this file's contact points ({}) and {lashings}, with their value references by the rule of docs/INTERFACE.md \"Variables of an aircraft file\". Names, units and signs follow docs/INTERFACE.md; frames and signs are those of docs/MODEL.md section 2 (x forward, y to port, z up; deck roll positive starboard side down, deck pitch positive bow down). Value references are unique across all types.",
         table.aircraft_name,
         table.gear_names.join(", ")
     );

@@ -1,4 +1,4 @@
-//! shipmotion: the ship-motion generator of MOTION.md ([`crate::analysis::motion`]) as a second model
+//! shipmotion: the ship-motion generator of MOTION.md ([`crate::models::shipmotion`]) as a second model
 //! over the generic FMI layer ([`FmiModel`]), so that a co-simulation master runs the ship and the
 //! helicopter together (docs/INTERFACE.md, "Second FMU and the system").
 //!
@@ -21,19 +21,19 @@
 //! parameters are set, that is in Initialization Mode or at fmi2ExitInitializationMode; a step only
 //! evaluates it (256 `sin_cos`), allocating nothing.
 
-use crate::analysis::motion::{
+use crate::models::shipmotion::{
     MotionGenerator, Seaway, ShipModel, Spreading, Synthesis, relative_wind, sea_state as sea_state_table,
 };
 
-use super::instance::{Scalar, fnv1a};
-use super::log::Logger;
-use super::model::{FmiModel, Slots, TableVariable};
-use super::variables::{Causality, VarType, lookup_in, vr_index};
+use crate::fmi::core::instance::{Scalar, fnv1a};
+use crate::fmi::core::log::Logger;
+use crate::fmi::core::model::{FmiModel, Slots, TableVariable};
+use crate::fmi::core::variable::{Causality, VarType, lookup_in, vr_index};
 
 // The generated table holds the XML's literals (pi/2 among them).
 #[allow(clippy::approx_constant, dead_code)]
 mod generated {
-    use crate::fmi::variables::{Causality, DisplayUnits, Initial, Value, VarType, Variability, Variable};
+    use crate::fmi::core::variable::{Causality, DisplayUnits, Initial, Value, VarType, Variability, Variable};
     include!(concat!(env!("OUT_DIR"), "/shipmotion_model_description.rs"));
 }
 pub use generated::{
@@ -76,7 +76,7 @@ impl RecordKey {
     }
 }
 
-/// The ship (the built-in frigate of src/analysis/data/frigate.toml), its seaway as the parameters say,
+/// The ship (the built-in frigate of src/models/shipmotion/data/frigate.toml), its seaway as the parameters say,
 /// and the generator drawn for them.
 pub struct ShipMotion {
     base: ShipModel,
@@ -301,12 +301,12 @@ mod tests {
     #[test]
     fn the_outputs_carry_helidecks_input_names_units_and_the_log_categories_are_the_layers() {
         for v in VARIABLES.iter().filter(|v| v.causality == Causality::Output) {
-            let h =
-                crate::fmi::variables::by_name(v.name).unwrap_or_else(|| panic!("{} is no helideck variable", v.name));
+            let h = crate::models::helideck::fmu::variables::by_name(v.name)
+                .unwrap_or_else(|| panic!("{} is no helideck variable", v.name));
             assert_eq!(h.causality, Causality::Input, "{}", v.name);
             assert_eq!((h.ty, h.unit), (v.ty, v.unit), "{}", v.name);
         }
-        assert_eq!(LOG_CATEGORIES.map(|c| c.0), crate::fmi::variables::LOG_CATEGORIES.map(|c| c.0));
+        assert_eq!(LOG_CATEGORIES.map(|c| c.0), crate::models::helideck::fmu::variables::LOG_CATEGORIES.map(|c| c.0));
     }
 
     #[test]

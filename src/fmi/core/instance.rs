@@ -12,11 +12,12 @@
 //!
 //! Instances share nothing: no globals, so separate instances may run in separate threads.
 
-use super::calls::CallState;
 use super::log::Logger;
 use super::model::{FmiModel, TableVariable, ValueArrays};
-use super::types::*;
-use super::variables::{self, SetPhase, VarType};
+use super::variable::{self as variables, SetPhase, VarType};
+use crate::fmi::fmi2::calls::CallState;
+use crate::fmi::fmi2::types::*;
+use crate::models::helideck::fmu::variables::category;
 
 /// Everything that determines the instance's future answers besides the model's memory: an FMU state
 /// is a copy of this and of the model's [`FmiModel::Memory`].
@@ -201,7 +202,7 @@ impl<M: FmiModel> Instance<M> {
         }
         self.core.start_time = start;
         self.core.time = start;
-        if self.log.enabled(variables::category::LOG_EVENTS) {
+        if self.log.enabled(category::LOG_EVENTS) {
             let stop = stop.map_or("none (not needed)".to_string(), |s| format!("{s} s"));
             self.log.event(&format!(
                 "experiment: start time {start} s, stop time {stop}; tolerance unused (no integration)"
@@ -310,7 +311,7 @@ impl<M: FmiModel> Instance<M> {
         self.core.last_step = Some((t, h));
         self.core.time = end;
         let after = M::event_code(&self.core.values);
-        if after != before && self.log.enabled(variables::category::LOG_EVENTS) {
+        if after != before && self.log.enabled(category::LOG_EVENTS) {
             self.log.event(&M::event_text(end, before, after));
         }
         if after != before {
@@ -415,7 +416,7 @@ impl<M: FmiModel> Instance<M> {
     pub fn restore(&mut self, core: &Core<M::Values>, memory: &M::Memory) -> Answer {
         self.model.restore(&core.values, memory)?;
         self.core = *core;
-        if self.log.enabled(variables::category::LOG_EVENTS) {
+        if self.log.enabled(category::LOG_EVENTS) {
             self.log.event(&format!("FMU state restored: {} at t = {} s", core.state.name(), core.time));
         }
         OK
@@ -447,7 +448,7 @@ pub fn guid_matches(given: &str, expected: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::GUID;
+    use crate::models::helideck::fmu::variables::GUID;
 
     #[test]
     fn guid_check_accepts_only_this_fmus_guid() {

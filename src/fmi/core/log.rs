@@ -10,8 +10,8 @@
 
 use std::ffi::{CString, c_char};
 
-use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Error, fmi2Status, fmi2Warning};
-use super::variables::{LOG_CATEGORIES, category};
+use crate::fmi::fmi2::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Error, fmi2Status, fmi2Warning};
+use crate::models::helideck::fmu::variables::{LOG_CATEGORIES, category};
 
 /// The importer's logger and what it wants to hear.
 pub struct Logger {
@@ -111,7 +111,7 @@ impl Logger {
     }
 
     pub fn event(&self, message: &str) {
-        self.log(super::types::fmi2OK, category::LOG_EVENTS, message);
+        self.log(crate::fmi::fmi2::types::fmi2OK, category::LOG_EVENTS, message);
     }
 
     pub fn calls_enabled(&self) -> bool {
@@ -119,7 +119,7 @@ impl Logger {
     }
 
     pub fn call(&self, message: &str) {
-        self.log(super::types::fmi2OK, category::LOG_CALLS, message);
+        self.log(crate::fmi::fmi2::types::fmi2OK, category::LOG_CALLS, message);
     }
 }
 
@@ -129,7 +129,7 @@ pub fn c_text(s: &str) -> CString {
 }
 
 /// Sends a message through a logger that belongs to no instance yet (fmi2Instantiate refusing).
-pub fn log_without_instance(
+pub(crate) fn log_without_instance(
     callback: Option<fmi2CallbackLogger>,
     environment: fmi2ComponentEnvironment,
     instance_name: *const c_char,

@@ -20,10 +20,10 @@
 //! refused with the reason; values that pass the checksum are still validated like set values, so
 //! no byte string can bring a NaN or an out-of-range parameter into an instance.
 
-use super::calls::CallState;
 use super::instance::{Core, fnv1a};
 use super::model::{FmiModel, ValueArrays};
-use super::variables::VarType;
+use super::variable::VarType;
+use crate::fmi::fmi2::calls::CallState;
 
 /// Bytes before the payload: magic, format version, GUID, payload length.
 pub const HEADER: usize = 8 + 4 + 36 + 4;
@@ -253,10 +253,10 @@ impl Reader<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::helideck::{Helideck, SERIALIZED_STATE_SIZE};
-    use crate::fmi::table::Table;
-    use crate::fmi::variables::Values;
-    use crate::model::{Aircraft, StepMemory};
+    use crate::models::helideck::fmu::table::Table;
+    use crate::models::helideck::fmu::variables::Values;
+    use crate::models::helideck::fmu::{Helideck, SERIALIZED_STATE_SIZE};
+    use crate::models::helideck::{Aircraft, StepMemory};
 
     fn sample() -> Snapshot<Helideck> {
         let mut core = Core::start(Values::start());

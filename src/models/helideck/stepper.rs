@@ -489,7 +489,7 @@ mod tests {
         // The stepper keeps the gear of the configuration it last stepped (a cache keyed on the tail-wheel lock,
         // the lashing and the heading, dropped with a mass change): every step must equal a fresh `assess` and
         // `limit_angles` of its configuration, bit for bit, whatever configuration came before.
-        for (name, toml) in crate::model::SHIPPED {
+        for (name, toml) in crate::models::helideck::SHIPPED {
             let ac = Aircraft::from_toml_str(toml).unwrap();
             let mut s = Stepper::new(ac.clone());
             let base = Config::reference(ac.friction_efficiency);
@@ -522,10 +522,10 @@ mod tests {
                 let at_mass = s.aircraft().clone();
                 assert_eq!(
                     got.assessment,
-                    crate::model::assess(&at_mass, &config, &deck),
+                    crate::models::helideck::assess(&at_mass, &config, &deck),
                     "{name}, step {k}: assessment"
                 );
-                let limits = crate::model::limit_angles(&at_mass, &config, &deck, Some(&seed));
+                let limits = crate::models::helideck::limit_angles(&at_mass, &config, &deck, Some(&seed));
                 assert_eq!(got.limits, Some(limits), "{name}, step {k}: limit angles");
             }
         }

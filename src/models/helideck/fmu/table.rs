@@ -18,7 +18,7 @@
 //!
 //! Built once per instance (a few kB): nothing here runs in a step.
 
-use crate::model::{Aircraft, GearLayout, MAX_GEAR, MAX_LASHING, STANDARD_GRAVITY, Tyre};
+use crate::models::helideck::{Aircraft, GearLayout, MAX_GEAR, MAX_LASHING, STANDARD_GRAVITY, Tyre};
 
 use super::variables::{
     BOOLEAN_CAPACITY, Causality, N_BOOLEAN, N_REAL, REAL_CAPACITY, VARIABLES, Value, Values, VarType, Variable, factor,
@@ -26,7 +26,7 @@ use super::variables::{
 };
 
 /// One row of an aircraft's table.
-pub use super::model::TableVariable;
+pub use crate::fmi::core::model::TableVariable;
 
 /// The per-gear variables, in the order of their offsets `k` in a gear's value-reference block.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -309,7 +309,7 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
     }
     if v.vr == vr::DYNAMIC_STEP_SIZE {
         // a step this aircraft's gear can take (MODEL.md section 9): 0.002 s for the SH-2F
-        return (Some(Value::Real(crate::model::default_step_s(ac))), v.max, None);
+        return (Some(Value::Real(crate::models::helideck::default_step_s(ac))), v.max, None);
     }
     if v.vr == vr::LIFTOFF_WHEEL {
         let list: Vec<String> = gears.iter().enumerate().map(|(i, g)| format!("{} {g}", i + 1)).collect();
@@ -333,7 +333,7 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
 impl Table {
     /// The table of the built-in SH-2F (the default FMU's).
     pub fn sh2f() -> Table {
-        Table::new(&Aircraft::sh2f(), crate::model::SH2F_TOML.as_bytes())
+        Table::new(&Aircraft::sh2f(), crate::models::helideck::SH2F_TOML.as_bytes())
     }
 
     /// The table of `ac`, read from the aircraft file `file` (its bytes give the GUID).

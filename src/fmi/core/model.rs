@@ -12,7 +12,7 @@
 use std::fmt::Debug;
 
 use super::log::Logger;
-use super::variables::Variable;
+use super::variable::Variable;
 
 /// One row of a model's variable table (names owned: a table may be built at instantiation).
 pub type TableVariable = Variable<String>;

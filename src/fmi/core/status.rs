@@ -1,0 +1,3 @@
+pub enum Status {
+    Ok,
+}
