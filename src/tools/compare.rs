@@ -5,9 +5,10 @@ use helideck::analysis::compare::allowable_vs_wind;
 use helideck::models::helideck::Config;
 use std::path::PathBuf;
 
+use super::fields::help;
 use super::linechart::{self, BLACK_INK, BLUE, Figure, GREEN, Line, Panel, VERMILION};
 use super::output::{self, Format, Target};
-use super::thresholds::check_wind;
+use super::thresholds::check_option;
 use super::units::{KN_PER_MPS, kt_to_mps};
 use super::{ToolError, load_aircraft};
 
@@ -16,14 +17,13 @@ pub struct Args {
     /// Aircraft data files or shipped names, each a pair of curves [default: sh2f sh60b nh90].
     #[arg(long, value_name = "FILE")]
     pub aircraft: Vec<PathBuf>,
-    /// Tyre-deck friction coefficient.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, help = help("--friction", "Tyre-deck friction coefficient", ""))]
     pub friction: f64,
-    /// Where the wind comes from, deg from the bow, + toward port (90 = port beam).
-    #[arg(long, default_value_t = 90.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 90.0, allow_hyphen_values = true,
+          help = help("--wind-dir-deg", "Where the wind comes from, deg from the bow, + toward port (90 = port beam)", ""))]
     pub wind_dir_deg: f64,
-    /// Highest relative wind speed, kt (curves from 0 in steps of 2 kt).
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0,
+          help = help("--max-speed-kt", "Highest relative wind speed, kt, > 0 (curves from 0 in steps of 2 kt)", ""))]
     pub max_speed_kt: f64,
     /// Chart (PNG).
     #[arg(long, value_name = "PNG", default_value = "compare.png")]
@@ -46,7 +46,9 @@ struct Row<'a> {
 }
 
 pub fn run(args: &Args) -> Result<(), ToolError> {
-    check_wind(Some(args.max_speed_kt), Some(args.wind_dir_deg))?;
+    check_option("--friction", args.friction)?;
+    check_option("--wind-dir-deg", args.wind_dir_deg)?;
+    check_option("--max-speed-kt", args.max_speed_kt)?;
     if args.max_speed_kt.is_nan() || args.max_speed_kt <= 0.0 {
         return Err(ToolError::input(format!("--max-speed-kt {}: must be > 0", args.max_speed_kt)));
     }

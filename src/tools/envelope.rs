@@ -51,8 +51,8 @@ pub struct Args {
     /// Wind speeds, equally spaced from 0 to --max-speed-kt inclusive.
     #[arg(long, default_value_t = 13)]
     pub speeds: usize,
-    /// Highest relative wind speed over the deck, kt.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 60.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 60.0,
+          help = super::fields::help("--max-speed-kt", "Highest relative wind speed over the deck, kt, > 0", ""))]
     pub max_speed_kt: f64,
     /// Side the allowable roll is read on (the CSV always holds both sides).
     #[arg(long, value_enum, default_value_t = EnvelopeSide::Both)]
@@ -72,8 +72,9 @@ pub struct Args {
 }
 
 fn grid_of(args: &Args) -> Result<Grid, ToolError> {
-    if !(args.max_speed_kt.is_finite() && args.max_speed_kt > 0.0 && args.max_speed_kt <= 200.0) {
-        return Err(ToolError::input(format!("--max-speed-kt {}: must be in (0, 200] kt", args.max_speed_kt)));
+    super::thresholds::check_option("--max-speed-kt", args.max_speed_kt)?;
+    if args.max_speed_kt <= 0.0 {
+        return Err(ToolError::input(format!("--max-speed-kt {}: must be > 0", args.max_speed_kt)));
     }
     if args.directions < 4 {
         return Err(ToolError::input(format!("--directions {}: need at least 4 round the circle", args.directions)));

@@ -5,6 +5,7 @@ pub mod compare;
 pub mod default_run;
 pub mod dynamic_plot;
 pub mod envelope;
+pub mod fields;
 pub mod fmu;
 pub mod fmu_docs;
 pub mod history_plot;
@@ -98,22 +99,13 @@ pub fn aircraft_table(path: Option<&std::path::Path>) -> Result<helideck::models
 }
 
 /// A model refusal in the command line's words: the option that set the quantity and its value in the
-/// option's unit (degrees, knots, g, pounds); a quantity no option sets is named by its FMU variable, as
-/// a motion file's column is.
+/// option's unit (degrees, knots, g, pounds; [`fields::OPTIONS`]); a quantity no option sets is named by its
+/// FMU variable, as a motion file's column is.
 pub fn option_error(e: &helideck::models::helideck::InputError) -> ToolError {
-    use helideck::models::helideck::{Field, STANDARD_GRAVITY};
-    let (name, value) = match e.field {
-        Field::Friction => ("--friction", e.value),
-        Field::FrictionEfficiency => ("--friction-efficiency", e.value),
-        Field::Heading => ("--heading-deg", e.value.to_degrees()),
-        Field::BladeAzimuth => ("--blade-azimuth-deg", e.value.to_degrees()),
-        Field::WindSpeed => ("--wind-speed-kt", e.value * units::KN_PER_MPS),
-        Field::WindDirection => ("--wind-dir-deg", e.value.to_degrees()),
-        Field::ShipAccelY => ("--lat-accel-g", e.value / STANDARD_GRAVITY),
-        Field::ShipAccelZ => ("--vert-accel-g", e.value / STANDARD_GRAVITY),
-        Field::Mass => ("--weight-lbf", units::n_to_lbf(e.value * STANDARD_GRAVITY)),
-        other => (helideck::models::helideck::fmu::binding::variable(other).name, e.value),
+    let (name, value) = match fields::of_field(e.field) {
+        Some(o) => (o.name, o.show(e.value)),
+        None => (helideck::models::helideck::fmu::binding::variable(e.field).name, e.value.to_string()),
     };
-    let what = e.field.describe().split(" (").next().unwrap_or_default();
-    ToolError::input(format!("option {name} {value}: refused, expected {} ({what})", e.expected))
+    let what = e.field.spec().what;
+    ToolError::input(format!("option {name} {value}: refused, expected {} ({what})", e.expected()))
 }

@@ -32,8 +32,11 @@ pub struct Args {
     /// tests/data/reference_tables_1_2.csv].
     #[arg(long, value_name = "FILE")]
     pub reference: Option<PathBuf>,
-    /// Wind speed of the wind-angle figure and of the dashed windy curves of the others, kt.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 30.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 30.0, help = super::fields::help(
+        "--wind-speed-kt",
+        "Wind speed of the wind-angle figure and of the dashed windy curves of the others, kt",
+        "",
+    ))]
     pub wind_speed_kt: f64,
 }
 

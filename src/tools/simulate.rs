@@ -4,15 +4,18 @@
 use clap::ValueEnum;
 use helideck::analysis::dynamic::{Comparison, DynamicSummary, compare, summarize_dynamic, touchdown_trace};
 use helideck::analysis::simulate::{CHUNK_SAMPLES, Record, Sample, SampleError, Summary, run_parallel, summarize};
-use helideck::models::helideck::{DeckEdges, DynamicParams, Field, Mode, Plant, StepSettings, default_step_s};
+use helideck::models::helideck::fmu::binding::variable;
+use helideck::models::helideck::{DeckEdges, DynamicParams, Mode, Plant, StepSettings, default_step_s};
 use helideck::models::shipmotion::{MotionGenerator, Seaway, ShipModel, Synthesis};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use super::ToolError;
+use super::fields::{FieldOption, OPTIONS, help, named, show_value};
 use super::output::{self, Format, Target, outln};
 use super::thresholds::ConditionArgs;
+use super::thresholds::check_option;
 use super::timeseries::{read_motion, write_outputs};
 use super::units::{kt_to_mps, n_to_lbf};
 
@@ -60,18 +63,20 @@ pub struct Args {
     /// quasi-steady, dynamic, or both (the comparison) [FMU: model.mode].
     #[arg(long, value_enum, default_value_t = RunMode::QuasiSteady)]
     pub mode: RunMode,
-    /// Dynamic mode: longest internal step, s, in [1e-6, 0.01] [FMU: dynamic.stepSize; default: the
-    /// aircraft's, min(0.002, 0.067 / w_max of its gear): 0.002 for the SH-2F].
-    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    // The help of an option that sets a declared field states the field's range (src/tools/fields.rs).
+    #[arg(long, value_name = "S", allow_hyphen_values = true, help = help(
+        "--step-size",
+        "Dynamic mode: longest internal step, s",
+        "default: the aircraft's, min(0.002, 0.125 / w_max of its gear): 0.002 for the SH-2F",
+    ))]
     pub step_size: Option<f64>,
-    /// Dynamic mode: > 0 starts a touchdown, wheels just touching, the c.g. closing on the deck at M m/s,
-    /// in [0, 10]; the plot is then the touchdown figure (the first second) [FMU: landing.sinkRate; default 0].
-    #[arg(long, value_name = "M", allow_hyphen_values = true)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, help = help(
+        "--sink-rate",
+        "Dynamic mode: > 0 starts a touchdown, wheels just touching, the c.g. closing on the deck at M m/s; the plot is then the touchdown figure (the first second)",
+        "default 0",
+    ))]
     pub sink_rate: Option<f64>,
-    /// The landing spot's distances to the flight deck's forward (hangar face), aft, port and starboard
-    /// edges, m, each in [0.01, 500]; a wheel past one is status 5 in the dynamic mode
-    /// [FMU: deck.edgeForward, deck.edgeAft, deck.edgePort, deck.edgeStarboard; default 10,12,7,7, a frigate's].
-    #[arg(long, value_name = "FWD,AFT,PORT,STBD", allow_hyphen_values = true)]
+    #[arg(long, value_name = "FWD,AFT,PORT,STBD", allow_hyphen_values = true, help = deck_edges_help())]
     pub deck_edges: Option<String>,
     /// Ship-motion CSV (`time`, `ship.roll` and optionally the other FMU inputs, SI; --lat-accel-g and
     /// --vert-accel-g add a steady offset to its accelerations) [default: the embedded case: sea state 5,
@@ -86,11 +91,17 @@ pub struct Args {
     pub seed: Option<u64>,
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// Relative wind speed over the deck, kt, held over the run [default: the file's wind.speed, else 0].
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, help = help(
+        "--wind-speed-kt",
+        "Relative wind speed over the deck, kt, held over the run",
+        "default: the file's wind.speed, else 0",
+    ))]
     pub wind_speed_kt: Option<f64>,
-    /// Where the wind comes from, deg from the bow, + toward port [default: the file's wind.direction, else 90].
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, help = help(
+        "--wind-dir-deg",
+        "Where the wind comes from, deg from the bow, + toward port",
+        "default: the file's wind.direction, else 90",
+    ))]
     pub wind_dir_deg: Option<f64>,
     /// Write every FMU output to this CSV (time, then the FMU's outputs and inputs by their variable names,
     /// SI, reals exact), as the FMU reports them step by step.
@@ -347,6 +358,20 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
     Ok(())
 }
 
+/// The options that set the deck edges, in `--deck-edges`' order.
+fn deck_edge_options() -> impl Iterator<Item = &'static FieldOption> {
+    OPTIONS.iter().filter(|o| o.name == "--deck-edges")
+}
+
+fn deck_edges_help() -> String {
+    let edges: Vec<&str> = deck_edge_options().map(|o| variable(o.field).name).collect();
+    format!(
+        "The landing spot's distances to the flight deck's forward (hangar face), aft, port and starboard edges, m, each {}; a wheel past one is status 5 in the dynamic mode [FMU: {}; default 10,12,7,7, a frigate's]",
+        named("--deck-edges").range_text(),
+        edges.join(", ")
+    )
+}
+
 /// The deck edges of `--deck-edges FWD,AFT,PORT,STBD` (m; a frigate's without it), refused with exit 2
 /// naming the option unless four numbers each in the declared range (positive).
 fn deck_edges(text: Option<&str>) -> Result<DeckEdges, ToolError> {
@@ -356,11 +381,17 @@ fn deck_edges(text: Option<&str>) -> Result<DeckEdges, ToolError> {
         .split(',')
         .map(|x| x.trim().parse::<f64>().map_err(|_| refuse(format!("\"{}\" is not a number", x.trim()))))
         .collect::<Result<_, _>>()?;
-    let [forward_m, aft_m, port_m, starboard_m] = values[..] else {
+    let options: Vec<&FieldOption> = deck_edge_options().collect();
+    if values.len() != options.len() {
         return Err(refuse(format!("expected 4 distances FWD,AFT,PORT,STBD in metres, got {}", values.len())));
-    };
-    let e = DeckEdges { forward_m, aft_m, port_m, starboard_m };
-    e.validate().map_err(|e| refuse(format!("the {} {} is not {}", e.field.describe(), e.value, e.expected)))?;
+    }
+    let mut e = DeckEdges::FRIGATE;
+    for (o, v) in options.into_iter().zip(values) {
+        let what = o.field.spec().what;
+        o.check_as(&format!("option --deck-edges {text}: the {what} {}", show_value(v)), v)
+            .map_err(ToolError::input)?;
+        *e.get_mut(o.field).expect("a deck-edge field") = v;
+    }
     Ok(e)
 }
 
@@ -382,10 +413,9 @@ fn dynamic_params(args: &Args, ac: &helideck::models::helideck::Aircraft) -> Res
         step_s: args.step_size.unwrap_or_else(|| default_step_s(ac)),
         sink_rate_mps: args.sink_rate.unwrap_or(0.0),
     };
-    p.validate().map_err(|e| {
-        let name = if e.field == Field::SinkRate { "--sink-rate" } else { "--step-size" };
-        ToolError::input(format!("option {name} {}: refused, expected {}", e.value, e.expected))
-    })?;
+    for (name, v) in [("--step-size", p.step_s), ("--sink-rate", p.sink_rate_mps)] {
+        check_option(name, v)?;
+    }
     Ok(Some(p))
 }
 

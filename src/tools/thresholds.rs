@@ -8,10 +8,10 @@ use helideck::models::helideck::{
 use nalgebra::Vector3;
 use std::path::PathBuf;
 
+use super::fields::{help, named};
 use super::output::outln;
 use super::units::{kt_to_mps, lbf_to_n, n_to_lbf};
 use super::{ToolError, load_aircraft};
-use helideck::models::helideck::Field;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum RotorArg {
@@ -64,26 +64,28 @@ pub enum TailWheelArg {
 /// One operating condition, as the command line states it (shared by the analysis subcommands).
 #[derive(clap::Args, Debug, Clone)]
 pub struct ConditionArgs {
-    /// Tyre-deck friction coefficient (0.7 dry, 0.5 worn, 0.3 wet, 0.15 oily).
-    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true)]
+    // The help of an option that sets a declared field states the field's range in the option's unit
+    // (src/tools/fields.rs).
+    #[arg(long, default_value_t = 0.5, allow_hyphen_values = true,
+          help = help("--friction", "Tyre-deck friction coefficient (0.7 dry, 0.5 worn, 0.3 wet, 0.15 oily)", ""))]
     pub friction: f64,
-    /// Friction-utilisation factor eta in (0, 1] [default: the aircraft file's].
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true,
+          help = help("--friction-efficiency", "Friction-utilisation factor eta", "default: the aircraft file's"))]
     pub friction_efficiency: Option<f64>,
-    /// Helicopter axis from the ship's axis, deg, + nose to port.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
+          help = help("--heading-deg", "Helicopter axis from the ship's axis, deg, + nose to port", ""))]
     pub heading_deg: f64,
-    /// Deck lateral acceleration (ship.accelY) in g, + deck accelerating to port.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
+          help = help("--lat-accel-g", "Deck lateral acceleration in g, + deck accelerating to port", ""))]
     pub lat_accel_g: f64,
-    /// Deck vertical acceleration (ship.accelZ) in g, + up, gravity excluded.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
+          help = help("--vert-accel-g", "Deck vertical acceleration in g, + up, gravity excluded", ""))]
     pub vert_accel_g: f64,
     /// Rotor state.
     #[arg(long, value_enum, default_value_t = RotorArg::Turning)]
     pub rotor: RotorArg,
-    /// Stopped blade no. 1 from the nose, deg, + toward port.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
+          help = help("--blade-azimuth-deg", "Stopped blade no. 1 from the nose, deg, + toward port", ""))]
     pub blade_azimuth_deg: f64,
     /// The aircraft's `locked` tyres (the SH-2F's tail wheel) locked in trail (carry side force) or castoring
     /// [default: locked]; refused for an aircraft with no locked tyre.
@@ -95,8 +97,8 @@ pub struct ConditionArgs {
     /// Slide criterion [default: the aircraft file's `[friction] slide_criterion`] [FMU: slide.criterion].
     #[arg(long, value_enum)]
     pub slide_criterion: Option<SlideCriterionArg>,
-    /// Gross weight, lbf [default: the aircraft file's].
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true,
+          help = help("--weight-lbf", "Gross weight, lbf, below the gear's stability limit", "default: the aircraft file's"))]
     pub weight_lbf: Option<f64>,
     /// Aircraft data file (TOML) [default: built-in SH-2F].
     #[arg(long, value_name = "FILE")]
@@ -134,32 +136,10 @@ pub fn describe_tyres(ac: &Aircraft, cfg: &Config) -> String {
     format!("tyres {}", list.join(", "))
 }
 
-/// A number as typed: plain, or with an exponent when very large or small (1e300, not 300 digits).
-pub fn show_value(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) { format!("{v:e}") } else { format!("{v}") }
-}
-
-/// Refuses an option value outside the declared range of the FMU variable it feeds (modelDescription.xml
-/// min/max, [`helideck::models::helideck::BOUNDS`]), stated in the option's unit: `si_per_unit` converts the option's
-/// value to the variable's SI value. Exit 2, naming the option, the value and the range.
-pub fn check_option(option: &str, value: f64, field: Field, si_per_unit: f64, unit: &str) -> Result<(), ToolError> {
-    let b = helideck::models::helideck::bound(field).ok_or_else(|| {
-        ToolError::new(format!("{option}: internal fault, {} has no declared range", field.describe()))
-    })?;
-    let variable = helideck::models::helideck::fmu::binding::variable(field).name;
-    let si = value * si_per_unit;
-    if !(value.is_finite() && si >= b.min && si <= b.max) {
-        let show = |x: f64| format!("{}", (x / si_per_unit * 1e6).round() / 1e6);
-        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-        return Err(ToolError::input(format!(
-            "{option} {}: must be in [{}, {}]{unit} (the FMU's {variable} range: {})",
-            show_value(value),
-            show(b.min),
-            show(b.max),
-            b.expected
-        )));
-    }
-    Ok(())
+/// Refuses an option value outside the declared range of the field it sets, stated in the option's unit
+/// (src/tools/fields.rs): exit 2, naming the option, the value and the range.
+pub fn check_option(option: &str, value: f64) -> Result<(), ToolError> {
+    named(option).check(value).map_err(ToolError::input)
 }
 
 impl ConditionArgs {
@@ -167,16 +147,13 @@ impl ConditionArgs {
     /// checked against the range of the FMU variable it feeds; a weight at or above the gear's stability
     /// limit is refused and one past [`helideck::models::helideck::STABILITY_WARNING_FRACTION`] of it warned about.
     pub fn resolve(&self) -> Result<(helideck::models::helideck::Aircraft, Config, DeckState), ToolError> {
-        let deg = 1f64.to_radians();
-        check_option("--friction", self.friction, Field::Friction, 1.0, "")?;
-        check_option("--heading-deg", self.heading_deg, Field::Heading, deg, "deg")?;
-        check_option("--blade-azimuth-deg", self.blade_azimuth_deg, Field::BladeAzimuth, deg, "deg")?;
-        check_option("--lat-accel-g", self.lat_accel_g, Field::ShipAccelY, STANDARD_GRAVITY, "g")?;
-        check_option("--vert-accel-g", self.vert_accel_g, Field::ShipAccelZ, STANDARD_GRAVITY, "g")?;
+        check_option("--friction", self.friction)?;
+        check_option("--heading-deg", self.heading_deg)?;
+        check_option("--blade-azimuth-deg", self.blade_azimuth_deg)?;
+        check_option("--lat-accel-g", self.lat_accel_g)?;
+        check_option("--vert-accel-g", self.vert_accel_g)?;
         if let Some(eta) = self.friction_efficiency {
-            if !(eta > 0.0 && eta <= 1.0) {
-                return Err(ToolError::input(format!("--friction-efficiency {eta}: must be in (0, 1]")));
-            }
+            check_option("--friction-efficiency", eta)?;
         }
         let mut ac = load_aircraft(self.aircraft.as_deref())?;
         if let Some(t) = self.tail_wheel {
@@ -190,9 +167,7 @@ impl ConditionArgs {
             }
         }
         if let Some(w) = self.weight_lbf {
-            if !(w.is_finite() && w > 0.0) {
-                return Err(ToolError::input(format!("--weight-lbf {w}: must be a positive weight")));
-            }
+            check_option("--weight-lbf", w)?;
             let limit = ac.stability_limit();
             let limit_lbf = n_to_lbf(limit.weight_n);
             if lbf_to_n(w) >= limit.weight_n {
@@ -263,11 +238,11 @@ impl ConditionArgs {
 pub struct Args {
     #[command(flatten)]
     pub condition: ConditionArgs,
-    /// Relative wind speed over the deck, kt.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
+          help = help("--wind-speed-kt", "Relative wind speed over the deck, kt", ""))]
     pub wind_speed_kt: f64,
-    /// Where the wind comes from, deg from the bow, + toward port (90 = port beam).
-    #[arg(long, default_value_t = 90.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 90.0, allow_hyphen_values = true,
+          help = help("--wind-dir-deg", "Where the wind comes from, deg from the bow, + toward port (90 = port beam)", ""))]
     pub wind_dir_deg: f64,
     /// Which side: starboard (+ roll, starboard down), port (- roll), or both (smaller magnitude).
     #[arg(long, value_enum, default_value_t = SideArg::Starboard)]
@@ -307,10 +282,10 @@ fn json_point(ac: &Aircraft, p: &Option<ThresholdPoint>, slide: bool) -> serde_j
 /// Wind options against the FMU's wind.speed and wind.direction ranges (shared with simulate and report).
 pub fn check_wind(speed_kt: Option<f64>, dir_deg: Option<f64>) -> Result<(), ToolError> {
     if let Some(kt) = speed_kt {
-        check_option("--wind-speed-kt", kt, Field::WindSpeed, kt_to_mps(1.0), "kt")?;
+        check_option("--wind-speed-kt", kt)?;
     }
     if let Some(d) = dir_deg {
-        check_option("--wind-dir-deg", d, Field::WindDirection, 1f64.to_radians(), "deg")?;
+        check_option("--wind-dir-deg", d)?;
     }
     Ok(())
 }

@@ -49,7 +49,7 @@ use std::ops::AddAssign;
 
 use super::aero::{AeroInputs, aero_load_rotated};
 use super::aircraft::Aircraft;
-use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
+use super::conditions::{Config, DeckState};
 use super::criteria::{MARGIN_FLOOR, Status};
 use super::equilibrium::{Prepared, Support, instant_parts};
 use super::frames::{DeckFrame, STANDARD_GRAVITY, skew};
@@ -107,13 +107,7 @@ impl DeckEdges {
     /// a 22 m deck, on the centre line of a 14 m wide deck.
     pub const FRIGATE: DeckEdges = DeckEdges { forward_m: 10.0, aft_m: 12.0, port_m: 7.0, starboard_m: 7.0 };
 
-    /// Refuses a distance outside [`EDGE_RANGE_M`] (non-positive ones, NaN).
-    pub fn validate(&self) -> Result<(), InputError> {
-        in_bounds(Field::DeckEdgeForward, self.forward_m)?;
-        in_bounds(Field::DeckEdgeAft, self.aft_m)?;
-        in_bounds(Field::DeckEdgePort, self.port_m)?;
-        in_bounds(Field::DeckEdgeStarboard, self.starboard_m)
-    }
+    // `validate` (each distance within [`EDGE_RANGE_M`]) is the field declaration's (super::conditions).
 
     /// The distance in the deck plane from a point (H x, y relative to the landing spot, m) to the nearest
     /// edge, m: negative past an edge. The heading `psi` turns H into deck axes (`x_D = Rz(psi) x_H`).
@@ -160,13 +154,8 @@ pub struct DynamicParams {
     pub sink_rate_mps: f64,
 }
 
-impl DynamicParams {
-    /// Refuses a step or sink rate outside its declared range ([`super::conditions::BOUNDS`]).
-    pub fn validate(&self) -> Result<(), InputError> {
-        in_bounds(Field::DynamicStepSize, self.step_s)?;
-        in_bounds(Field::SinkRate, self.sink_rate_mps)
-    }
-}
+// `DynamicParams::validate` (the step and sink rate within their declared ranges) is the field
+// declaration's (super::conditions).
 
 impl Default for DynamicParams {
     fn default() -> DynamicParams {

@@ -12,6 +12,7 @@
 
 pub mod aero;
 pub mod aircraft;
+pub mod codes;
 pub mod conditions;
 pub mod criteria;
 pub mod dynamic;
@@ -31,7 +32,8 @@ pub use aircraft::{
     MAX_GEAR, MAX_LASHING, NH90_TOML, PointLayout, RESOURCE_FILE_NAME, SH2F_TOML, SH60B_TOML, SHIPPED,
     STABILITY_WARNING_FRACTION, StabilityAxis, StabilityLimit, ThreeWheel, Tyre, Wheel,
 };
-pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
+pub use codes::{Code, Codes};
+pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, Kind, Range, SPECS, Spec, bound, in_bounds};
 pub use criteria::{
     Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, assess_with, margins, margins_at, onset,
 };
@@ -43,4 +45,7 @@ pub use limits::{
     limit_angles_by_grid, limit_angles_with,
 };
 pub use slide::SlideCriterion;
-pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepOutputs, StepResult, StepSettings, Stepper};
+pub use stepper::{
+    AngleHistory, CheckedSettings, Mode, ModeKind, StepError, StepMemory, StepOutputs, StepResult, StepSettings,
+    Stepper,
+};

@@ -11,12 +11,16 @@
 use nalgebra::Vector3;
 
 use super::aircraft::{Aircraft, DataError};
-use super::conditions::{Config, DeckState, Field, InputError};
+use super::codes::Code;
+use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
 use super::criteria::{Assessment, Status, assess_with};
 use super::dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
 use super::equilibrium::Support;
 use super::gear::Mask;
 use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
+
+/// The inputs `ship.differentiateAngles` derives from the angles (and checks at each step).
+const DERIVED: [Field; 4] = [Field::ShipRollRate, Field::ShipPitchRate, Field::ShipRollAccel, Field::ShipPitchAccel];
 
 /// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
 /// rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1}; rates 0 on the
@@ -90,17 +94,41 @@ pub enum Mode {
 impl Mode {
     /// The mode of the FMU's `model.mode` code with the dynamic parameters (`None` for another code).
     pub fn from_code(code: i32, params: DynamicParams) -> Option<Mode> {
-        match code {
-            1 => Some(Mode::QuasiSteady),
-            2 => Some(Mode::Dynamic(params)),
-            _ => None,
+        ModeKind::from_code(code).map(|k| k.with(params))
+    }
+
+    pub fn kind(&self) -> ModeKind {
+        match self {
+            Mode::QuasiSteady => ModeKind::QuasiSteady,
+            Mode::Dynamic(_) => ModeKind::Dynamic,
         }
     }
 
     pub fn code(&self) -> i32 {
+        self.kind().code()
+    }
+}
+
+/// The FMU's `model.mode` codes: a [`Mode`] without the dynamic mode's parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModeKind {
+    QuasiSteady = 1,
+    Dynamic = 2,
+}
+
+impl ModeKind {
+    pub fn name(self) -> &'static str {
         match self {
-            Mode::QuasiSteady => 1,
-            Mode::Dynamic(_) => 2,
+            ModeKind::QuasiSteady => "quasi-steady",
+            ModeKind::Dynamic => "dynamic",
+        }
+    }
+
+    /// The mode of this kind with the dynamic mode's parameters (unused in the quasi-steady mode).
+    pub fn with(self, params: DynamicParams) -> Mode {
+        match self {
+            ModeKind::QuasiSteady => Mode::QuasiSteady,
+            ModeKind::Dynamic => Mode::Dynamic(params),
         }
     }
 }
@@ -116,6 +144,40 @@ pub struct StepSettings {
     pub mode: Mode,
     /// The landing spot's distances to the deck's edges (`deck.edgeMargin`; status 5 in the dynamic mode).
     pub edges: DeckEdges,
+}
+
+impl StepSettings {
+    /// The settings with every value checked against its declared range (the configuration, the deck edges
+    /// and, in the dynamic mode, its parameters), for steps that check none of them again.
+    pub fn checked(self) -> Result<CheckedSettings, InputError> {
+        self.config.validate()?;
+        self.edges.validate()?;
+        if let Mode::Dynamic(params) = &self.mode {
+            params.validate()?;
+        }
+        Ok(CheckedSettings(self))
+    }
+}
+
+/// [`StepSettings`] whose every value lies in its declared range: made only by [`StepSettings::checked`], so
+/// [`Stepper::step_checked`] takes them as they are. The FMU keeps one, rebuilt when a parameter is set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CheckedSettings(StepSettings);
+
+impl CheckedSettings {
+    pub fn settings(&self) -> &StepSettings {
+        &self.0
+    }
+}
+
+/// What a step checks before it computes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Checks {
+    /// Every setting and input ([`Stepper::step`], [`Stepper::evaluate`]).
+    All,
+    /// Only what the step derives itself (rates and accelerations from the angles): settings checked when
+    /// they were made, inputs each checked where they were set ([`Stepper::step_checked`]).
+    Derived,
 }
 
 /// One step's answer: the deck state the model used (rates derived where asked), the assessment, and the
@@ -313,22 +375,59 @@ impl Stepper {
 
     /// The outputs for the inputs as they stand before the first step (Initialization Mode): derived rates
     /// and accelerations are 0 there; the dynamic mode reports the state it would start from. Only the limit
-    /// seed is remembered.
+    /// seed is remembered. Every setting and input is checked against its declared range.
     pub fn evaluate(&mut self, settings: &StepSettings, deck: &DeckState) -> Result<StepResult, StepError> {
+        self.evaluate_with(settings, deck, Checks::All)
+    }
+
+    /// [`Stepper::evaluate`] with checked settings and a deck whose every value the caller has checked.
+    pub fn evaluate_checked(&mut self, settings: &CheckedSettings, deck: &DeckState) -> Result<StepResult, StepError> {
+        self.evaluate_with(&settings.0, deck, Checks::Derived)
+    }
+
+    fn evaluate_with(
+        &mut self,
+        settings: &StepSettings,
+        deck: &DeckState,
+        checks: Checks,
+    ) -> Result<StepResult, StepError> {
         self.keep_support(&settings.config);
         let mut memory = self.memory;
-        let result = self.compute(settings, deck, None, &mut memory);
+        let result = self.compute(settings, deck, None, &mut memory, checks);
         if result.is_ok() {
             self.memory.seed = memory.seed;
         }
         result
     }
 
-    /// One communication step of size `h` (s) with `deck` held over it.
+    /// One communication step of size `h` (s) with `deck` held over it. Every setting and input is checked
+    /// against its declared range.
     pub fn step(&mut self, settings: &StepSettings, deck: &DeckState, h: f64) -> Result<StepResult, StepError> {
+        self.step_with(settings, deck, h, Checks::All)
+    }
+
+    /// [`Stepper::step`] with checked settings and a deck whose every value the caller has checked (the FMU
+    /// checks each input at its fmi2Set*): nothing is checked again, except the rates and accelerations the
+    /// step derives from the angles. A deck out of range gives answers that mean nothing.
+    pub fn step_checked(
+        &mut self,
+        settings: &CheckedSettings,
+        deck: &DeckState,
+        h: f64,
+    ) -> Result<StepResult, StepError> {
+        self.step_with(&settings.0, deck, h, Checks::Derived)
+    }
+
+    fn step_with(
+        &mut self,
+        settings: &StepSettings,
+        deck: &DeckState,
+        h: f64,
+        checks: Checks,
+    ) -> Result<StepResult, StepError> {
         self.keep_support(&settings.config);
         let mut memory = self.memory;
-        let result = self.compute(settings, deck, Some(h), &mut memory);
+        let result = self.compute(settings, deck, Some(h), &mut memory, checks);
         if result.is_ok() {
             self.memory = memory;
         }
@@ -353,9 +452,12 @@ impl Stepper {
         deck: &DeckState,
         step: Option<f64>,
         memory: &mut StepMemory,
+        checks: Checks,
     ) -> Result<StepResult, StepError> {
-        settings.config.validate()?;
-        settings.edges.validate()?;
+        if checks == Checks::All {
+            settings.config.validate()?;
+            settings.edges.validate()?;
+        }
         let mut deck = *deck;
         if settings.differentiate_angles {
             let derived = match step {
@@ -370,18 +472,20 @@ impl Stepper {
             deck.pitch_rate_radps = derived[1];
             deck.roll_accel_radps2 = derived[2];
             deck.pitch_accel_radps2 = derived[3];
-            if let Err(error) = deck.validate() {
-                let derived_field = matches!(
-                    error.field,
-                    Field::ShipRollRate | Field::ShipPitchRate | Field::ShipRollAccel | Field::ShipPitchAccel
-                );
-                if derived_field {
+            let checked = match checks {
+                Checks::All => deck.validate(),
+                Checks::Derived => DERIVED.iter().try_for_each(|f| in_bounds(*f, deck.get(*f).unwrap_or(f64::NAN))),
+            };
+            if let Err(error) = checked {
+                if DERIVED.contains(&error.field) {
                     return Err(StepError::Derived { error, h_prev_s: self.memory.history.h_prev_s });
                 }
                 return Err(StepError::Input(error));
             }
         }
-        deck.validate()?;
+        if checks == Checks::All {
+            deck.validate()?;
+        }
         let cfg = &settings.config;
         let key = Support::key(cfg);
         let fresh;
@@ -402,7 +506,9 @@ impl Stepper {
             support.gears.as_slice().iter().map(|g| (g.point_m + u + r.cross(&g.point_m)).xy()),
         );
         if let Mode::Dynamic(params) = &settings.mode {
-            params.validate()?;
+            if checks == Checks::All {
+                params.validate()?;
+            }
             let plant = Plant::on(&self.aircraft, cfg, support, &deck).with_edges(settings.edges);
             plant.check_step(params.step_s)?;
             let mut state =

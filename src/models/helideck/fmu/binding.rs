@@ -5,53 +5,81 @@
 //! what the FMU reports.
 
 use crate::models::helideck::{
-    Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Mode, RotorState, SlideCriterion,
-    StepError, StepOutputs, StepResult, StepSettings,
+    CheckedSettings, Code, Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, ModeKind,
+    SPECS, StepError, StepOutputs, StepResult, StepSettings,
 };
-use nalgebra::Vector3;
 
 use super::table::Layout;
-use super::variables::{Values, Variable, lookup, slot, vr};
+use super::variables::{Causality, N_VARIABLES, VARIABLES, VR_INDEX, Values, VarType, Variable, slot};
 
-/// The FMU variable that carries a model field.
+/// Bytes equal (`str` equality in a constant).
+const fn same(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// Position in [`VARIABLES`] of each field's variable, by [`Field::ALL`] order: the declaration's names
+/// resolved when the crate is compiled (a declared name modelDescription.xml lacks stops the build).
+static VARIABLE_OF: [u16; SPECS.len()] = {
+    let mut out = [0; SPECS.len()];
+    let mut i = 0;
+    while i < SPECS.len() {
+        let mut j = 0;
+        while j < N_VARIABLES && !same(VARIABLES[j].name, SPECS[i].variable) {
+            j += 1;
+        }
+        assert!(j < N_VARIABLES, "a declared field's variable is not in modelDescription.xml");
+        out[i] = j as u16;
+        i += 1;
+    }
+    out
+};
+
+/// The field each value reference carries, by value reference (`u8::MAX`: none, an output).
+static FIELD_OF: [u8; VR_INDEX.len()] = {
+    let mut out = [u8::MAX; VR_INDEX.len()];
+    let mut i = 0;
+    while i < SPECS.len() {
+        let mut j = 0;
+        while j < N_VARIABLES && !same(VARIABLES[j].name, SPECS[i].variable) {
+            j += 1;
+        }
+        out[VARIABLES[j].vr as usize] = i as u8;
+        i += 1;
+    }
+    out
+};
+
+/// The FMU variable that carries a model field (the default table's: inputs and parameters keep their
+/// value reference and slot in every aircraft's table).
 pub fn variable(field: Field) -> &'static Variable {
-    let r = match field {
-        Field::ShipRoll => vr::SHIP_ROLL,
-        Field::ShipPitch => vr::SHIP_PITCH,
-        Field::ShipRollRate => vr::SHIP_ROLL_RATE,
-        Field::ShipPitchRate => vr::SHIP_PITCH_RATE,
-        Field::ShipRollAccel => vr::SHIP_ROLL_ACCEL,
-        Field::ShipPitchAccel => vr::SHIP_PITCH_ACCEL,
-        Field::ShipAccelX => vr::SHIP_ACCEL_X,
-        Field::ShipAccelY => vr::SHIP_ACCEL_Y,
-        Field::ShipAccelZ => vr::SHIP_ACCEL_Z,
-        Field::WindSpeed => vr::WIND_SPEED,
-        Field::WindDirection => vr::WIND_DIRECTION,
-        Field::RotorThrust => vr::ROTOR_THRUST,
-        Field::Friction => vr::DECK_FRICTION,
-        Field::FrictionEfficiency => vr::DECK_FRICTION_EFFICIENCY,
-        Field::Heading => vr::AIRCRAFT_HEADING,
-        Field::RotorState => vr::ROTOR_STATE,
-        Field::BladeAzimuth => vr::ROTOR_BLADE_AZIMUTH,
-        Field::SpotX => vr::SPOT_X,
-        Field::SpotY => vr::SPOT_Y,
-        Field::SpotZ => vr::SPOT_Z,
-        Field::Mass => vr::AIRCRAFT_MASS,
-        Field::ModelMode => vr::MODEL_MODE,
-        Field::DynamicStepSize => vr::DYNAMIC_STEP_SIZE,
-        Field::SinkRate => vr::LANDING_SINK_RATE,
-        Field::SlideCriterion => vr::SLIDE_CRITERION,
-        Field::DeckEdgeForward => vr::DECK_EDGE_FORWARD,
-        Field::DeckEdgeAft => vr::DECK_EDGE_AFT,
-        Field::DeckEdgePort => vr::DECK_EDGE_PORT,
-        Field::DeckEdgeStarboard => vr::DECK_EDGE_STARBOARD,
-    };
-    lookup(r).expect("every model field has its generated FMU variable")
+    let all: &'static [Variable; N_VARIABLES] = &VARIABLES;
+    &all[usize::from(VARIABLE_OF[field as usize])]
+}
+
+/// The field that a value reference sets (`None` for an output or no variable).
+pub fn field_of(vr: u32) -> Option<Field> {
+    let i = *FIELD_OF.get(usize::try_from(vr).ok()?)?;
+    Field::ALL.get(usize::from(i)).copied()
+}
+
+fn slot_of(field: Field) -> usize {
+    variable(field).slot
 }
 
 /// An input error in the FMU's words: `name = value is refused: expected ...`.
 pub fn describe_input(e: &InputError) -> String {
-    format!("{} = {} is refused: expected {}", variable(e.field).name, e.value, e.expected)
+    format!("{} = {} is refused: expected {}", variable(e.field).name, e.value, e.expected())
 }
 
 /// A step refusal in the FMU's words.
@@ -65,57 +93,67 @@ pub fn describe_step(e: &StepError) -> String {
         StepError::Dynamic(d @ DynamicError::Unstable { step_s, .. }) => {
             format!("{} = {step_s} is refused: {d}", variable(Field::DynamicStepSize).name)
         }
-        StepError::Dynamic(d) => format!("model.mode = 2 (dynamic): {d}"),
+        StepError::Dynamic(d) => {
+            let dynamic = ModeKind::Dynamic;
+            format!("{} = {} ({}): {d}", variable(Field::ModelMode).name, dynamic.code(), dynamic.name())
+        }
     }
 }
 
-/// An Integer parameter's code as the model's value, or its refusal naming the variable.
-fn coded<T>(v: &Values, field: Field, from: fn(i32) -> Option<T>, expected: &'static str) -> Result<T, InputError> {
-    let code = v.integer[variable(field).slot];
-    from(code).ok_or(InputError { field, value: f64::from(code), expected })
+/// A field's value as its declaration checks it (a code or a flag as its `f64`).
+fn value(v: &Values, field: Field) -> f64 {
+    let var = variable(field);
+    match var.ty {
+        VarType::Real => v.real[var.slot],
+        VarType::Integer => f64::from(v.integer[var.slot]),
+        VarType::Boolean => f64::from(u8::from(v.boolean[var.slot])),
+        VarType::String => f64::NAN,
+    }
+}
+
+/// An Integer parameter's code as the model's value, or its refusal naming the field.
+fn code<C: Code>(v: &Values, field: Field) -> Result<C, InputError> {
+    let code = v.integer[slot_of(field)];
+    C::from_code(code).ok_or(InputError { field, value: f64::from(code) })
+}
+
+fn flag(v: &Values, field: Field) -> bool {
+    v.boolean[slot_of(field)]
 }
 
 /// The parameters as a model configuration, validated.
 pub fn config(v: &Values) -> Result<Config, InputError> {
-    let rotor = coded(v, Field::RotorState, RotorState::from_code, "1 (turning), 2 (stopped) or 3 (folded)")?;
-    let slide_criterion = coded(v, Field::SlideCriterion, SlideCriterion::from_code, "1 (lumped) or 2 (tyres)")?;
-    let cfg = Config {
-        friction: v.real[slot::DECK_FRICTION],
-        friction_efficiency: v.real[slot::DECK_FRICTION_EFFICIENCY],
-        heading_rad: v.real[slot::AIRCRAFT_HEADING],
-        rotor,
-        blade_azimuth_rad: v.real[slot::ROTOR_BLADE_AZIMUTH],
-        tail_wheel_locked: v.boolean[slot::TAIL_WHEEL_LOCKED],
-        spot_m: Vector3::new(v.real[slot::SPOT_X], v.real[slot::SPOT_Y], v.real[slot::SPOT_Z]),
-        lashed: v.boolean[slot::SECURING_LASHED],
-        slide_criterion: Some(slide_criterion),
+    let mut cfg = Config {
+        rotor: code(v, Field::RotorState)?,
+        slide_criterion: Some(code(v, Field::SlideCriterion)?),
+        tail_wheel_locked: flag(v, Field::TailWheelLocked),
+        lashed: flag(v, Field::Lashed),
+        ..Config::reference(0.0)
     };
+    for f in Config::FIELDS {
+        *cfg.get_mut(f).expect("a declared configuration field") = v.real[slot_of(f)];
+    }
     cfg.validate()?;
     Ok(cfg)
 }
 
-/// The model mode with the dynamic mode's parameters, validated.
-pub fn mode(v: &Values) -> Result<Mode, InputError> {
-    let params =
-        DynamicParams { step_s: v.real[slot::DYNAMIC_STEP_SIZE], sink_rate_mps: v.real[slot::LANDING_SINK_RATE] };
-    let code = v.integer[slot::MODEL_MODE];
-    let mode = Mode::from_code(code, params).ok_or(InputError {
-        field: Field::ModelMode,
-        value: f64::from(code),
-        expected: "1 (quasi-steady) or 2 (dynamic)",
-    })?;
+/// The model mode with the dynamic mode's parameters (validated in either mode).
+pub fn mode(v: &Values) -> Result<crate::models::helideck::Mode, InputError> {
+    let mut params = DynamicParams::default();
+    for f in DynamicParams::FIELDS {
+        *params.get_mut(f).expect("a declared dynamic-mode field") = v.real[slot_of(f)];
+    }
+    let mode = code::<ModeKind>(v, Field::ModelMode)?.with(params);
     params.validate()?;
     Ok(mode)
 }
 
 /// The landing spot's distances to the deck's edges, validated.
 pub fn edges(v: &Values) -> Result<DeckEdges, InputError> {
-    let e = DeckEdges {
-        forward_m: v.real[slot::DECK_EDGE_FORWARD],
-        aft_m: v.real[slot::DECK_EDGE_AFT],
-        port_m: v.real[slot::DECK_EDGE_PORT],
-        starboard_m: v.real[slot::DECK_EDGE_STARBOARD],
-    };
+    let mut e = DeckEdges::FRIGATE;
+    for f in DeckEdges::FIELDS {
+        *e.get_mut(f).expect("a declared deck-edge field") = v.real[slot_of(f)];
+    }
     e.validate()?;
     Ok(e)
 }
@@ -124,67 +162,81 @@ pub fn edges(v: &Values) -> Result<DeckEdges, InputError> {
 pub fn settings(v: &Values) -> Result<StepSettings, InputError> {
     Ok(StepSettings {
         config: config(v)?,
-        differentiate_angles: v.boolean[slot::SHIP_DIFFERENTIATE_ANGLES],
-        limits: v.boolean[slot::OUTPUT_LIMITS],
+        differentiate_angles: flag(v, Field::DifferentiateAngles),
+        limits: flag(v, Field::OutputLimits),
         mode: mode(v)?,
         edges: edges(v)?,
     })
 }
 
+/// [`settings`] as the checked settings a step takes without checking them again.
+pub fn checked_settings(v: &Values) -> Result<CheckedSettings, InputError> {
+    settings(v)?.checked()
+}
+
 /// `landing.sinkRate` > 0 with `model.mode` = 1: a touchdown asked of the quasi-steady mode, which has no
 /// motion (refused at fmi2ExitInitializationMode, the parameters being settable in any order before it).
 pub fn sink_rate_without_dynamic(v: &Values) -> Option<String> {
-    let (mode, sink) = (v.integer[slot::MODEL_MODE], v.real[slot::LANDING_SINK_RATE]);
-    (mode == 1 && sink != 0.0).then(|| {
+    let (mode, sink) = (v.integer[slot_of(Field::ModelMode)], v.real[slot_of(Field::SinkRate)]);
+    let (quasi, dynamic) = (ModeKind::QuasiSteady, ModeKind::Dynamic);
+    (mode == quasi.code() && sink != 0.0).then(|| {
+        let (mode_name, sink_name) = (variable(Field::ModelMode).name, variable(Field::SinkRate).name);
         format!(
-            "{} = {sink} is refused with {} = 1 (quasi-steady): a touchdown needs the dynamic mode; set {} = 2 or {} = 0",
-            variable(Field::SinkRate).name,
-            variable(Field::ModelMode).name,
-            variable(Field::ModelMode).name,
-            variable(Field::SinkRate).name
+            "{sink_name} = {sink} is refused with {mode_name} = {} ({}): a touchdown needs the dynamic mode; set {mode_name} = {} or {sink_name} = 0",
+            quasi.code(),
+            quasi.name(),
+            dynamic.code()
         )
     })
 }
 
-/// The inputs as a deck state (not yet validated: see [`DeckState::validate`]).
+/// The inputs as a deck state (not validated here: each was checked at its set, see [`check_set`]).
 pub fn deck(v: &Values) -> DeckState {
-    let r = |f: Field| v.real[variable(f).slot];
-    DeckState {
-        roll_rad: r(Field::ShipRoll),
-        pitch_rad: r(Field::ShipPitch),
-        roll_rate_radps: r(Field::ShipRollRate),
-        pitch_rate_radps: r(Field::ShipPitchRate),
-        roll_accel_radps2: r(Field::ShipRollAccel),
-        pitch_accel_radps2: r(Field::ShipPitchAccel),
-        accel_deck_mps2: Vector3::new(r(Field::ShipAccelX), r(Field::ShipAccelY), r(Field::ShipAccelZ)),
-        wind_speed_mps: r(Field::WindSpeed),
-        wind_direction_rad: r(Field::WindDirection),
-        rotor_thrust_n: r(Field::RotorThrust),
+    let mut d = DeckState::default();
+    for f in DeckState::FIELDS {
+        *d.get_mut(f).expect("a declared deck field") = v.real[slot_of(f)];
     }
+    d
 }
 
 /// Writes a deck state into the input slots (the inverse of [`deck`]).
 pub fn write_deck(v: &mut Values, d: &DeckState) {
-    for field in Field::DECK_MOTION.into_iter().chain([Field::WindSpeed, Field::WindDirection, Field::RotorThrust]) {
-        v.real[variable(field).slot] = d.get(field).expect("a deck field");
+    for f in DeckState::FIELDS {
+        v.real[slot_of(f)] = d.get(f).expect("a declared deck field");
     }
 }
 
 pub fn mass_kg(v: &Values) -> f64 {
-    v.real[slot::AIRCRAFT_MASS]
+    v.real[slot_of(Field::Mass)]
 }
 
-/// Every input and parameter in range (the aircraft mass included).
+/// Every input and parameter in range (the aircraft mass included): the first refused in the
+/// declaration's order.
 pub fn validate(v: &Values) -> Result<(), InputError> {
-    config(v)?;
-    mode(v)?;
-    edges(v)?;
-    deck(v).validate()?;
-    let m = mass_kg(v);
-    if !(m.is_finite() && m > 0.0) {
-        return Err(InputError { field: Field::Mass, value: m, expected: "finite and > 0 (kg)" });
+    for field in Field::ALL {
+        field.spec().check(value(v, field))?;
     }
     Ok(())
+}
+
+/// The values an fmi2Set* set (value references `set`, new values in `v`), each against its declaration:
+/// the first refused in the declaration's order, as [`validate`] of the whole would find it when every
+/// other value is in range (which every set, reset and restore keeps).
+pub fn check_set(v: &Values, set: &[u32]) -> Result<(), InputError> {
+    let mut first: Option<InputError> = None;
+    for field in set.iter().filter_map(|vr| field_of(*vr)) {
+        if let Err(e) = field.spec().check(value(v, field)) {
+            if first.as_ref().is_none_or(|f| (field as usize) < (f.field as usize)) {
+                first = Some(e);
+            }
+        }
+    }
+    first.map_or(Ok(()), Err)
+}
+
+/// Some value reference of `set` is a parameter (its settings are then rebuilt).
+pub fn sets_parameter(set: &[u32]) -> bool {
+    set.iter().filter_map(|vr| field_of(*vr)).any(|f| variable(f).causality == Causality::Parameter)
 }
 
 /// Writes one step's answer into the output slots; `layout` places the aircraft's per-gear and per-lashing
@@ -235,7 +287,7 @@ fn write_step_outputs(v: &mut Values, out: &StepOutputs, layout: &Layout) {
     }
     let i = &mut v.integer;
     i[slot::LIFTOFF_WHEEL] = out.liftoff_wheel.map_or(0, |w| w as i32 + 1);
-    i[slot::STATUS] = out.status as i32;
+    i[slot::STATUS] = out.status.code();
 }
 
 /// The status output (0 secure .. 5 off the deck).

@@ -20,8 +20,8 @@ pub use variables::{GUID, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, VARIABLES};
 use std::path::PathBuf;
 
 use crate::models::helideck::{
-    Aircraft, AngleHistory, DynamicState, LimitSeed, MAX_GEAR, MAX_LASHING, RESOURCE_FILE_NAME, Status, StepMemory,
-    StepResult, Stepper,
+    Aircraft, AngleHistory, CheckedSettings, Code, DynamicState, InputError, LimitSeed, MAX_GEAR, MAX_LASHING,
+    RESOURCE_FILE_NAME, Status, StepMemory, StepResult, Stepper,
 };
 use nalgebra::{Quaternion, UnitQuaternion, Vector2, Vector3};
 
@@ -43,6 +43,11 @@ pub struct Helideck {
     /// The model's stepping core: the aircraft from the resources' data file at the `aircraft.mass`
     /// parameter, and what the steps remember.
     stepper: Stepper,
+    /// The parameters as the settings a step takes unchecked: rebuilt (and checked) when a parameter is set
+    /// and at fmi2Reset and fmi2SetFMUstate, never in a step. `model.mode`, a fixed parameter, is decoded
+    /// here, so only before fmi2ExitInitializationMode. An `Err` only for start values out of range (a
+    /// step then refuses with it, as it did when every step checked the settings).
+    settings: Result<CheckedSettings, InputError>,
     /// The variables of this aircraft's FMU (names, value references, slots, GUID).
     pub table: Table,
     /// FNV-1a of the aircraft file: a saved state restores only into an instance of the same data.
@@ -54,7 +59,8 @@ pub struct Helideck {
 impl Helideck {
     /// The model for an aircraft and its table (tests; fmi2Instantiate reads them from the resources).
     pub fn new(base: Aircraft, table: Table, aircraft_digest: u64, path: PathBuf) -> Helideck {
-        Helideck { stepper: Stepper::new(base), table, aircraft_digest, path }
+        let settings = binding::checked_settings(&table.start_values());
+        Helideck { stepper: Stepper::new(base), settings, table, aircraft_digest, path }
     }
 
     pub fn aircraft(&self) -> &Aircraft {
@@ -360,11 +366,14 @@ impl FmiModel for Helideck {
     fn reset(&mut self, start: &Values) -> Result<(), String> {
         self.stepper.set_mass_kg(binding::mass_kg(start)).map_err(|e| format!("aircraft.mass: {}", e.message))?;
         self.stepper.reset();
+        self.settings = binding::checked_settings(start);
         Ok(())
     }
 
+    /// Checks the values set (the others were checked when they were set), then, when a parameter is among
+    /// them, rebuilds the settings once.
     fn accept_set(&mut self, candidate: &Values, current: &Values, set: &[u32], log: &Logger) -> Result<(), String> {
-        if let Err(e) = binding::validate(candidate) {
+        if let Err(e) = binding::check_set(candidate, set) {
             let v = binding::variable(e.field);
             let kept = match v.ty {
                 VarType::Real => format!("{}", current.real[v.slot]),
@@ -374,6 +383,7 @@ impl FmiModel for Helideck {
             };
             return Err(format!("{}; the previous value {kept} is kept", binding::describe_input(&e)));
         }
+        let settings = binding::sets_parameter(set).then(|| binding::checked_settings(candidate));
         // fmi2SetReal only reaches here with Real value references (the layer checked each one's type).
         if set.contains(&variables::vr::AIRCRAFT_MASS) {
             // The gear's static stability limit (INTERFACE.md "Physical validity"), and the warning before it.
@@ -384,15 +394,20 @@ impl FmiModel for Helideck {
                 log.warning(&format!("aircraft.mass: {w}"));
             }
         }
+        if let Some(s) = settings {
+            self.settings = s;
+        }
         Ok(())
     }
 
+    /// A step checks nothing again: the settings were checked when a parameter was set, each input at its set
+    /// (only the rates and accelerations `ship.differentiateAngles` derives are checked here).
     fn evaluate(&mut self, values: &mut Values, _end: f64, step: Option<f64>) -> Result<(), String> {
-        let settings = binding::settings(values).map_err(|e| binding::describe_input(&e))?;
+        let settings = self.settings.as_ref().map_err(binding::describe_input)?;
         let deck = binding::deck(values);
         let result: StepResult = match step {
-            Some(h) => self.stepper.step(&settings, &deck, h),
-            None => self.stepper.evaluate(&settings, &deck),
+            Some(h) => self.stepper.step_checked(settings, &deck, h),
+            None => self.stepper.evaluate_checked(settings, &deck),
         }
         .map_err(|e| binding::describe_step(&e))?;
         binding::write_outputs(values, &result, &self.table.layout);
@@ -404,19 +419,18 @@ impl FmiModel for Helideck {
     }
 
     fn event_text(end: f64, before: i32, after: i32) -> String {
-        const NAMES: [&str; 6] = ["secure", "sliding", "tipping", "airborne", "tipped over", "off the deck"];
-        let name = |s: i32| NAMES.get(s as usize).copied().unwrap_or("?");
+        let name = |s: i32| Status::from_code(s).map_or("?", Status::name);
         format!("t = {end} s: status {} -> {}", name(before), name(after))
     }
 
     fn step_warning(end: f64, _before: i32, after: i32) -> Option<String> {
         // MODEL.md section 9: latched; the outputs hold from here and fmi2DoStep goes on answering fmi2OK
-        if after == Status::OffDeck as i32 {
+        if after == Status::OffDeck.code() {
             return Some(format!(
                 "a wheel went past the deck's edge (deck.edgeMargin <= 0) during the step ending at t = {end} s (dynamic mode): the helicopter is off the deck; the outputs hold their last values from now on"
             ));
         }
-        (after == Status::TippedOver as i32).then(|| {
+        (after == Status::TippedOver.code()).then(|| {
             format!(
                 "the helicopter tipped over during the step ending at t = {end} s (dynamic mode): the outputs hold their last values from now on"
             )
@@ -454,6 +468,7 @@ impl FmiModel for Helideck {
     fn restore(&mut self, values: &Values, memory: &StepMemory) -> Result<(), String> {
         self.stepper.set_mass_kg(binding::mass_kg(values)).map_err(|e| format!("aircraft.mass: {}", e.message))?;
         self.stepper.set_memory(*memory);
+        self.settings = binding::checked_settings(values);
         Ok(())
     }
 }
