@@ -46,8 +46,45 @@ REAL_OUTPUTS = NORMALS + SIDES + DRAGS + (
 )
 BOOL_OUTPUTS = ("slide.active", "liftoff.active", "limit.valid")
 INT_OUTPUTS = ("liftoff.wheel", "status")
-#: Status codes (INTERFACE.md).
-SECURE, SLIDING, TIPPING, AIRBORNE = 0, 1, 2, 3
+
+#: The model description the FMU ships (the one source of its variables).
+MODEL_DESCRIPTION = REPO / "modelDescription" / "modelDescription.xml"
+
+
+def codes(variable: str) -> dict[str, int]:
+    """`name -> code` of a coded Integer variable (`status`, `model.mode`, `rotor.state`, `slide.criterion`),
+    read from its description in modelDescription.xml, which lists them as "<code> <name>" items
+    ("0 secure, 1 sliding, ..."). The rule, shared with tests/codes.rs (which holds the XML to the model's
+    enums): drop every parenthesised part, split on commas and semicolons, and in each item take a number
+    at its start or after ": ", and the words after it up to a colon.
+    """
+    import re
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(MODEL_DESCRIPTION).getroot()
+    var = next(v for v in root.iter("ScalarVariable") if v.get("name") == variable)
+    text, depth = "", 0
+    for ch in var.get("description", ""):
+        depth += ch == "("
+        if depth == 0:
+            text += ch
+        depth -= ch == ")" and depth > 0
+    found = {}
+    for item in re.split(r"[,;]", text):
+        m = re.match(r"^(?:.*?: )?(\d+) ([^:]+)", item.strip())
+        if m:
+            found[m.group(2).strip()] = int(m.group(1))
+    assert found, f"{variable}: no codes in its description"
+    return found
+
+
+#: Status codes (the model's `Status`, through modelDescription.xml).
+STATUS = codes("status")
+SECURE, SLIDING, TIPPING, AIRBORNE = (STATUS[n] for n in ("secure", "sliding", "tipping", "airborne"))
+TIPPED_OVER, OFF_DECK = STATUS["tipped over"], STATUS["off the deck"]
+#: model.mode and rotor.state codes (the model's `ModeKind`, `RotorState`).
+MODE = codes("model.mode")
+ROTOR = codes("rotor.state")
 
 
 def require_artefacts() -> None:

@@ -18,7 +18,9 @@
 //!
 //! Built once per instance (a few kB): nothing here runs in a step.
 
-use crate::models::helideck::{Aircraft, GearLayout, MAX_GEAR, MAX_LASHING, STANDARD_GRAVITY, Tyre};
+use crate::models::helideck::{
+    Aircraft, Code, Field, GearLayout, MAX_GEAR, MAX_LASHING, ModeKind, STANDARD_GRAVITY, Tyre,
+};
 
 use super::variables::{
     BOOLEAN_CAPACITY, Causality, N_BOOLEAN, N_REAL, REAL_CAPACITY, VARIABLES, Value, Values, VarType, Variable, factor,
@@ -282,13 +284,15 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
     }
     if v.vr == vr::DECK_FRICTION_EFFICIENCY {
         let eta = ac.friction_efficiency;
+        let range = Field::FrictionEfficiency.spec().expected();
         let text = format!(
-            "Friction-utilisation factor eta, declared range (0, 1]: sliding starts at |F_xy| = eta mu N (start {eta}: the aircraft data file's value; 1 = plain Coulomb)"
+            "Friction-utilisation factor eta, declared range {}: sliding starts at |F_xy| = eta mu N (start {eta}: the aircraft data file's value; 1 = plain Coulomb)",
+            range.trim_start_matches("in ")
         );
         return (Some(Value::Real(eta)), v.max, Some(text));
     }
     if v.vr == vr::SLIDE_CRITERION {
-        return (Some(Value::Integer(ac.slide_criterion as i32)), v.max, None);
+        return (Some(Value::Integer(ac.slide_criterion.code())), v.max, None);
     }
     if v.vr == vr::ROTOR_THRUST {
         let max = v.max.unwrap_or(f64::INFINITY);
@@ -423,10 +427,16 @@ impl Table {
             }
         }
         let n = gear_names.len();
+        let (quasi, dynamic) = (ModeKind::QuasiSteady, ModeKind::Dynamic);
         let description = format!(
-            "Helicopter on {n} linear-spring landing-gear contact points ({}) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed; quasi-steady (model.mode = 1: the equilibrium for each step's inputs) or dynamic (model.mode = 2: its 6-DOF motion over the deck through time): wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: {}",
+            "Helicopter on {n} linear-spring landing-gear contact points ({}) on a rolling, pitching, accelerating ship deck in a steady wind, optionally lashed; {} ({mode} = {}: the equilibrium for each step's inputs) or {} ({mode} = {}: its 6-DOF motion over the deck through time): wheel loads, attitude on the gear, slide and wheel-lift-off flags, margins and limit roll angles, lashing tensions. Aircraft: {}",
             gear_names.join(", "),
-            ac.name
+            quasi.name(),
+            quasi.code(),
+            dynamic.name(),
+            dynamic.code(),
+            ac.name,
+            mode = super::binding::variable(Field::ModelMode).name,
         );
         Table {
             guid: guid_for(file),
