@@ -3,7 +3,7 @@
 use clap::ValueEnum;
 use helideck::analysis::thresholds::{ThresholdPoint, thresholds};
 use helideck::models::helideck::{
-    Aircraft, Config, DeckState, RotorState, STANDARD_GRAVITY, Side, SlideCriterion, Tyre,
+    Aircraft, Code, Config, DeckState, RotorState, STANDARD_GRAVITY, Side, SlideCriterion, Tyre,
 };
 use nalgebra::Vector3;
 use std::path::PathBuf;
@@ -14,45 +14,18 @@ use super::units::{kt_to_mps, lbf_to_n, n_to_lbf};
 use super::{ToolError, load_aircraft};
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
-pub enum RotorArg {
-    Turning,
-    Stopped,
-    Folded,
-}
-
-impl From<RotorArg> for RotorState {
-    fn from(r: RotorArg) -> RotorState {
-        match r {
-            RotorArg::Turning => RotorState::Turning,
-            RotorArg::Stopped => RotorState::Stopped,
-            RotorArg::Folded => RotorState::Folded,
-        }
-    }
-}
-
-#[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum SideArg {
     Starboard,
     Port,
     Both,
 }
 
-/// The slide criterion (MODEL.md sections 5 and 10) [FMU: slide.criterion].
-#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
-pub enum SlideCriterionArg {
-    /// The total in-plane load against eta mu N (the reference analysis's; schema 1's default).
-    Lumped,
-    /// Each tyre within its own capacity and law (schema 2's default).
-    Tyres,
-}
-
-impl From<SlideCriterionArg> for SlideCriterion {
-    fn from(c: SlideCriterionArg) -> SlideCriterion {
-        match c {
-            SlideCriterionArg::Lumped => SlideCriterion::Lumped,
-            SlideCriterionArg::Tyres => SlideCriterion::Tyres,
-        }
-    }
+/// A value parser of a code enum by its names ([`Code::name`]): the command line's values are the names the
+/// FMU's descriptions give the codes (`--rotor folded` is `rotor.state` = 3).
+pub fn code_names<C: Code + Send + Sync>() -> impl clap::builder::TypedValueParser<Value = C> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    PossibleValuesParser::new(C::ALL.iter().map(|c| PossibleValue::new(c.name())))
+        .map(|name| C::from_name(&name).expect("one of the possible values"))
 }
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -81,9 +54,9 @@ pub struct ConditionArgs {
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
           help = help("--vert-accel-g", "Deck vertical acceleration in g, + up, gravity excluded", ""))]
     pub vert_accel_g: f64,
-    /// Rotor state.
-    #[arg(long, value_enum, default_value_t = RotorArg::Turning)]
-    pub rotor: RotorArg,
+    /// Rotor state [FMU: rotor.state].
+    #[arg(long, value_parser = code_names::<RotorState>(), default_value = RotorState::Turning.name())]
+    pub rotor: RotorState,
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true,
           help = help("--blade-azimuth-deg", "Stopped blade no. 1 from the nose, deg, + toward port", ""))]
     pub blade_azimuth_deg: f64,
@@ -94,9 +67,11 @@ pub struct ConditionArgs {
     /// Lash the helicopter down with the aircraft file's lashings (MODEL.md section 10).
     #[arg(long)]
     pub lashed: bool,
-    /// Slide criterion [default: the aircraft file's `[friction] slide_criterion`] [FMU: slide.criterion].
-    #[arg(long, value_enum)]
-    pub slide_criterion: Option<SlideCriterionArg>,
+    /// Slide criterion (MODEL.md sections 5 and 10): lumped, the total in-plane load against eta mu N (the
+    /// reference analysis's; schema 1's default), or tyres, each tyre within its own capacity and law (schema 2's
+    /// default) [default: the aircraft file's `[friction] slide_criterion`] [FMU: slide.criterion].
+    #[arg(long, value_parser = code_names::<SlideCriterion>())]
+    pub slide_criterion: Option<SlideCriterion>,
     #[arg(long, allow_hyphen_values = true,
           help = help("--weight-lbf", "Gross weight, lbf, below the gear's stability limit", "default: the aircraft file's"))]
     pub weight_lbf: Option<f64>,
@@ -201,12 +176,12 @@ impl ConditionArgs {
             friction: self.friction,
             friction_efficiency: self.friction_efficiency.unwrap_or(ac.friction_efficiency),
             heading_rad: self.heading_deg.to_radians(),
-            rotor: self.rotor.into(),
+            rotor: self.rotor,
             blade_azimuth_rad: self.blade_azimuth_deg.to_radians(),
             tail_wheel_locked: !matches!(self.tail_wheel, Some(TailWheelArg::Castoring)),
             spot_m: Vector3::zeros(),
             lashed: self.lashed,
-            slide_criterion: self.slide_criterion.map(SlideCriterion::from),
+            slide_criterion: self.slide_criterion,
         };
         if self.lashed && ac.lashings.is_empty() {
             return Err(ToolError::input(format!("--lashed: the aircraft file ({}) lists no [[lashing]]", ac.name)));
