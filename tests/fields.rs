@@ -278,3 +278,23 @@ fn each_command_line_option_refuses_outside_its_field_s_range_with_exit_2_naming
     }
     assert!(std::fs::read_dir(&dir).unwrap().count() == 1, "a refused run wrote something");
 }
+
+#[test]
+fn the_aircraft_file_loader_takes_exactly_the_declared_friction_efficiency() {
+    // the loader (src/models/helideck/aircraft.rs) states the range in its own words: held to the declaration
+    let r = Field::FrictionEfficiency.spec().range().unwrap();
+    let file = |eta: f64| {
+        let text = helideck::models::helideck::SH2F_TOML.replacen(
+            "efficiency = { value = 0.6998216,",
+            &format!("efficiency = {{ value = {eta:?},"),
+            1,
+        );
+        assert_ne!(text, helideck::models::helideck::SH2F_TOML);
+        helideck::models::helideck::Aircraft::from_toml_str(&text)
+    };
+    for (eta, ok) in [(r.min, !r.min_open), (r.min + 1e-9, true), (r.max, true), (r.max + 1e-9, false), (-0.5, false)] {
+        let got = file(eta);
+        assert_eq!(got.is_ok(), ok, "eta = {eta}: {:?}", got.err());
+        assert!(got.err().is_none_or(|e| e.field == "friction.efficiency"));
+    }
+}

@@ -5,8 +5,8 @@
 //! what the FMU reports.
 
 use crate::models::helideck::{
-    CheckedSettings, Code, Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, ModeKind,
-    SPECS, StepError, StepOutputs, StepResult, StepSettings,
+    CheckedSettings, Code, Config, DeckEdges, DeckState, DynamicError, DynamicParams, Field, InputError, Kind,
+    ModeKind, SPECS, StepError, StepOutputs, StepResult, StepSettings,
 };
 
 use super::table::Layout;
@@ -45,20 +45,56 @@ static VARIABLE_OF: [u16; SPECS.len()] = {
     out
 };
 
-/// The field each value reference carries, by value reference (`u8::MAX`: none, an output).
-static FIELD_OF: [u8; VR_INDEX.len()] = {
-    let mut out = [u8::MAX; VR_INDEX.len()];
+/// What a set of one value reference checks (made from the declaration when the crate is compiled, so that
+/// a set looks up one entry per value): the field it sets (`u8::MAX`: none, an output), whether a parameter,
+/// and for a Real its slot and declared range.
+#[derive(Clone, Copy)]
+struct AtVr {
+    field: u8,
+    parameter: bool,
+    real: bool,
+    min_open: bool,
+    slot: u16,
+    min: f64,
+    max: f64,
+}
+
+static AT_VR: [AtVr; VR_INDEX.len()] = {
+    let none = AtVr { field: u8::MAX, parameter: false, real: false, min_open: false, slot: 0, min: 0.0, max: 0.0 };
+    let mut out = [none; VR_INDEX.len()];
     let mut i = 0;
     while i < SPECS.len() {
         let mut j = 0;
         while j < N_VARIABLES && !same(VARIABLES[j].name, SPECS[i].variable) {
             j += 1;
         }
-        out[VARIABLES[j].vr as usize] = i as u8;
+        let var = &VARIABLES[j];
+        let mut at = AtVr { field: i as u8, parameter: matches!(var.causality, Causality::Parameter), ..none };
+        if let Kind::Real(r) = SPECS[i].kind {
+            at.real = true;
+            at.min_open = r.min_open;
+            at.slot = var.slot as u16;
+            at.min = r.min;
+            at.max = r.max;
+        }
+        out[var.vr as usize] = at;
         i += 1;
     }
     out
 };
+
+impl AtVr {
+    /// The value set is one its field takes.
+    fn admits(&self, v: &Values) -> bool {
+        if !self.real {
+            let field = Field::ALL[usize::from(self.field)];
+            return field.spec().admits(value(v, field));
+        }
+        let x = v.real[usize::from(self.slot)];
+        let above = if self.min_open { x > self.min } else { x >= self.min };
+        above && x <= self.max && x.is_finite()
+    }
+}
 
 /// The FMU variable that carries a model field (the default table's: inputs and parameters keep their
 /// value reference and slot in every aircraft's table).
@@ -69,8 +105,8 @@ pub fn variable(field: Field) -> &'static Variable {
 
 /// The field that a value reference sets (`None` for an output or no variable).
 pub fn field_of(vr: u32) -> Option<Field> {
-    let i = *FIELD_OF.get(usize::try_from(vr).ok()?)?;
-    Field::ALL.get(usize::from(i)).copied()
+    let at = AT_VR.get(usize::try_from(vr).ok()?)?;
+    Field::ALL.get(usize::from(at.field)).copied()
 }
 
 fn slot_of(field: Field) -> usize {
@@ -220,23 +256,37 @@ pub fn validate(v: &Values) -> Result<(), InputError> {
 }
 
 /// The values an fmi2Set* set (value references `set`, new values in `v`), each against its declaration:
-/// the first refused in the declaration's order, as [`validate`] of the whole would find it when every
-/// other value is in range (which every set, reset and restore keeps).
-pub fn check_set(v: &Values, set: &[u32]) -> Result<(), InputError> {
-    let mut first: Option<InputError> = None;
-    for field in set.iter().filter_map(|vr| field_of(*vr)) {
-        if let Err(e) = field.spec().check(value(v, field)) {
-            if first.as_ref().is_none_or(|f| (field as usize) < (f.field as usize)) {
-                first = Some(e);
-            }
+/// whether a parameter is among them, or the first refused in the declaration's order, as [`validate`] of
+/// the whole would find it when every other value is in range (which every set, reset and restore keeps).
+pub fn check_set(v: &Values, set: &[u32]) -> Result<SetKind, InputError> {
+    let mut parameter = false;
+    let mut refused: Option<u8> = None;
+    for at in set.iter().filter_map(|vr| AT_VR.get(usize::try_from(*vr).ok()?)) {
+        if at.field == u8::MAX {
+            continue;
+        }
+        parameter |= at.parameter;
+        if !at.admits(v) && refused.is_none_or(|f| at.field < f) {
+            refused = Some(at.field);
         }
     }
-    first.map_or(Ok(()), Err)
+    match refused {
+        Some(f) => {
+            let field = Field::ALL[usize::from(f)];
+            Err(InputError { field, value: value(v, field) })
+        }
+        None if parameter => Ok(SetKind::Parameters),
+        None => Ok(SetKind::Inputs),
+    }
 }
 
-/// Some value reference of `set` is a parameter (its settings are then rebuilt).
-pub fn sets_parameter(set: &[u32]) -> bool {
-    set.iter().filter_map(|vr| field_of(*vr)).any(|f| variable(f).causality == Causality::Parameter)
+/// What an accepted set set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetKind {
+    /// Inputs only: the settings stand.
+    Inputs,
+    /// A parameter among them: the settings are rebuilt.
+    Parameters,
 }
 
 /// Writes one step's answer into the output slots; `layout` places the aircraft's per-gear and per-lashing

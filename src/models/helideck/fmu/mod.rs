@@ -373,7 +373,8 @@ impl FmiModel for Helideck {
     /// Checks the values set (the others were checked when they were set), then, when a parameter is among
     /// them, rebuilds the settings once.
     fn accept_set(&mut self, candidate: &Values, current: &Values, set: &[u32], log: &Logger) -> Result<(), String> {
-        if let Err(e) = binding::check_set(candidate, set) {
+        let kind = binding::check_set(candidate, set);
+        if let Err(e) = kind {
             let v = binding::variable(e.field);
             let kept = match v.ty {
                 VarType::Real => format!("{}", current.real[v.slot]),
@@ -383,7 +384,7 @@ impl FmiModel for Helideck {
             };
             return Err(format!("{}; the previous value {kept} is kept", binding::describe_input(&e)));
         }
-        let settings = binding::sets_parameter(set).then(|| binding::checked_settings(candidate));
+        let settings = (kind == Ok(binding::SetKind::Parameters)).then(|| binding::checked_settings(candidate));
         // fmi2SetReal only reaches here with Real value references (the layer checked each one's type).
         if set.contains(&variables::vr::AIRCRAFT_MASS) {
             // The gear's static stability limit (INTERFACE.md "Physical validity"), and the warning before it.
