@@ -28,18 +28,24 @@ const fn same(a: &str, b: &str) -> bool {
     true
 }
 
+/// Position in [`VARIABLES`] of the variable named `name`; a declared name modelDescription.xml lacks stops
+/// the build.
+const fn position(name: &str) -> usize {
+    let mut j = 0;
+    while j < N_VARIABLES && !same(VARIABLES[j].name, name) {
+        j += 1;
+    }
+    assert!(j < N_VARIABLES, "a declared field's variable is not in modelDescription.xml");
+    j
+}
+
 /// Position in [`VARIABLES`] of each field's variable, by [`Field::ALL`] order: the declaration's names
-/// resolved when the crate is compiled (a declared name modelDescription.xml lacks stops the build).
+/// resolved when the crate is compiled.
 static VARIABLE_OF: [u16; SPECS.len()] = {
     let mut out = [0; SPECS.len()];
     let mut i = 0;
     while i < SPECS.len() {
-        let mut j = 0;
-        while j < N_VARIABLES && !same(VARIABLES[j].name, SPECS[i].variable) {
-            j += 1;
-        }
-        assert!(j < N_VARIABLES, "a declared field's variable is not in modelDescription.xml");
-        out[i] = j as u16;
+        out[i] = position(SPECS[i].variable) as u16;
         i += 1;
     }
     out
@@ -61,14 +67,11 @@ struct AtVr {
 
 static AT_VR: [AtVr; VR_INDEX.len()] = {
     let none = AtVr { field: u8::MAX, parameter: false, real: false, min_open: false, slot: 0, min: 0.0, max: 0.0 };
+    assert!(SPECS.len() < u8::MAX as usize, "a field's index fits a u8");
     let mut out = [none; VR_INDEX.len()];
     let mut i = 0;
     while i < SPECS.len() {
-        let mut j = 0;
-        while j < N_VARIABLES && !same(VARIABLES[j].name, SPECS[i].variable) {
-            j += 1;
-        }
-        let var = &VARIABLES[j];
+        let var = &VARIABLES[position(SPECS[i].variable)];
         let mut at = AtVr { field: i as u8, parameter: matches!(var.causality, Causality::Parameter), ..none };
         if let Kind::Real(r) = SPECS[i].kind {
             at.real = true;
@@ -123,7 +126,8 @@ pub fn describe_step(e: &StepError) -> String {
     match e {
         StepError::Input(e) => describe_input(e),
         StepError::Derived { error, h_prev_s } => format!(
-            "ship.differentiateAngles: the derived {} (previous step h = {h_prev_s} s is too short for these angle changes)",
+            "{}: the derived {} (previous step h = {h_prev_s} s is too short for these angle changes)",
+            variable(Field::DifferentiateAngles).name,
             describe_input(error)
         ),
         StepError::Dynamic(d @ DynamicError::Unstable { step_s, .. }) => {
