@@ -101,6 +101,51 @@ fn the_interface_docs_list_each_enum_s_codes() {
     }
 }
 
+/// Every "`<variable> = <n>`" and "`status <n>`" in `text`: the code, and the name right after it when one is
+/// given as "` (<name>`" or "` = <name>`".
+fn mentions<'a>(text: &'a str, variable: &str) -> Vec<(i32, &'a str)> {
+    let mut out = Vec::new();
+    for pattern in [format!("{variable} = "), format!("{variable} ")] {
+        for (at, _) in text.match_indices(&pattern) {
+            let rest = &text[at + pattern.len()..];
+            let digits: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
+            if let Ok(code) = digits.parse::<i32>() {
+                let after = &rest[digits.len()..];
+                let named = after.strip_prefix(" (").or_else(|| after.strip_prefix(" = ")).unwrap_or("");
+                out.push((code, named));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_code_the_texts_mention_is_the_enum_s_with_its_name() {
+    let mut texts: Vec<(String, String)> = ["docs/INTERFACE.md", "docs/MODEL.md", "README.md"]
+        .iter()
+        .map(|d| (d.to_string(), std::fs::read_to_string(common::repo_path(d)).unwrap()))
+        .collect();
+    let table = Table::sh2f();
+    texts.push(("modelDescription.xml".into(), table.variables.iter().map(|v| v.description.clone()).collect()));
+    texts.push(("the model description".into(), table.description.clone()));
+    let mut seen = 0;
+    for (doc, text) in &texts {
+        for (name, codes) in coded() {
+            for (code, after) in mentions(text, name) {
+                seen += 1;
+                let Some((_, own)) = codes.iter().find(|(c, _)| *c == code) else {
+                    panic!("{doc}: {name} {code} is no code of {name} ({codes:?})")
+                };
+                // a name given right after the code is that code's
+                if let Some((_, other)) = codes.iter().find(|(c, n)| *c != code && after.starts_with(n.as_str())) {
+                    assert!(after.starts_with(own.as_str()), "{doc}: {name} {code} named {other:?}, not {own:?}");
+                }
+            }
+        }
+    }
+    assert!(seen > 20, "the texts mention the codes {seen} times");
+}
+
 #[test]
 fn the_fmu_s_events_name_each_status_by_the_enum() {
     for s in Status::ALL {

@@ -19,7 +19,7 @@
 //! Built once per instance (a few kB): nothing here runs in a step.
 
 use crate::models::helideck::{
-    Aircraft, Code, Field, GearLayout, MAX_GEAR, MAX_LASHING, ModeKind, STANDARD_GRAVITY, Tyre,
+    Aircraft, Code, Field, GearLayout, MAX_GEAR, MAX_LASHING, ModeKind, RotorState, STANDARD_GRAVITY, Tyre,
 };
 
 use super::variables::{
@@ -296,8 +296,12 @@ fn base_override(ac: &Aircraft, v: &Variable, gears: &[String]) -> (Option<Value
     }
     if v.vr == vr::ROTOR_THRUST {
         let max = v.max.unwrap_or(f64::INFINITY);
+        let turning = RotorState::Turning;
         let text = format!(
-            "Collective thrust along the rotor shaft (body z); positive = lifting; acts with rotor.state = 1 (turning) only. Declared range +-{max:e} N, {:.1} times this aircraft's weight ({} N); a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)",
+            "Collective thrust along the rotor shaft (body z); positive = lifting; acts with {} = {} ({}) only. Declared range +-{max:e} N, {:.1} times this aircraft's weight ({} N); a value outside is refused at fmi2Set* like NaN (fmi2Error naming variable, value and bound)",
+            super::binding::variable(Field::RotorState).name,
+            turning.code(),
+            turning.name(),
             max / ac.weight_n,
             grouped(ac.weight_n)
         );
