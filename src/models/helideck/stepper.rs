@@ -575,6 +575,28 @@ mod tests {
     }
 
     #[test]
+    fn a_checked_step_answers_as_a_checking_one_and_still_refuses_derived_rates() {
+        // The FMU's path (settings checked once, inputs at their sets) against the checking one, bit for bit,
+        // through a roll ramp that ends in angle changes too fast for the previous step.
+        let (mut checking, mut checked) = (Stepper::new(Aircraft::sh2f()), Stepper::new(Aircraft::sh2f()));
+        let set = StepSettings { mode: Mode::Dynamic(DynamicParams::default()), ..settings(true) };
+        let kept = set.checked().unwrap();
+        let deck = |roll: f64| DeckState { roll_rad: roll, wind_speed_mps: 10.0, ..Default::default() };
+        assert_eq!(checking.evaluate(&set, &deck(0.0)), checked.evaluate_checked(&kept, &deck(0.0)));
+        let mut last = None;
+        for (k, roll) in [0.0, 0.02, 0.05, 0.09, 0.14, 1.5].into_iter().enumerate() {
+            let (a, b) = (checking.step(&set, &deck(roll), 0.1), checked.step_checked(&kept, &deck(roll), 0.1));
+            assert_eq!(a, b, "step {k}");
+            assert_eq!(checking.memory(), checked.memory(), "step {k}");
+            last = Some(b);
+        }
+        // 0.14 to 1.5 rad in 0.1 s: a derived roll rate of 13.6 rad/s, refused by both
+        assert!(matches!(last, Some(Err(StepError::Derived { error, .. })) if error.field == Field::ShipRollRate));
+        let bad = StepSettings { config: Config { friction: -1.0, ..set.config }, ..set };
+        assert_eq!(bad.checked().unwrap_err().field, Field::Friction);
+    }
+
+    #[test]
     fn differentiated_rates_move_the_loads_as_given_rates_do() {
         // A roll of 0.1 rad taken over 0.5 s is a rate of 0.2 rad/s: the same loads as that rate given.
         let mut s = Stepper::new(Aircraft::sh2f());
