@@ -70,9 +70,10 @@ impl FieldOption {
         self.field.spec().range().unwrap_or_else(|| panic!("{}: {:?} is no Real field", self.name, self.field))
     }
 
-    /// An SI value in the option's unit, to 6 decimals.
+    /// An SI value in the option's unit, to 6 decimals (small ones as they are, with an exponent).
     pub fn show(&self, si: f64) -> String {
-        format!("{}", (si / self.si_per_unit * 1e6).round() / 1e6)
+        let x = si / self.si_per_unit;
+        show_value(if x.abs() >= 1e-4 { (x * 1e6).round() / 1e6 } else { x })
     }
 
     /// The range in the option's unit: `in [-720, 720] deg`, `in (0, 1]`, `> 0 lbf`.
