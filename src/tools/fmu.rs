@@ -16,119 +16,9 @@ use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::path::Path;
 use std::sync::Mutex;
 
-/// The FMU's functions, resolved by name.
-#[derive(Clone, Copy)]
-pub struct Api {
-    pub fmi2GetTypesPlatform: unsafe extern "C" fn() -> *const c_char,
-    pub fmi2GetVersion: unsafe extern "C" fn() -> *const c_char,
-    pub fmi2SetDebugLogging: unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status,
-    pub fmi2Instantiate: unsafe extern "C" fn(
-        fmi2String,
-        fmi2Type,
-        fmi2String,
-        fmi2String,
-        *const fmi2CallbackFunctions,
-        fmi2Boolean,
-        fmi2Boolean,
-    ) -> fmi2Component,
-    pub fmi2FreeInstance: unsafe extern "C" fn(fmi2Component),
-    pub fmi2SetupExperiment:
-        unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status,
-    pub fmi2EnterInitializationMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub fmi2ExitInitializationMode: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub fmi2Terminate: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub fmi2Reset: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub fmi2GetReal: unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status,
-    pub fmi2GetInteger:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status,
-    pub fmi2GetBoolean:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status,
-    pub fmi2GetString:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2String) -> fmi2Status,
-    pub fmi2SetReal:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status,
-    pub fmi2SetInteger:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status,
-    pub fmi2SetBoolean:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status,
-    pub fmi2SetString:
-        unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status,
-    pub fmi2GetFMUstate: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    pub fmi2SetFMUstate: unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status,
-    pub fmi2FreeFMUstate: unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status,
-    pub fmi2SerializedFMUstateSize: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status,
-    pub fmi2SerializeFMUstate: unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status,
-    pub fmi2DeSerializeFMUstate:
-        unsafe extern "C" fn(fmi2Component, *const fmi2Byte, usize, *mut fmi2FMUstate) -> fmi2Status,
-    pub fmi2GetDirectionalDerivative: unsafe extern "C" fn(
-        fmi2Component,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2Real,
-        *mut fmi2Real,
-    ) -> fmi2Status,
-    pub fmi2SetRealInputDerivatives: unsafe extern "C" fn(
-        fmi2Component,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2Integer,
-        *const fmi2Real,
-    ) -> fmi2Status,
-    pub fmi2GetRealOutputDerivatives: unsafe extern "C" fn(
-        fmi2Component,
-        *const fmi2ValueReference,
-        usize,
-        *const fmi2Integer,
-        *mut fmi2Real,
-    ) -> fmi2Status,
-    pub fmi2DoStep: unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status,
-    pub fmi2CancelStep: unsafe extern "C" fn(fmi2Component) -> fmi2Status,
-    pub fmi2GetStatus: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status,
-    pub fmi2GetRealStatus: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status,
-    pub fmi2GetIntegerStatus: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status,
-    pub fmi2GetBooleanStatus: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status,
-    pub fmi2GetStringStatus: unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status,
-}
-
-/// Names of the 34 functions every FMI 2.0 Co-Simulation binary exports.
-pub const FUNCTION_NAMES: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+// The FMU's functions (`Api`, resolved by name) and `FUNCTION_NAMES`, from the one list of the 34
+// functions that the FMU's exports are made from.
+helideck::fmi2_functions!(@list [loader]);
 
 /// A loaded FMU binary. Never unloaded: a Rust cdylib registers thread-local destructors, and
 /// unloading it while threads live is unsafe.
@@ -146,28 +36,6 @@ fn dl_error() -> String {
     }
 }
 
-/// A function pointer of type `T` for an exported symbol.
-///
-/// # Safety
-/// `T` must be the symbol's true function-pointer type.
-unsafe fn sym<T: Copy>(handle: *mut c_void, name: &str, path: &Path) -> Result<T, String> {
-    let c_name = CString::new(name).expect("no NUL");
-    // SAFETY: handle is a live library handle.
-    let p = unsafe { libc::dlsym(handle, c_name.as_ptr()) };
-    if p.is_null() {
-        return Err(format!("{} does not export {name}", path.display()));
-    }
-    assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*mut c_void>());
-    // SAFETY: a non-NULL code address, reinterpreted as the caller's (correct) function type.
-    Ok(unsafe { std::mem::transmute_copy::<*mut c_void, T>(&p) })
-}
-
-macro_rules! api {
-    ($handle:expr, $path:expr; $($f:ident),* $(,)?) => {
-        Api { $($f: sym($handle, stringify!($f), $path)?,)* }
-    };
-}
-
 impl Library {
     /// dlopen + dlsym of all 34 functions; names the first that is missing.
     pub fn load(path: &Path) -> Result<Library, String> {
@@ -178,18 +46,15 @@ impl Library {
         if handle.is_null() {
             return Err(format!("cannot load {}: {}", path.display(), dl_error()));
         }
-        // SAFETY: each symbol is the FMU's exported function of that name; the FMI 2.0 headers fix
-        // their signatures, which the Api fields repeat.
+        // SAFETY: each symbol is the FMU's exported function of that name, whose signature the FMI 2.0
+        // headers fix and the list repeats.
         let api = unsafe {
-            api!(handle, path;
-                fmi2GetTypesPlatform, fmi2GetVersion, fmi2SetDebugLogging, fmi2Instantiate, fmi2FreeInstance,
-                fmi2SetupExperiment, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2Terminate,
-                fmi2Reset, fmi2GetReal, fmi2GetInteger, fmi2GetBoolean, fmi2GetString, fmi2SetReal,
-                fmi2SetInteger, fmi2SetBoolean, fmi2SetString, fmi2GetFMUstate, fmi2SetFMUstate,
-                fmi2FreeFMUstate, fmi2SerializedFMUstateSize, fmi2SerializeFMUstate, fmi2DeSerializeFMUstate,
-                fmi2GetDirectionalDerivative, fmi2SetRealInputDerivatives, fmi2GetRealOutputDerivatives,
-                fmi2DoStep, fmi2CancelStep, fmi2GetStatus, fmi2GetRealStatus, fmi2GetIntegerStatus,
-                fmi2GetBooleanStatus, fmi2GetStringStatus)
+            Api::resolve(|name| {
+                let c_name = CString::new(name).expect("no NUL");
+                // SAFETY: handle is a live library handle.
+                let p = libc::dlsym(handle, c_name.as_ptr());
+                if p.is_null() { Err(format!("{} does not export {name}", path.display())) } else { Ok(p) }
+            })?
         };
         Ok(Library { api })
     }

@@ -14,10 +14,9 @@
 
 use super::log::Logger;
 use super::model::{FmiModel, TableVariable, ValueArrays};
-use super::variable::{self as variables, SetPhase, VarType};
-use crate::fmi::fmi2::calls::CallState;
-use crate::fmi::fmi2::types::*;
-use crate::models::helideck::fmu::variables::category;
+use super::state::{CallState, Words};
+use super::status::Status;
+use super::variable::{Causality, SetPhase, VarType};
 
 /// Everything that determines the instance's future answers besides the model's memory: an FMU state
 /// is a copy of this and of the model's [`FmiModel::Memory`].
@@ -46,6 +45,8 @@ impl<V> Core<V> {
 pub struct Instance<M: FmiModel> {
     magic: u64,
     pub log: Logger,
+    /// The face's standard's words for the messages.
+    pub words: &'static Words,
     logging_on_at_start: bool,
     /// The model: its configuration (variable table, resources) and equations.
     pub model: M,
@@ -54,12 +55,11 @@ pub struct Instance<M: FmiModel> {
     spare: M::Values,
 }
 
-/// Result of a method: a status to return (fmi2OK, or fmi2Warning with its message logged) or a
-/// refusal message.
-pub type Answer = Result<fmi2Status, String>;
+/// Result of a method: a status to return (OK, or Warning with its message logged) or a refusal message.
+pub type Answer = Result<Status, String>;
 
 /// A status a method answers besides its value.
-pub const OK: Answer = Ok(fmi2OK);
+pub const OK: Answer = Ok(Status::Ok);
 
 /// FNV-1a, 64 bit: the digest of a resource file and the checksum of a serialized state.
 pub fn fnv1a(bytes: &[u8]) -> u64 {
@@ -71,27 +71,32 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
     h
 }
 
-/// How a value of each type crosses the C boundary and is kept in a model's [`ValueArrays`].
+/// How a value of each type is kept in a model's [`ValueArrays`].
 pub trait Scalar: Copy {
     const TYPE: VarType;
-    /// The C type of the importer's array.
-    type C: Copy;
-    fn from_c(c: Self::C) -> Self;
-    fn to_c(self) -> Self::C;
     fn store<V: ValueArrays>(self, values: &mut V, slot: usize);
     fn load<V: ValueArrays>(values: &V, slot: usize) -> Self;
     fn show(self) -> String;
 }
 
-impl Scalar for f64 {
-    const TYPE: VarType = VarType::Real;
-    type C = fmi2Real;
-    fn from_c(c: f64) -> f64 {
-        c
-    }
-    fn to_c(self) -> f64 {
+/// How a face's C value of a type becomes the core's and back: the identity for most; FMI 2.0's
+/// fmi2Boolean is a C int (any non-zero is true).
+pub trait Wire<T>: Copy {
+    fn into_core(self) -> T;
+    fn from_core(value: T) -> Self;
+}
+
+impl<T: Copy> Wire<T> for T {
+    fn into_core(self) -> T {
         self
     }
+    fn from_core(value: T) -> T {
+        value
+    }
+}
+
+impl Scalar for f64 {
+    const TYPE: VarType = VarType::Real;
     fn store<V: ValueArrays>(self, v: &mut V, slot: usize) {
         v.real_mut()[slot] = self;
     }
@@ -110,13 +115,6 @@ impl Scalar for f64 {
 
 impl Scalar for i32 {
     const TYPE: VarType = VarType::Integer;
-    type C = fmi2Integer;
-    fn from_c(c: fmi2Integer) -> i32 {
-        c
-    }
-    fn to_c(self) -> fmi2Integer {
-        self
-    }
     fn store<V: ValueArrays>(self, v: &mut V, slot: usize) {
         v.integer_mut()[slot] = self;
     }
@@ -130,14 +128,6 @@ impl Scalar for i32 {
 
 impl Scalar for bool {
     const TYPE: VarType = VarType::Boolean;
-    type C = fmi2Boolean;
-    /// C truth: any non-zero fmi2Boolean is true.
-    fn from_c(c: fmi2Boolean) -> bool {
-        c != fmi2False
-    }
-    fn to_c(self) -> fmi2Boolean {
-        if self { fmi2True } else { fmi2False }
-    }
     fn store<V: ValueArrays>(self, v: &mut V, slot: usize) {
         v.boolean_mut()[slot] = self;
     }
@@ -149,17 +139,18 @@ impl Scalar for bool {
     }
 }
 
-fn describe(vr: u32, var: &TableVariable) -> String {
-    format!("value reference {vr} ({}, {} {})", var.name, var.causality.name(), var.ty.name())
+fn describe(words: &Words, vr: u32, var: &TableVariable) -> String {
+    format!("value reference {vr} ({}, {} {})", var.name, var.causality.name(), words.ty(var.ty))
 }
 
 impl<M: FmiModel> Instance<M> {
-    pub fn new(log: Logger, logging_on: bool, mut model: M) -> Result<Instance<M>, String> {
+    pub fn new(log: Logger, logging_on: bool, mut model: M, words: &'static Words) -> Result<Instance<M>, String> {
         let values = model.start_values();
         model.reset(&values).map_err(|e| format!("start value refused: {e}"))?;
         Ok(Instance {
             magic: M::INSTANCE_MAGIC,
             log,
+            words,
             logging_on_at_start: logging_on,
             core: Core::start(values),
             spare: values,
@@ -202,7 +193,7 @@ impl<M: FmiModel> Instance<M> {
         }
         self.core.start_time = start;
         self.core.time = start;
-        if self.log.enabled(category::LOG_EVENTS) {
+        if self.log.events_enabled() {
             let stop = stop.map_or("none (not needed)".to_string(), |s| format!("{s} s"));
             self.log.event(&format!(
                 "experiment: start time {start} s, stop time {stop}; tolerance unused (no integration)"
@@ -212,7 +203,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Answer {
-        self.core.state = CallState::InitializationMode;
+        self.core.state = CallState::Initialization;
         self.core.dirty = true;
         self.log.event(
             "entered Initialization Mode: outputs are computed on demand from the present inputs and parameters",
@@ -223,8 +214,8 @@ impl<M: FmiModel> Instance<M> {
     pub fn exit_initialization_mode(&mut self) -> Answer {
         self.model.check_initialization(&self.core.values)?;
         self.refresh()?;
-        self.core.state = CallState::StepComplete;
-        self.log.event("left Initialization Mode: outputs now change only in fmi2DoStep");
+        self.core.state = CallState::Stepping;
+        self.log.event(&format!("left Initialization Mode: outputs now change only in {}DoStep", self.words.prefix));
         OK
     }
 
@@ -240,7 +231,7 @@ impl<M: FmiModel> Instance<M> {
         self.model.reset(&start.values)?;
         self.core = start;
         self.log.reset(self.logging_on_at_start);
-        self.log.event("reset to the state after fmi2Instantiate");
+        self.log.event(&format!("reset to the state after {}Instantiate", self.words.prefix));
         OK
     }
 
@@ -311,7 +302,7 @@ impl<M: FmiModel> Instance<M> {
         self.core.last_step = Some((t, h));
         self.core.time = end;
         let after = M::event_code(&self.core.values);
-        if after != before && self.log.enabled(category::LOG_EVENTS) {
+        if after != before && self.log.events_enabled() {
             self.log.event(&M::event_text(end, before, after));
         }
         if after != before {
@@ -326,13 +317,13 @@ impl<M: FmiModel> Instance<M> {
     // Variable access
 
     /// fmi2Get*: reads into `out` (same length as `vrs`).
-    pub fn get<T: Scalar>(&mut self, vrs: &[u32], out: &mut [T::C]) -> Answer {
-        if !vrs.is_empty() && self.core.state == CallState::InitializationMode {
+    pub fn get<T: Scalar, C: Wire<T>>(&mut self, vrs: &[u32], out: &mut [C]) -> Answer {
+        if !vrs.is_empty() && self.core.state == CallState::Initialization {
             self.refresh()?;
         }
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let var = self.variable::<T>(*vr)?;
-            *slot = T::load(&self.core.values, var.slot).to_c();
+            *slot = C::from_core(T::load(&self.core.values, var.slot));
         }
         OK
     }
@@ -341,38 +332,40 @@ impl<M: FmiModel> Instance<M> {
         let var = self.model.lookup(vr).ok_or_else(|| format!("value reference {vr} is not a variable of this FMU"))?;
         if var.ty != T::TYPE {
             return Err(format!(
-                "{} is not a {} variable (use fmi2Get/Set{})",
-                describe(vr, var),
-                T::TYPE.name(),
-                var.ty.name()
+                "{} is not a {} variable (use {}Get/Set{})",
+                describe(self.words, vr, var),
+                self.words.ty(T::TYPE),
+                self.words.prefix,
+                self.words.ty(var.ty)
             ));
         }
         Ok(var)
     }
 
     /// fmi2Set*: all values are checked, then all are stored, or none.
-    pub fn set<T: Scalar>(&mut self, vrs: &[u32], values: &[T::C]) -> Answer {
+    pub fn set<T: Scalar, C: Wire<T>>(&mut self, vrs: &[u32], values: &[C]) -> Answer {
         let phase = match self.core.state {
             CallState::Instantiated => SetPhase::Instantiated,
-            CallState::InitializationMode => SetPhase::Initialization,
+            CallState::Initialization => SetPhase::Initialization,
             _ => SetPhase::Stepping,
         };
         let mut candidate = self.core.values;
         for (vr, value) in vrs.iter().zip(values.iter()) {
-            let value = T::from_c(*value);
+            let value: T = (*value).into_core();
             let var = self.variable::<T>(*vr)?;
             if !var.settable_in(phase) {
-                let why = if var.causality == variables::Causality::Output {
+                let why = if var.causality == Causality::Output {
                     "an output is computed by the FMU and cannot be set".to_string()
                 } else {
                     format!(
-                        "a {} {} can be set only before fmi2ExitInitializationMode (now: {})",
+                        "a {} {} can be set only before {}ExitInitializationMode (now: {})",
                         var.variability.name(),
                         var.causality.name(),
-                        self.core.state.name()
+                        self.words.prefix,
+                        self.words.state(self.core.state)
                     )
                 };
-                return Err(format!("{}: {why}; value {} refused", describe(*vr, var), value.show()));
+                return Err(format!("{}: {why}; value {} refused", describe(self.words, *vr, var), value.show()));
             }
             // The declared min/max of modelDescription.xml (where the model stops meaning anything).
             value.store(&mut candidate, var.slot);
@@ -416,8 +409,8 @@ impl<M: FmiModel> Instance<M> {
     pub fn restore(&mut self, core: &Core<M::Values>, memory: &M::Memory) -> Answer {
         self.model.restore(&core.values, memory)?;
         self.core = *core;
-        if self.log.enabled(category::LOG_EVENTS) {
-            self.log.event(&format!("FMU state restored: {} at t = {} s", core.state.name(), core.time));
+        if self.log.events_enabled() {
+            self.log.event(&format!("FMU state restored: {} at t = {} s", self.words.state(core.state), core.time));
         }
         OK
     }
@@ -448,7 +441,7 @@ pub fn guid_matches(given: &str, expected: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::helideck::fmu::variables::GUID;
+    const GUID: &str = "8f5c0a4e-7d1b-4c2a-9e3f-6b8d2a1c5e70";
 
     #[test]
     fn guid_check_accepts_only_this_fmus_guid() {

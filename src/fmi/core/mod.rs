@@ -14,6 +14,7 @@ pub mod instance;
 pub mod log;
 pub mod model;
 pub mod snapshot;
+pub mod state;
 pub mod status;
 pub mod uri;
 pub mod variable;

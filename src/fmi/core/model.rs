@@ -5,9 +5,9 @@
 //! machine, argument and range checks, logging, the panic guard, FMU-state copies and their versioned,
 //! checksummed bytes, and variable access by value reference.
 //!
-//! Two models implement it: [`super::helideck::Helideck`] (the helicopter on its deck) and
-//! [`super::shipmotion::ShipMotion`] (the deck motion generator). The README ("Adding a model") says how
-//! to add a third.
+//! Two models implement it: [`crate::models::helideck::fmu::Helideck`] (the helicopter on its deck) and
+//! [`crate::models::shipmotion::fmu::ShipMotion`] (the deck motion generator). docs/CONTRIBUTING.md
+//! ("Adding a model") says how to add a third.
 
 use std::fmt::Debug;
 
@@ -96,6 +96,9 @@ pub trait FmiModel: Sized + 'static {
     const STATE_VERSION: u32;
     /// Length of [`FmiModel::write_memory`]'s bytes.
     const MEMORY_BYTES: usize;
+    /// The log categories of its model description, `(name, description)` in declaration order; the
+    /// core's four ([`super::log`]) among them.
+    const LOG_CATEGORIES: super::log::Categories;
     /// What the resource digest stands for, in messages: "aircraft data (...)".
     const RESOURCE_WORDS: &'static str;
     /// The largest |time| the model answers for, s (fmi2SetupExperiment's start and every step's end are

@@ -22,8 +22,8 @@
 
 use super::instance::{Core, fnv1a};
 use super::model::{FmiModel, ValueArrays};
+use super::state::CallState;
 use super::variable::VarType;
-use crate::fmi::fmi2::calls::CallState;
 
 /// Bytes before the payload: magic, format version, GUID, payload length.
 pub const HEADER: usize = 8 + 4 + 36 + 4;
@@ -247,60 +247,5 @@ impl Reader<'_> {
     }
     fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::models::helideck::fmu::table::Table;
-    use crate::models::helideck::fmu::variables::Values;
-    use crate::models::helideck::fmu::{Helideck, SERIALIZED_STATE_SIZE};
-    use crate::models::helideck::{Aircraft, StepMemory};
-
-    fn sample() -> Snapshot<Helideck> {
-        let mut core = Core::start(Values::start());
-        core.values.real[0] = 0.1234567890123;
-        core.time = 12.5;
-        core.last_step = Some((12.0, 0.5));
-        let mut memory = StepMemory::default();
-        memory.seed.slide = [Some(1929), None];
-        memory.history.steps = 3;
-        Snapshot::new(core, memory, 0xdead_beef)
-    }
-
-    fn model() -> Helideck {
-        Helideck::new(Aircraft::sh2f(), Table::sh2f(), 0, "sh2f.toml".into())
-    }
-
-    #[test]
-    fn serialized_state_round_trips_bit_for_bit() {
-        let s = sample();
-        let m = model();
-        let bytes = s.serialize(&m.table.guid);
-        assert_eq!(bytes.len(), SERIALIZED_STATE_SIZE);
-        assert_eq!(serialized_size::<Helideck>(), SERIALIZED_STATE_SIZE);
-        assert_eq!(Snapshot::deserialize(&bytes, &m).unwrap(), s);
-    }
-
-    #[test]
-    fn truncated_padded_corrupted_and_foreign_bytes_are_refused() {
-        let t = model();
-        let bytes = sample().serialize(&t.table.guid);
-        assert!(Snapshot::deserialize(&bytes[..bytes.len() - 1], &t).unwrap_err().contains("truncated"));
-        let mut padded = bytes.clone();
-        padded.push(0);
-        assert!(Snapshot::deserialize(&padded, &t).is_err());
-        let mut flipped = bytes.clone();
-        flipped[60] ^= 0x10;
-        assert!(Snapshot::deserialize(&flipped, &t).unwrap_err().contains("checksum"));
-        let mut version = bytes.clone();
-        version[8] = 9;
-        assert!(Snapshot::deserialize(&version, &t).unwrap_err().contains("version"));
-        let mut guid = bytes.clone();
-        guid[12] = if guid[12] == b'0' { b'1' } else { b'0' };
-        assert!(Snapshot::deserialize(&guid, &t).unwrap_err().contains("another FMU"));
-        assert!(Snapshot::deserialize(b"not a state", &t).is_err());
-        assert!(Snapshot::deserialize(&[], &t).is_err());
     }
 }

@@ -9,13 +9,88 @@
 use std::ffi::{CStr, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
-use super::calls::{CallState, Function};
+use super::calls::{Function, WORDS};
 use super::types::*;
-use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, guid_matches};
-use crate::fmi::core::log::{Logger, log_without_instance};
+use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, Wire, guid_matches};
+use crate::fmi::core::log::{self, Logger, Sink, c_text};
 use crate::fmi::core::model::FmiModel;
 use crate::fmi::core::snapshot::{Snapshot, serialized_size};
-use crate::models::helideck::fmu::variables::LOG_CATEGORIES;
+use crate::fmi::core::state::CallState;
+use crate::fmi::core::status::Status;
+
+/// The core's status as FMI 2.0's.
+pub fn fmi2_status(s: Status) -> fmi2Status {
+    match s {
+        Status::Ok => fmi2OK,
+        Status::Warning => fmi2Warning,
+        Status::Discard => fmi2Discard,
+        Status::Error => fmi2Error,
+        Status::Fatal => fmi2Fatal,
+    }
+}
+
+/// FMI 2.0's Boolean is a C int: any non-zero value is true.
+impl Wire<bool> for fmi2Boolean {
+    fn into_core(self) -> bool {
+        self != fmi2False
+    }
+    fn from_core(value: bool) -> fmi2Boolean {
+        if value { fmi2True } else { fmi2False }
+    }
+}
+
+/// The importer's `fmi2CallbackLogger`, with the environment and instance name it asked for.
+struct Fmi2Sink {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: std::ffi::CString,
+}
+
+impl Sink for Fmi2Sink {
+    fn send(&self, status: Status, category: &str, message: &str) {
+        let category = c_text(category);
+        let message = c_text(message);
+        // SAFETY: the importer gave this function for exactly this use; every pointer is a valid
+        // NUL-terminated string that lives across the call, and "%s" consumes exactly one of them.
+        unsafe {
+            (self.callback)(
+                self.environment,
+                self.instance_name.as_ptr(),
+                fmi2_status(status),
+                category.as_ptr(),
+                c"%s".as_ptr(),
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// Sends a refusal through the importer's logger when there is no instance yet (fmi2Instantiate).
+fn log_without_instance(
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: *const c_char,
+    message: &str,
+) {
+    let category = c_text(log::STATUS_ERROR);
+    let message = c_text(message);
+    let fallback = c"";
+    let name = if instance_name.is_null() { fallback.as_ptr() } else { instance_name };
+    // SAFETY: as in Fmi2Sink::send; `instance_name` is the importer's own string or a static empty one.
+    unsafe { callback(environment, name, fmi2Error, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) }
+}
+
+/// The liveness marker a pointer the importer passed points to, read through the raw pointer (no
+/// reference is formed until the marker is known to be this model's): the first 8 bytes of a live
+/// instance or FMU state.
+///
+/// # Safety
+/// `p` is non-NULL and, by the FMI contract, points to an object this FMU made (which begins with its
+/// marker); a foreign pointer is refused here, where possible, before anything else of it is read.
+unsafe fn marker(p: *const std::ffi::c_void) -> u64 {
+    // SAFETY: see above; read unaligned, since a foreign pointer need not be aligned.
+    unsafe { std::ptr::read_unaligned(p as *const u64) }
+}
 
 /// Last-resort report when there is no instance (hence no logger) to report through.
 fn report_without_logger<M: FmiModel>(function: &str, message: &str) {
@@ -40,17 +115,18 @@ fn call<M: FmiModel>(
         report_without_logger::<M>(f.name(), "the instance (fmi2Component) is NULL; answered fmi2Error");
         return fmi2Error;
     }
-    // SAFETY: a non-NULL fmi2Component is, by the FMI contract, a pointer fmi2Instantiate returned
-    // and fmi2FreeInstance has not yet freed; the marker check below refuses most other pointers.
+    // SAFETY: a non-NULL fmi2Component is, by the FMI contract, a pointer fmi2Instantiate returned and
+    // fmi2FreeInstance has not yet freed; its marker is read before any reference to it is formed.
+    if unsafe { marker(c) } != M::INSTANCE_MAGIC {
+        report_without_logger::<M>(
+            f.name(),
+            &format!("the instance pointer is not a live {} instance; answered fmi2Error", M::IDENTIFIER),
+        );
+        return fmi2Error;
+    }
+    // SAFETY: a live instance of this model (its marker says so): made by Box::into_raw in fmi2Instantiate.
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
-        if !inst.is_live() {
-            report_without_logger::<M>(
-                f.name(),
-                &format!("the instance pointer is not a live {} instance; answered fmi2Error", M::IDENTIFIER),
-            );
-            return fmi2Error;
-        }
         if inst.log.calls_enabled() {
             inst.log.call(&format!("{}({})", f.name(), args()));
         }
@@ -58,7 +134,7 @@ fn call<M: FmiModel>(
             let msg = format!(
                 "{}: illegal call sequence: not allowed in state {} (allowed in: {}); the instance is now in the Error state",
                 f.name(),
-                inst.core.state.name(),
+                WORDS.state(inst.core.state),
                 f.allowed_names()
             );
             inst.core.state = CallState::Error;
@@ -66,7 +142,7 @@ fn call<M: FmiModel>(
             return fmi2Error;
         }
         match body(inst) {
-            Ok(status) => status,
+            Ok(status) => fmi2_status(status),
             Err(msg) => {
                 inst.core.state = CallState::Error;
                 inst.log.error(&format!("{}: {msg}; the instance is now in the Error state", f.name()));
@@ -169,7 +245,7 @@ pub unsafe fn fmi2Instantiate<M: FmiModel>(
         };
         let env = cb.componentEnvironment;
         let refuse = |why: String| -> fmi2Component {
-            log_without_instance(Some(logger), env, instanceName, &format!("{F}: {why}; no instance created"));
+            log_without_instance(logger, env, instanceName, &format!("{F}: {why}; no instance created"));
             std::ptr::null_mut()
         };
         let name = match text(instanceName) {
@@ -193,12 +269,13 @@ pub unsafe fn fmi2Instantiate<M: FmiModel>(
             return refuse(format!("GUID \"{guid}\" does not match \"{}\", {}", model.guid(), model.guid_origin()));
         }
         let logging_on = loggingOn != fmi2False;
-        let log = Logger::new(Some(logger), env, &name, logging_on);
-        let inst = match Instance::new(log, logging_on, model) {
+        let sink = Fmi2Sink { callback: logger, environment: env, instance_name: c_text(&name) };
+        let log = Logger::new(Some(Box::new(sink)), M::LOG_CATEGORIES, logging_on);
+        let inst = match Instance::new(log, logging_on, model, &WORDS) {
             Ok(i) => i,
             Err(e) => return refuse(e),
         };
-        if inst.log.enabled(crate::models::helideck::fmu::variables::category::LOG_EVENTS) {
+        if inst.log.events_enabled() {
             inst.log.event(&inst.model.instantiated_event());
         }
         Box::into_raw(Box::new(inst)) as fmi2Component
@@ -217,7 +294,7 @@ pub unsafe fn fmi2FreeInstance<M: FmiModel>(c: fmi2Component) {
         return;
     }
     let mut ok = false;
-    call::<M>(c, Function::FreeInstance, String::new, |inst| {
+    call::<M>(c, Function::fmi2FreeInstance, String::new, |inst| {
         inst.log.event("freed");
         inst.retire();
         ok = true;
@@ -238,7 +315,7 @@ pub unsafe fn fmi2SetDebugLogging<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::SetDebugLogging,
+        Function::fmi2SetDebugLogging,
         || format!("loggingOn = {loggingOn}, nCategories = {nCategories}"),
         |inst| {
             let (cats, _) = unsafe { arrays(categories, nCategories, categories)? };
@@ -250,13 +327,13 @@ pub unsafe fn fmi2SetDebugLogging<M: FmiModel>(
             match inst.log.set(loggingOn != fmi2False, &refs) {
                 Ok(()) => OK,
                 Err(unknown) => {
-                    let declared: Vec<&str> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    let declared: Vec<&str> = M::LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
                     inst.log.warning(&format!(
                         "fmi2SetDebugLogging: unknown log categories {:?} ignored (declared: {})",
                         unknown.0,
                         declared.join(", ")
                     ));
-                    Ok(fmi2Warning)
+                    Ok(Status::Warning)
                 }
             }
         },
@@ -276,7 +353,7 @@ pub unsafe fn fmi2SetupExperiment<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::SetupExperiment,
+        Function::fmi2SetupExperiment,
         || {
             format!(
                 "toleranceDefined = {toleranceDefined}, tolerance = {tolerance}, startTime = {startTime}, stopTimeDefined = {stopTimeDefined}, stopTime = {stopTime}"
@@ -291,30 +368,30 @@ pub unsafe fn fmi2SetupExperiment<M: FmiModel>(
 }
 
 pub unsafe fn fmi2EnterInitializationMode<M: FmiModel>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Function::EnterInitializationMode, String::new, |inst| inst.enter_initialization_mode())
+    call::<M>(c, Function::fmi2EnterInitializationMode, String::new, |inst| inst.enter_initialization_mode())
 }
 
 pub unsafe fn fmi2ExitInitializationMode<M: FmiModel>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Function::ExitInitializationMode, String::new, |inst| inst.exit_initialization_mode())
+    call::<M>(c, Function::fmi2ExitInitializationMode, String::new, |inst| inst.exit_initialization_mode())
 }
 
 pub unsafe fn fmi2Terminate<M: FmiModel>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Function::Terminate, String::new, |inst| inst.terminate())
+    call::<M>(c, Function::fmi2Terminate, String::new, |inst| inst.terminate())
 }
 
 pub unsafe fn fmi2Reset<M: FmiModel>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Function::Reset, String::new, |inst| inst.reset())
+    call::<M>(c, Function::fmi2Reset, String::new, |inst| inst.reset())
 }
 
 // -------------------------------------------------------------------------------------------------
 // Variable access
 
-unsafe fn get<M: FmiModel, T: Scalar>(
+unsafe fn get<M: FmiModel, T: Scalar, C: Wire<T>>(
     c: fmi2Component,
     f: Function,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *mut T::C,
+    value: *mut C,
 ) -> fmi2Status {
     call::<M>(
         c,
@@ -322,17 +399,17 @@ unsafe fn get<M: FmiModel, T: Scalar>(
         || format!("nvr = {nvr}"),
         |inst| {
             let (vrs, out) = unsafe { arrays_mut(vr, nvr, value)? };
-            inst.get::<T>(vrs, out)
+            inst.get::<T, C>(vrs, out)
         },
     )
 }
 
-unsafe fn set<M: FmiModel, T: Scalar>(
+unsafe fn set<M: FmiModel, T: Scalar, C: Wire<T>>(
     c: fmi2Component,
     f: Function,
     vr: *const fmi2ValueReference,
     nvr: usize,
-    value: *const T::C,
+    value: *const C,
 ) -> fmi2Status {
     call::<M>(
         c,
@@ -340,7 +417,7 @@ unsafe fn set<M: FmiModel, T: Scalar>(
         || format!("nvr = {nvr}"),
         |inst| {
             let (vrs, values) = unsafe { arrays(vr, nvr, value)? };
-            inst.set::<T>(vrs, values)
+            inst.set::<T, C>(vrs, values)
         },
     )
 }
@@ -351,7 +428,7 @@ pub unsafe fn fmi2GetReal<M: FmiModel>(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    unsafe { get::<M, f64>(c, Function::GetReal, vr, nvr, value) }
+    unsafe { get::<M, f64, fmi2Real>(c, Function::fmi2GetReal, vr, nvr, value) }
 }
 
 pub unsafe fn fmi2GetInteger<M: FmiModel>(
@@ -360,7 +437,7 @@ pub unsafe fn fmi2GetInteger<M: FmiModel>(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    unsafe { get::<M, i32>(c, Function::GetInteger, vr, nvr, value) }
+    unsafe { get::<M, i32, fmi2Integer>(c, Function::fmi2GetInteger, vr, nvr, value) }
 }
 
 pub unsafe fn fmi2GetBoolean<M: FmiModel>(
@@ -369,7 +446,7 @@ pub unsafe fn fmi2GetBoolean<M: FmiModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    unsafe { get::<M, bool>(c, Function::GetBoolean, vr, nvr, value) }
+    unsafe { get::<M, bool, fmi2Boolean>(c, Function::fmi2GetBoolean, vr, nvr, value) }
 }
 
 /// The models have no String variables: any value reference is unknown.
@@ -381,7 +458,7 @@ pub unsafe fn fmi2GetString<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetString,
+        Function::fmi2GetString,
         || format!("nvr = {nvr}"),
         |inst| {
             let (vrs, _) = unsafe { arrays_mut(vr, nvr, value)? };
@@ -410,7 +487,7 @@ pub unsafe fn fmi2SetReal<M: FmiModel>(
     nvr: usize,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    unsafe { set::<M, f64>(c, Function::SetReal, vr, nvr, value) }
+    unsafe { set::<M, f64, fmi2Real>(c, Function::fmi2SetReal, vr, nvr, value) }
 }
 
 pub unsafe fn fmi2SetInteger<M: FmiModel>(
@@ -419,7 +496,7 @@ pub unsafe fn fmi2SetInteger<M: FmiModel>(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    unsafe { set::<M, i32>(c, Function::SetInteger, vr, nvr, value) }
+    unsafe { set::<M, i32, fmi2Integer>(c, Function::fmi2SetInteger, vr, nvr, value) }
 }
 
 pub unsafe fn fmi2SetBoolean<M: FmiModel>(
@@ -428,7 +505,7 @@ pub unsafe fn fmi2SetBoolean<M: FmiModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    unsafe { set::<M, bool>(c, Function::SetBoolean, vr, nvr, value) }
+    unsafe { set::<M, bool, fmi2Boolean>(c, Function::fmi2SetBoolean, vr, nvr, value) }
 }
 
 pub unsafe fn fmi2SetString<M: FmiModel>(
@@ -439,7 +516,7 @@ pub unsafe fn fmi2SetString<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::SetString,
+        Function::fmi2SetString,
         || format!("nvr = {nvr}"),
         |inst| {
             let (vrs, _) = unsafe { arrays(vr, nvr, value)? };
@@ -460,17 +537,16 @@ unsafe fn snapshot<'a, M: FmiModel>(s: fmi2FMUstate) -> Result<&'a mut Snapshot<
     if s.is_null() {
         return Err("FMUstate is NULL".into());
     }
-    // SAFETY: see above.
-    let snap = unsafe { &mut *(s as *mut Snapshot<M>) };
-    if snap.is_live() {
-        Ok(snap)
-    } else {
-        Err(format!("FMUstate does not point to a live {} FMU state (freed, or another FMU's)", M::IDENTIFIER))
+    // SAFETY: see above: the marker is read through the raw pointer, before any reference is formed.
+    if unsafe { marker(s) } != M::SNAPSHOT_MAGIC {
+        return Err(format!("FMUstate does not point to a live {} FMU state (freed, or another FMU's)", M::IDENTIFIER));
     }
+    // SAFETY: a live FMU state of this model (its marker says so), made by Box::into_raw here.
+    Ok(unsafe { &mut *(s as *mut Snapshot<M>) })
 }
 
 pub unsafe fn fmi2GetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    call::<M>(c, Function::GetFMUstate, String::new, |inst| {
+    call::<M>(c, Function::fmi2GetFMUstate, String::new, |inst| {
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
@@ -489,7 +565,7 @@ pub unsafe fn fmi2GetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: *mut fmi2
 }
 
 pub unsafe fn fmi2SetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    call::<M>(c, Function::SetFMUstate, String::new, |inst| {
+    call::<M>(c, Function::fmi2SetFMUstate, String::new, |inst| {
         let snap = unsafe { snapshot::<M>(FMUstate)? };
         if snap.digest != inst.model.digest() {
             return Err(format!("the FMU state was made with other {}", M::RESOURCE_WORDS));
@@ -500,7 +576,7 @@ pub unsafe fn fmi2SetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: fmi2FMUst
 }
 
 pub unsafe fn fmi2FreeFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    call::<M>(c, Function::FreeFMUstate, String::new, |_| {
+    call::<M>(c, Function::fmi2FreeFMUstate, String::new, |_| {
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
@@ -523,7 +599,7 @@ pub unsafe fn fmi2SerializedFMUstateSize<M: FmiModel>(
     FMUstate: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    call::<M>(c, Function::SerializedFMUstateSize, String::new, |_| {
+    call::<M>(c, Function::fmi2SerializedFMUstateSize, String::new, |_| {
         unsafe { snapshot::<M>(FMUstate)? };
         if size.is_null() {
             return Err("the size pointer is NULL".into());
@@ -542,7 +618,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::SerializeFMUstate,
+        Function::fmi2SerializeFMUstate,
         || format!("size = {size}"),
         |inst| {
             let snap = unsafe { snapshot::<M>(FMUstate)? };
@@ -571,7 +647,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::DeSerializeFMUstate,
+        Function::fmi2DeSerializeFMUstate,
         || format!("size = {size}"),
         |inst| {
             if FMUstate.is_null() {
@@ -613,7 +689,7 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetDirectionalDerivative,
+        Function::fmi2GetDirectionalDerivative,
         || format!("nUnknown = {nUnknown}, nKnown = {nKnown}"),
         |_| Err("not provided: the model description declares providesDirectionalDerivative=\"false\"".into()),
     )
@@ -628,7 +704,7 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::SetRealInputDerivatives,
+        Function::fmi2SetRealInputDerivatives,
         || format!("nvr = {nvr}"),
         |_| {
             Err("not provided: the model description declares canInterpolateInputs=\"false\" (inputs hold over each step)".into())
@@ -645,7 +721,7 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetRealOutputDerivatives,
+        Function::fmi2GetRealOutputDerivatives,
         || format!("nvr = {nvr}"),
         |_| Err("not provided: the model description declares maxOutputDerivativeOrder=\"0\"".into()),
     )
@@ -662,7 +738,7 @@ pub unsafe fn fmi2DoStep<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::DoStep,
+        Function::fmi2DoStep,
         || {
             format!(
                 "t = {currentCommunicationPoint}, h = {communicationStepSize}, noSetFMUStatePriorToCurrentPoint = {noSetFMUStatePriorToCurrentPoint}"
@@ -674,7 +750,7 @@ pub unsafe fn fmi2DoStep<M: FmiModel>(
 
 /// Steps never run asynchronously, so there is never a step to cancel: always an illegal call.
 pub unsafe fn fmi2CancelStep<M: FmiModel>(c: fmi2Component) -> fmi2Status {
-    call::<M>(c, Function::CancelStep, String::new, |_| {
+    call::<M>(c, Function::fmi2CancelStep, String::new, |_| {
         Err("no asynchronous step is running (fmi2DoStep never returns fmi2Pending)".into())
     })
 }
@@ -698,7 +774,7 @@ fn wrong_kind(s: fmi2StatusKind, wanted: &str) -> String {
 pub unsafe fn fmi2GetStatus<M: FmiModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetStatus,
+        Function::fmi2GetStatus,
         || kind_name(s),
         |_| {
             if s != fmi2DoStepStatus {
@@ -717,7 +793,7 @@ pub unsafe fn fmi2GetStatus<M: FmiModel>(c: fmi2Component, s: fmi2StatusKind, va
 pub unsafe fn fmi2GetRealStatus<M: FmiModel>(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetRealStatus,
+        Function::fmi2GetRealStatus,
         || kind_name(s),
         |inst| {
             if s != fmi2LastSuccessfulTime {
@@ -740,7 +816,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetIntegerStatus,
+        Function::fmi2GetIntegerStatus,
         || kind_name(s),
         |_| Err(wrong_kind(s, "FMI 2.0 defines no Integer status")),
     )
@@ -754,7 +830,7 @@ pub unsafe fn fmi2GetBooleanStatus<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetBooleanStatus,
+        Function::fmi2GetBooleanStatus,
         || kind_name(s),
         |_| {
             if s != fmi2Terminated {
@@ -777,7 +853,7 @@ pub unsafe fn fmi2GetStringStatus<M: FmiModel>(
 ) -> fmi2Status {
     call::<M>(
         c,
-        Function::GetStringStatus,
+        Function::fmi2GetStringStatus,
         || kind_name(s),
         |_| {
             if s != fmi2PendingStatus {
@@ -793,318 +869,17 @@ pub unsafe fn fmi2GetStringStatus<M: FmiModel>(
 }
 
 /// Exports the 34 FMI 2.0 Co-Simulation functions of one model from the crate that invokes it (a cdylib
-/// exports exactly one model's functions: the helideck crate invokes it for
-/// [`crate::models::helideck::fmu::Helideck`] under its `exports` feature, `src/fmus/shipmotion` for
-/// [`crate::models::shipmotion::fmu::ShipMotion`]). Each is one line: the generic function of this module for
-/// `$model`.
+/// exports exactly one model's functions: src/fmus/helideck for
+/// [`crate::models::helideck::fmu::Helideck`], src/fmus/shipmotion for
+/// [`crate::models::shipmotion::fmu::ShipMotion`]). Each is one line, made from the one list of the
+/// functions ([`crate::fmi2_functions`]): the generic function of this module for `$model`.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub mod fmi2_exports {
-            use ::std::ffi::c_char;
             use $crate::fmi::fmi2::types::*;
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetTypesPlatform::<$model>() }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetVersion() -> *const c_char {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetVersion::<$model>() }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(
-                instanceName: fmi2String,
-                fmuType: fmi2Type,
-                fmuGUID: fmi2String,
-                fmuResourceLocation: fmi2String,
-                functions: *const fmi2CallbackFunctions,
-                _visible: fmi2Boolean,
-                loggingOn: fmi2Boolean,
-            ) -> fmi2Component {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2Instantiate::<$model>(
-                        instanceName,
-                        fmuType,
-                        fmuGUID,
-                        fmuResourceLocation,
-                        functions,
-                        _visible,
-                        loggingOn,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { $crate::fmi::fmi2::exports::fmi2FreeInstance::<$model>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(
-                c: fmi2Component,
-                loggingOn: fmi2Boolean,
-                nCategories: usize,
-                categories: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2SetDebugLogging::<$model>(c, loggingOn, nCategories, categories)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetupExperiment(
-                c: fmi2Component,
-                toleranceDefined: fmi2Boolean,
-                tolerance: fmi2Real,
-                startTime: fmi2Real,
-                stopTimeDefined: fmi2Boolean,
-                stopTime: fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2SetupExperiment::<$model>(
-                        c,
-                        toleranceDefined,
-                        tolerance,
-                        startTime,
-                        stopTimeDefined,
-                        stopTime,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2EnterInitializationMode::<$model>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2ExitInitializationMode::<$model>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2Terminate::<$model>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2Reset::<$model>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetReal::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetInteger::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetBoolean::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetString::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2SetReal::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2SetInteger::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2SetBoolean::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2SetString::<$model>(c, vr, nvr, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetFMUstate::<$model>(c, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2SetFMUstate::<$model>(c, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2FreeFMUstate::<$model>(c, FMUstate) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-                size: *mut usize,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2SerializedFMUstateSize::<$model>(c, FMUstate, size) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                FMUstate: fmi2FMUstate,
-                serializedState: *mut fmi2Byte,
-                size: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2SerializeFMUstate::<$model>(c, FMUstate, serializedState, size)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                serializedState: *const fmi2Byte,
-                size: usize,
-                FMUstate: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2DeSerializeFMUstate::<$model>(c, serializedState, size, FMUstate)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _vUnknown_ref: *const fmi2ValueReference,
-                nUnknown: usize,
-                _vKnown_ref: *const fmi2ValueReference,
-                nKnown: usize,
-                _dvKnown: *const fmi2Real,
-                _dvUnknown: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2GetDirectionalDerivative::<$model>(
-                        c,
-                        _vUnknown_ref,
-                        nUnknown,
-                        _vKnown_ref,
-                        nKnown,
-                        _dvKnown,
-                        _dvUnknown,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                nvr: usize,
-                _order: *const fmi2Integer,
-                _value: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2SetRealInputDerivatives::<$model>(c, _vr, nvr, _order, _value)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                nvr: usize,
-                _order: *const fmi2Integer,
-                _value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2GetRealOutputDerivatives::<$model>(c, _vr, nvr, _order, _value)
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2DoStep(
-                c: fmi2Component,
-                currentCommunicationPoint: fmi2Real,
-                communicationStepSize: fmi2Real,
-                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe {
-                    $crate::fmi::fmi2::exports::fmi2DoStep::<$model>(
-                        c,
-                        currentCommunicationPoint,
-                        communicationStepSize,
-                        noSetFMUStatePriorToCurrentPoint,
-                    )
-                }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2CancelStep::<$model>(c) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Status,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetStatus::<$model>(c, s, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetRealStatus::<$model>(c, s, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                _value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetIntegerStatus::<$model>(c, s, _value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetBooleanStatus::<$model>(c, s, value) }
-            }
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                unsafe { $crate::fmi::fmi2::exports::fmi2GetStringStatus::<$model>(c, s, value) }
-            }
+            $crate::fmi2_functions!(@list [export $model]);
         }
     };
 }
@@ -1116,9 +891,9 @@ mod tests {
     use crate::models::helideck::fmu::Helideck;
 
     fn boxed() -> fmi2Component {
-        let log = Logger::new(None, std::ptr::null_mut(), "unit", false);
+        let log = Logger::new(None, Helideck::LOG_CATEGORIES, false);
         let model = Helideck::new(Aircraft::sh2f(), crate::models::helideck::fmu::Table::sh2f(), 0, "sh2f.toml".into());
-        let inst = Instance::new(log, false, model).expect("instance");
+        let inst = Instance::new(log, false, model, &WORDS).expect("instance");
         Box::into_raw(Box::new(inst)) as fmi2Component
     }
 
@@ -1126,7 +901,7 @@ mod tests {
     fn a_panic_inside_a_call_is_caught_answered_fmi2error_and_leaves_the_instance_readable() {
         let c = boxed();
         assert_eq!(
-            call::<Helideck>(c, Function::SetupExperiment, String::new, |_| panic!("injected fault")),
+            call::<Helideck>(c, Function::fmi2SetupExperiment, String::new, |_| panic!("injected fault")),
             fmi2Error
         );
         let inst = unsafe { &mut *(c as *mut Instance<Helideck>) };

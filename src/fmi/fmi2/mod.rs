@@ -8,4 +8,5 @@
 
 pub mod calls;
 pub mod exports;
+pub mod functions;
 pub mod types;

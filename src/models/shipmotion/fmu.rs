@@ -174,6 +174,7 @@ impl FmiModel for ShipMotion {
     const STATE_MAGIC: [u8; 8] = *b"SHMSTATE";
     const STATE_VERSION: u32 = 1;
     const MEMORY_BYTES: usize = 0;
+    const LOG_CATEGORIES: crate::fmi::core::log::Categories = &LOG_CATEGORIES;
     const RESOURCE_WORDS: &'static str = "ship data (another shipmotion binary)";
     /// 1e9 s (32 years): beyond it the components' phases `W t` lose their meaning (and at 1e308 s their
     /// sine is NaN).

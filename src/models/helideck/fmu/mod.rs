@@ -309,6 +309,7 @@ impl FmiModel for Helideck {
     /// default table's counts only. Older versions are refused with their number.
     const STATE_VERSION: u32 = 4;
     const MEMORY_BYTES: usize = MEMORY_BYTES;
+    const LOG_CATEGORIES: crate::fmi::core::log::Categories = &variables::LOG_CATEGORIES;
     const RESOURCE_WORDS: &'static str = "aircraft data (the aircraft file in resources/ differs)";
 
     fn instantiate(resource_location: Option<&str>) -> Result<Helideck, String> {
@@ -455,5 +456,62 @@ impl FmiModel for Helideck {
         self.stepper.set_mass_kg(binding::mass_kg(values)).map_err(|e| format!("aircraft.mass: {}", e.message))?;
         self.stepper.set_memory(*memory);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod snapshot_tests {
+    //! helideck's FMU states through the core's snapshot framing.
+    use crate::fmi::core::instance::Core;
+    use crate::fmi::core::snapshot::{Snapshot, serialized_size};
+    use crate::models::helideck::fmu::table::Table;
+    use crate::models::helideck::fmu::variables::Values;
+    use crate::models::helideck::fmu::{Helideck, SERIALIZED_STATE_SIZE};
+    use crate::models::helideck::{Aircraft, StepMemory};
+
+    fn sample() -> Snapshot<Helideck> {
+        let mut core = Core::start(Values::start());
+        core.values.real[0] = 0.1234567890123;
+        core.time = 12.5;
+        core.last_step = Some((12.0, 0.5));
+        let mut memory = StepMemory::default();
+        memory.seed.slide = [Some(1929), None];
+        memory.history.steps = 3;
+        Snapshot::new(core, memory, 0xdead_beef)
+    }
+
+    fn model() -> Helideck {
+        Helideck::new(Aircraft::sh2f(), Table::sh2f(), 0, "sh2f.toml".into())
+    }
+
+    #[test]
+    fn serialized_state_round_trips_bit_for_bit() {
+        let s = sample();
+        let m = model();
+        let bytes = s.serialize(&m.table.guid);
+        assert_eq!(bytes.len(), SERIALIZED_STATE_SIZE);
+        assert_eq!(serialized_size::<Helideck>(), SERIALIZED_STATE_SIZE);
+        assert_eq!(Snapshot::deserialize(&bytes, &m).unwrap(), s);
+    }
+
+    #[test]
+    fn truncated_padded_corrupted_and_foreign_bytes_are_refused() {
+        let t = model();
+        let bytes = sample().serialize(&t.table.guid);
+        assert!(Snapshot::deserialize(&bytes[..bytes.len() - 1], &t).unwrap_err().contains("truncated"));
+        let mut padded = bytes.clone();
+        padded.push(0);
+        assert!(Snapshot::deserialize(&padded, &t).is_err());
+        let mut flipped = bytes.clone();
+        flipped[60] ^= 0x10;
+        assert!(Snapshot::deserialize(&flipped, &t).unwrap_err().contains("checksum"));
+        let mut version = bytes.clone();
+        version[8] = 9;
+        assert!(Snapshot::deserialize(&version, &t).unwrap_err().contains("version"));
+        let mut guid = bytes.clone();
+        guid[12] = if guid[12] == b'0' { b'1' } else { b'0' };
+        assert!(Snapshot::deserialize(&guid, &t).unwrap_err().contains("another FMU"));
+        assert!(Snapshot::deserialize(b"not a state", &t).is_err());
+        assert!(Snapshot::deserialize(&[], &t).is_err());
     }
 }
