@@ -314,3 +314,31 @@ fn another_models_instance_pointer_and_a_wrong_guid_are_refused() {
     assert_ne!(c, null_mut(), "no resources needed");
     unsafe { (ship_lib.api.fmi2FreeInstance)(c) };
 }
+
+/// The committed shipmotion.xml's ModelStructure and `<!-- index N -->` comments are the ones its table
+/// gives (written by `helideck::fmi::fmi2::description`, not by hand); `HELIDECK_BLESS=1 cargo test
+/// --release --test shipmotion_fmu` rewrites them.
+#[test]
+fn the_ship_descriptions_model_structure_and_index_comments_are_generated_from_its_table() {
+    use helideck::fmi::fmi2::description::with_generated_parts;
+    use helideck::models::shipmotion::fmu::{MODEL_DESCRIPTION_XML, VARIABLES};
+    let want = with_generated_parts(MODEL_DESCRIPTION_XML, &VARIABLES)
+        .expect("a ModelStructure and one ScalarVariable per row");
+    if want != MODEL_DESCRIPTION_XML {
+        let committed = common::repo_path("modelDescription/shipmotion.xml");
+        if std::env::var_os("HELIDECK_BLESS").is_some() {
+            std::fs::write(&committed, &want).unwrap();
+            panic!("rewrote {}: build and test again", committed.display());
+        }
+        let line = want.lines().zip(MODEL_DESCRIPTION_XML.lines()).position(|(a, b)| a != b).map_or(0, |i| i + 1);
+        panic!(
+            "{} differs from its generated ModelStructure / index comments at line {line} (HELIDECK_BLESS=1 rewrites it)",
+            committed.display()
+        );
+    }
+    // and the check can fail: a wrong index comment or a dropped output is seen
+    let broken = MODEL_DESCRIPTION_XML.replacen("<!-- index 2 -->", "<!-- index 7 -->", 1);
+    assert_ne!(with_generated_parts(&broken, &VARIABLES).as_deref(), Some(broken.as_str()));
+    let dropped = MODEL_DESCRIPTION_XML.replacen("      <Unknown index=\"9\"/>\n", "", 1);
+    assert_ne!(with_generated_parts(&dropped, &VARIABLES).as_deref(), Some(dropped.as_str()));
+}

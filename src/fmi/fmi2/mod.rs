@@ -7,6 +7,7 @@
 //!   boundary; [`crate::export_fmi2`] exports them unmangled for one model from a cdylib.
 
 pub mod calls;
+pub mod description;
 pub mod exports;
 pub mod functions;
 pub mod types;

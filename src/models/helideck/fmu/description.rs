@@ -40,7 +40,8 @@ fn group_comment(c: Causality) -> &'static str {
 
 fn scalar_variable(s: &mut String, index: usize, v: &TableVariable) {
     s.push_str(&format!(
-        "    <!-- index {index} --><ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
+        "    {}<ScalarVariable name=\"{}\" valueReference=\"{}\" causality=\"{}\" variability=\"{}\"",
+        crate::fmi::fmi2::description::index_comment(index),
         attr(&v.name),
         v.vr,
         v.causality.name(),
@@ -133,32 +134,9 @@ pub fn model_description_xml(table: &Table) -> String {
         }
         scalar_variable(&mut s, i + 1, v);
     }
-    s.push_str("  </ModelVariables>\n\n  <ModelStructure>\n");
-    let outputs: Vec<usize> = table
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, _)| i + 1)
-        .collect();
-    let initial: Vec<usize> = table
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            (v.causality == Causality::Output && matches!(v.initial, Initial::Approx | Initial::Calculated))
-                || v.causality == Causality::CalculatedParameter
-        })
-        .map(|(i, _)| i + 1)
-        .collect();
-    for (element, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
-        s.push_str(&format!("    <{element}>\n"));
-        for i in list.iter() {
-            s.push_str(&format!("      <Unknown index=\"{i}\"/>\n"));
-        }
-        s.push_str(&format!("    </{element}>\n"));
-    }
-    s.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+    s.push_str("  </ModelVariables>\n\n");
+    s.push_str(&crate::fmi::fmi2::description::model_structure_xml(&table.variables));
+    s.push_str("</fmiModelDescription>\n");
     debug_assert!(table.variables.iter().all(|v| v.ty != VarType::String));
     s
 }
