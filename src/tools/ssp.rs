@@ -10,9 +10,16 @@
 //! - a connection from every `ship` output to the `helo` input of the same name;
 //! - the units the connectors use (base units copied from the model descriptions);
 //! - a default experiment from 0 s to 1800 s with a fixed step of 0.1 s (libcosim reads the step from
-//!   its OSP annotation; fmpy and ecos take it as an argument);
+//!   its OSP annotation; fmpy and ecos take it as an argument), and the same step in OMSimulator's own
+//!   annotation of the system (`org.openmodelica`: `oms:FixedStepMaster`, the one OMSimulator writes);
 //! - a parameter set `seaState5Beam` bound to `ship`: every ship parameter at its start value, which is
 //!   sea state 5 in beam seas (sea.state = 5, ship.headingToWaves = pi/2), checked here.
+//!
+//! The SSD's name is an identifier ([`system_name`]: `helideck_frigate`, `<stem>_frigate`), as OMSimulator
+//! requires of a model's name (it refuses `helideck-frigate`); the file keeps its name
+//! `<stem>-frigate.ssp`. Neither the name nor the OMSimulator annotation changes what libcosim, ecos or
+//! fmpy do (tests/python/test_ssp.py). SSP 1.0 puts a system's `ssd:Annotations` last in `ssd:System`,
+//! after `ssd:Connections`.
 
 use helideck::fmi::FmiModel;
 use helideck::fmi::core::model::TableVariable;
@@ -35,6 +42,24 @@ pub const STEP_S: f64 = 0.1;
 pub const STOP_S: f64 = 1800.0;
 /// Name of the parameter set bound to `ship`.
 pub const PARAMETER_SET: &str = "seaState5Beam";
+/// The system element's name (an identifier).
+pub const SYSTEM: &str = "frigate";
+/// OMSimulator's annotation namespace, as OMSimulator declares it in the SSDs it writes.
+pub const OMS_NAMESPACE: &str = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+/// The tolerances OMSimulator writes beside a fixed-step master by default (a fixed-step master of FMUs
+/// that step themselves does not use them).
+pub const OMS_TOLERANCE: f64 = 1e-4;
+
+/// The SSD's name for the helicopter FMU `<stem>.fmu`: `<stem>_frigate` as an identifier (ASCII letters,
+/// digits and `_`, starting with a letter): every other character of the stem becomes `_`, and a stem
+/// that does not start with a letter is prefixed `helo_`.
+pub fn system_name(stem: &str) -> String {
+    let mut id: String = stem.chars().map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' }).collect();
+    if !id.starts_with(|c: char| c.is_ascii_alphabetic()) {
+        id.insert_str(0, "helo_");
+    }
+    format!("{id}_{SYSTEM}")
+}
 
 fn xml_escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -127,10 +152,11 @@ pub fn system_structure(helo: &Table, stem: &str) -> String {
     s += "  xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n";
     s += "  xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n";
     s += "  xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\"\n";
-    s += &format!("  version=\"1.0\" name=\"{}-frigate\"\n", xml_escape(stem));
+    s += &format!("  xmlns:oms=\"{OMS_NAMESPACE}\"\n");
+    s += &format!("  version=\"1.0\" name=\"{}\"\n", system_name(stem));
     s += "  generationTool=\"helideck package (src/tools/ssp.rs, from the two FMUs' variable tables)\">\n";
     s += &format!(
-        "  <ssd:System name=\"frigate\" description=\"A frigate's deck motion (shipmotion.fmu) driving a helicopter on its deck ({}.fmu, {}): every ship output into the helo input of the same name\">\n",
+        "  <ssd:System name=\"{SYSTEM}\" description=\"A frigate's deck motion (shipmotion.fmu) driving a helicopter on its deck ({}.fmu, {}): every ship output into the helo input of the same name\">\n",
         xml_escape(stem),
         xml_escape(&helo.aircraft_name)
     );
@@ -170,6 +196,14 @@ pub fn system_structure(helo: &Table, stem: &str) -> String {
         }
     }
     s += "    </ssd:Connections>\n";
+    // OMSimulator's master and step, in the form OMSimulator writes (the step libcosim reads below)
+    s += "    <ssd:Annotations>\n      <ssc:Annotation type=\"org.openmodelica\">\n";
+    s += "        <oms:Annotations><oms:SimulationInformation>\n";
+    s += &format!(
+        "          <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{STEP_S}\" absoluteTolerance=\"{OMS_TOLERANCE}\" relativeTolerance=\"{OMS_TOLERANCE}\"/>\n"
+    );
+    s += "        </oms:SimulationInformation></oms:Annotations>\n";
+    s += "      </ssc:Annotation>\n    </ssd:Annotations>\n";
     s += "  </ssd:System>\n";
     // The units the connectors use, base units as the model descriptions define them.
     let mut used: Vec<&str> =
@@ -191,4 +225,26 @@ pub fn system_structure(helo: &Table, stem: &str) -> String {
     s += "  </ssd:DefaultExperiment>\n";
     s += "</ssd:SystemStructureDescription>\n";
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn is_identifier(s: &str) -> bool {
+        s.starts_with(|c: char| c.is_ascii_alphabetic()) && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+    }
+
+    #[test]
+    fn the_ssd_is_named_by_an_identifier_made_from_the_fmus_stem() {
+        assert_eq!(system_name("helideck"), "helideck_frigate");
+        assert_eq!(system_name("nh90"), "nh90_frigate");
+        assert_eq!(system_name("my-heli.v2"), "my_heli_v2_frigate");
+        assert_eq!(system_name("2seat"), "helo_2seat_frigate");
+        assert_eq!(system_name("hélico"), "h_lico_frigate");
+        for stem in ["helideck", "sh60b", "a b", "-x", "_y", "9", ""] {
+            assert!(is_identifier(&system_name(stem)), "{stem:?} -> {}", system_name(stem));
+        }
+        assert!(is_identifier(SYSTEM));
+    }
 }

@@ -44,7 +44,10 @@ HELO_FLAGS = ("slide.active", "liftoff.active")
 HELO_INTS = ("status", "liftoff.wheel")
 NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+      "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
+#: OMSimulator's names (ComRef): no hyphen, no dot
+IDENTIFIER = r"[A-Za-z][A-Za-z0-9_]*"
 
 
 def packaged(path, how: str) -> str:
@@ -96,6 +99,28 @@ def test_system_structure_is_valid_ssp_1_0_and_connects_every_ship_output_to_the
     assert float(step.get("baseStepSize")) == STEP
     params = parameter_values(ssd)
     assert params["sea.state"] == 5 and params["ship.headingToWaves"] == math.pi / 2, "sea state 5, beam seas"
+
+
+def assert_omsimulator_can_name_and_step(ssd, name):
+    """What OMSimulator needs beyond SSP 1.0 (issue 20): the SSD and its system named by identifiers, and its
+    own fixed-step master annotation on the system, at the step the other masters take (the OSP one)."""
+    import re
+
+    assert ssd.get("name") == name and re.fullmatch(IDENTIFIER, name), ssd.get("name")
+    (system,) = ssd.findall("ssd:System", NS)
+    assert re.fullmatch(IDENTIFIER, system.get("name")), system.get("name")
+    # SSP 1.0: a system's Annotations come last in ssd:System (the schema validation checks the order too)
+    assert etree_local(list(system)[-1].tag) == "Annotations"
+    (annotation,) = system.findall("ssd:Annotations/ssc:Annotation[@type='org.openmodelica']", NS)
+    (master,) = annotation.findall("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", NS)
+    assert master.get("description") == "oms-ma"
+    osp = ssd.find("ssd:DefaultExperiment//osp:FixedStepAlgorithm",
+                   {**NS, "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations"})
+    assert float(master.get("stepSize")) == float(osp.get("baseStepSize")) == STEP
+
+
+def test_system_structure_names_identifiers_and_carries_omsimulators_fixed_step_master(ssd):
+    assert_omsimulator_can_name_and_step(ssd, "helideck_frigate")
 
 
 def test_shipmotion_fmu_validates_clean_in_fmpy_and_lists_helidecks_input_names_as_outputs():
@@ -395,11 +420,11 @@ def test_an_aircraft_files_system_lists_its_gear_and_lashings_and_fmpy_runs_it_w
     schema_dir = Path(fmpy.__file__).parent / "ssp" / "schema"
     schema = etree.XMLSchema(etree.parse(str(schema_dir / "SystemStructureDescription.xsd")))
     assert schema.validate(ssd), schema.error_log
-    assert ssd.get("name") == "nh90-frigate"
+    assert_omsimulator_can_name_and_step(ssd, "nh90_frigate")
     components = {c.get("name"): c.get("source") for c in ssd.findall("ssd:System/ssd:Elements/ssd:Component", NS)}
     assert components == {"ship": "resources/shipmotion.fmu", "helo": "resources/nh90.fmu"}
     assert set(components.values()) <= names
-    with open(h.REPO / "src" / "model" / "data" / "nh90.toml", "rb") as f:
+    with open(h.REPO / "src" / "models" / "helideck" / "data" / "nh90.toml", "rb") as f:
         nh90 = tomllib.load(f)
     gears = [g["name"] for g in nh90["gear"]]
     lashings = [x["name"] for x in nh90["lashing"]]
