@@ -1,4 +1,4 @@
-//! The README table "bad input and failures" (issue 9), command-line rows: each runs the real binary as a
+//! The docs/GUIDE.md table "bad input and failures" (issue 9), command-line rows: each runs the real binary as a
 //! user or a script would and asserts what helideck answers. No row needs root: a closed pipe is a pipe
 //! whose read end is closed before the command starts, a full disk is `/dev/full` (directly, or through a
 //! symlink named like the output, so that the output layer writes it in place); a small tmpfs is tried

@@ -1,6 +1,6 @@
 //! The FMU through its real C ABI: the cdylib loaded with dlopen, every call made as an importer
 //! makes it. Physics (the level-deck load split, slide before lift-off on a roll ramp, outputs equal
-//! to the model's for the same inputs), the FMI semantics of INTERFACE.md, and every row of the README's
+//! to the model's for the same inputs), the FMI semantics of INTERFACE.md, and every row of docs/FMU.md's
 //! misuse table (status answered, message logged, the process alive, nothing stored).
 
 mod common;

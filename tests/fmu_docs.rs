@@ -1,21 +1,21 @@
-//! The README's FMU sections are generated text: the variable table must be the one the variable
+//! docs/FMU.md's FMU sections are generated text: the variable table must be the one the variable
 //! table (from modelDescription.xml) gives today, and the misuse table must name every refusal the
 //! ABI tests exercise.
 
 #[path = "../src/tools/fmu_docs.rs"]
 mod fmu_docs;
 
-use fmu_docs::{MISUSE_HEADING, README, VARIABLES_HEADING, section, variables_markdown};
+use fmu_docs::{FMU_MD, FMU_MD_PATH, MISUSE_HEADING, VARIABLES_HEADING, section, variables_markdown};
 
 #[test]
-fn readme_variable_table_is_current_with_the_model_description() {
-    let body = section(README, VARIABLES_HEADING).expect("README has the variables section");
+fn docs_fmu_md_variable_table_is_current_with_the_model_description() {
+    let body = section(FMU_MD, VARIABLES_HEADING).expect("docs/FMU.md has the variables section");
     let table = variables_markdown();
     if !body.contains(&table) {
         let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("fmu_variables.md");
         std::fs::write(&out, &table).expect("write the expected table");
         panic!(
-            "README section {VARIABLES_HEADING:?} does not hold the current variable table; the expected table is in {}",
+            "{FMU_MD_PATH} section {VARIABLES_HEADING:?} does not hold the current variable table; the expected table is in {}",
             out.display()
         );
     }
@@ -25,8 +25,8 @@ fn readme_variable_table_is_current_with_the_model_description() {
 }
 
 #[test]
-fn readme_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() {
-    let body = section(README, MISUSE_HEADING).expect("README has the misuse section");
+fn docs_fmu_md_misuse_table_covers_every_refusal_and_becomes_the_fmu_documentation() {
+    let body = section(FMU_MD, MISUSE_HEADING).expect("docs/FMU.md has the misuse section");
     for case in [
         "NULL instance",
         "illegal call sequence",

@@ -1,7 +1,7 @@
 //! The shipmotion FMU (src/models/shipmotion/fmu.rs over the generic FMI layer; the cdylib of src/fmus/shipmotion)
 //! through its real C ABI: its records equal `helideck motion`'s bit for bit at the same times for the same
 //! seed and parameters, at the motion file's 1/3 s step and at the system's 0.1 s step; the relative wind
-//! is the vector sum of the true wind and the ship's speed; and the misuse rows of the README hold for it
+//! is the vector sum of the true wind and the ship's speed; and the misuse rows of docs/FMU.md hold for it
 //! as they do for helideck (the same layer answers them): illegal call sequences, unknown and mistyped
 //! value references, outputs and fixed parameters set, out-of-range and NaN values, bad steps, damaged or
 //! foreign FMU states, another model's instance pointer, a wrong GUID.

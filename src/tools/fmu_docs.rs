@@ -1,35 +1,37 @@
-//! The FMU's documentation (`documentation/index.html`) and the README's variable table, both
+//! The FMU's documentation (`documentation/index.html`) and the variable table of docs/FMU.md, both
 //! generated from the aircraft's variable table (`helideck::models::helideck::fmu::Table`, derived from the table
-//! modelDescription.xml generates; the README's is the built-in SH-2F's). The misuse table is the README's "FMU behaviour under misuse" section,
-//! taken in at compile time, so it too exists once.
+//! modelDescription.xml generates; docs/FMU.md's is the built-in SH-2F's). The misuse table is docs/FMU.md's
+//! "FMU behaviour under misuse" section, taken in at compile time, so it too exists once.
 //!
 //! Self-contained (std and `helideck::fmi` only): `tests/fmu_docs.rs` includes this file to prove
-//! that the README's table is current.
+//! that docs/FMU.md's table is current.
 #![allow(dead_code)]
 
 use helideck::models::helideck::fmu::variables::{Causality, DEFAULT_STEP_SIZE, DisplayUnits, UNITS, Value};
 use helideck::models::helideck::fmu::{DEFAULT_RESOURCE, Table, TableVariable};
 use helideck::models::shipmotion::fmu as shipmotion;
 
-/// The README, as compiled in.
-pub const README: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"));
+/// docs/FMU.md (the FMUs' reference), as compiled in.
+pub const FMU_MD: &str = include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/FMU.md"));
+/// Where [`FMU_MD`] is, for messages.
+pub const FMU_MD_PATH: &str = "docs/FMU.md";
 
-/// Heading of the README section holding the variable table.
+/// Heading of the docs/FMU.md section holding the variable table.
 pub const VARIABLES_HEADING: &str = "## The FMU's variables";
-/// Heading of the README section holding the misuse table.
+/// Heading of the docs/FMU.md section holding the misuse table.
 pub const MISUSE_HEADING: &str = "## FMU behaviour under misuse";
 /// The subsection of the misuse section that is the shipmotion FMU's (the part before it is helideck's).
 pub const SHIP_MISUSE_HEADING: &str = "### The shipmotion FMU under misuse";
 
 /// helideck's misuse rules and table (the misuse section up to the shipmotion subsection), as HTML.
 fn helideck_misuse_html() -> String {
-    let body = section(README, MISUSE_HEADING).unwrap_or_default();
+    let body = section(FMU_MD, MISUSE_HEADING).unwrap_or_default();
     markdown_html(body.split(SHIP_MISUSE_HEADING).next().unwrap_or_default())
 }
 
-/// The shipmotion FMU's misuse rules (the README subsection), as HTML.
+/// The shipmotion FMU's misuse rules (the docs/FMU.md subsection), as HTML.
 fn ship_misuse_html() -> String {
-    let body = section(README, MISUSE_HEADING).unwrap_or_default();
+    let body = section(FMU_MD, MISUSE_HEADING).unwrap_or_default();
     body.split_once(&format!("{SHIP_MISUSE_HEADING}\n")).map(|(_, ship)| markdown_html(ship)).unwrap_or_default()
 }
 
@@ -79,7 +81,7 @@ pub fn display_units_text_of(units: &[(&str, DisplayUnits)]) -> String {
     parts.join("; ")
 }
 
-/// The README's variable table (markdown): the built-in SH-2F's.
+/// docs/FMU.md's variable table (markdown): the built-in SH-2F's.
 pub fn variables_markdown() -> String {
     variables_markdown_for(&Table::sh2f())
 }

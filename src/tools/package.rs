@@ -62,7 +62,7 @@ pub struct Args {
 }
 
 /// How to add the win64 binary, for the messages of a linux64-only packaging.
-pub const WIN64_HINT: &str = "no win64 binary: `bash build/win64.sh` cross-builds binaries/win64/helideck.dll and packages both (README, Platforms)";
+pub const WIN64_HINT: &str = "no win64 binary: `bash build/win64.sh` cross-builds binaries/win64/helideck.dll and packages both (docs/GUIDE.md, Platforms)";
 
 /// The cargo target folder this program runs from (`target/`), else `./target`.
 pub fn target_dir() -> PathBuf {

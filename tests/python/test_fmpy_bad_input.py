@@ -1,4 +1,4 @@
-"""The README table "bad input and failures", FMU rows (issue 9), through fmpy's FMU2Slave: values outside
+"""The docs/GUIDE.md table "bad input and failures", FMU rows (issue 9), through fmpy's FMU2Slave: values outside
 a variable's declared min/max are refused at fmi2Set* like NaN (fmi2Error, a logged message naming the
 variable, the value and the bound, the previous value kept); a mass at or above the gear's stability limit is
 refused naming the limit, and one past a quarter of it is accepted with a logged warning; extreme values

@@ -1,4 +1,4 @@
-"""The README's misuse table ("FMU behaviour under misuse", issue 4) from Python, through fmpy's FMU2Slave
+"""The misuse table of docs/FMU.md ("FMU behaviour under misuse", issue 4) from Python, through fmpy's FMU2Slave
 and its raw ctypes functions: each refusal is fmi2Error with a logged message naming what was wrong, nothing
 refused is stored, the process survives and the instance recovers as FMI 2.0 allows after fmi2Error."""
 

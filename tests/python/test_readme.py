@@ -1,5 +1,6 @@
-"""The README's importer section as users read it: every Python snippet runs as printed (from the
-repository root, against the packaged FMU), and the glibc requirement it states is the binary's."""
+"""The importer snippets as users read them: every Python snippet of the README's one-minute examples and
+of docs/FMU.md's importer section runs as printed (from the repository root, against the packaged FMU),
+and the glibc requirement both state is the binary's."""
 
 from __future__ import annotations
 
@@ -14,31 +15,37 @@ import pytest
 
 import helideck_fmu as h
 
-SECTION = "## Running the FMU in importers"
+#: Where the snippets live: (file, section heading), each section up to the next `## ` heading.
+README = ("README.md", "## One minute per importer")
+FMU_MD = ("docs/FMU.md", "## Running the FMU in importers")
 
 
-def section() -> str:
-    text = (h.REPO / "README.md").read_text()
-    assert SECTION in text, f"README has no section {SECTION!r}"
-    body = text.split(SECTION, 1)[1]
+def section(where: tuple[str, str]) -> str:
+    path, heading = where
+    text = (h.REPO / path).read_text()
+    assert f"\n{heading}\n" in text, f"{path} has no section {heading!r}"
+    body = text.split(f"\n{heading}\n", 1)[1]
     return body.split("\n## ", 1)[0]
 
 
-def snippets() -> list[str]:
-    return re.findall(r"```python\n(.*?)```", section(), flags=re.S)
+def snippets(where: tuple[str, str]) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", section(where), flags=re.S)
 
 
-def test_readme_has_one_snippet_per_importer():
-    found = snippets()
-    joined = "\n".join(found)
-    for module in ("fmpy", "libcosimpy", "ecospy"):
-        assert f"from {module}" in joined, f"no {module} snippet in the README"
-    assert len(found) == 4
+def test_readme_has_one_snippet_per_importer_and_docs_the_dynamic_mode_call_by_call():
+    found = snippets(README)
+    assert len(found) == 3
+    for code, module in zip(found, ("fmpy", "libcosimpy", "ecospy")):
+        assert f"from {module}" in code, "the README's snippets are fmpy, libcosimpy, ecospy in that order"
+    (dynamic,) = snippets(FMU_MD)
+    assert "from fmpy.fmi2 import FMU2Slave" in dynamic and "model.mode" in dynamic
 
 
-@pytest.mark.parametrize("index, importer", [(0, "fmpy"), (1, "fmpy"), (2, "libcosimpy"), (3, "ecospy")])
-def test_readme_snippet_runs(fmu_path, index, importer, tmp_path):
-    code = snippets()[index]
+@pytest.mark.parametrize("where, index, importer", [
+    (README, 0, "fmpy"), (FMU_MD, 0, "fmpy"), (README, 1, "libcosimpy"), (README, 2, "ecospy"),
+], ids=["readme-fmpy", "fmu_md-fmpy-dynamic", "readme-libcosimpy", "readme-ecospy"])
+def test_snippet_runs(fmu_path, where, index, importer, tmp_path):
+    code = snippets(where)[index]
     assert f"from {importer}" in code
     # the snippets name the FMU by its repository path; HELIDECK_FMU may point elsewhere
     code = code.replace('"target/fmu/helideck.fmu"', repr(fmu_path))
@@ -46,12 +53,12 @@ def test_readme_snippet_runs(fmu_path, index, importer, tmp_path):
     script.write_text(code)
     run = subprocess.run([sys.executable, str(script)], cwd=h.REPO, capture_output=True, text=True,
                          timeout=300, stdin=subprocess.DEVNULL, env=dict(os.environ))
-    assert run.returncode == 0, f"README {importer} snippet failed:\n{run.stdout}\n{run.stderr}"
-    assert run.stdout.strip(), f"README {importer} snippet printed nothing"
-    if importer == "fmpy" and index == 0:
+    assert run.returncode == 0, f"{where[0]} {importer} snippet failed:\n{run.stdout}\n{run.stderr}"
+    assert run.stdout.strip(), f"{where[0]} {importer} snippet printed nothing"
+    if where == README and importer == "fmpy":
         m = re.search(r"slides from ([\d.]+) deg, a wheel lifts from ([\d.]+) deg", run.stdout)
         assert m and float(m.group(1)) < float(m.group(2)), run.stdout
-    if importer == "fmpy" and index == 1:
+    if where == FMU_MD and importer == "fmpy":
         # 20 deg is past the wet deck's slide roll (about 11.9 deg): the dynamic mode slides it
         m = re.search(r"slid ([\d.]+) m, still sliding: (True|False)", run.stdout)
         assert m and float(m.group(1)) > 0.1, run.stdout
@@ -61,13 +68,14 @@ def test_readme_snippet_runs(fmu_path, index, importer, tmp_path):
         assert "sliding: True" in run.stdout, "20 deg is past the worn-deck slide roll (about 19.3 deg)"
 
 
-def test_readme_states_the_binarys_glibc_requirement(unzipdir):
-    m = re.search(r"glibc >= (\d+)\.(\d+)", section())
-    assert m, "README importer section states no `glibc >= X.Y` requirement"
+@pytest.mark.parametrize("where", [README, FMU_MD], ids=["readme", "fmu_md"])
+def test_the_stated_glibc_requirement_is_the_binarys(unzipdir, where):
+    m = re.search(r"glibc >= (\d+)\.(\d+)", section(where))
+    assert m, f"{where[0]} {where[1]!r} states no `glibc >= X.Y` requirement"
     stated = (int(m.group(1)), int(m.group(2)))
     objdump = shutil.which("objdump")
     assert objdump, "objdump (binutils) not found"
     so = str(Path(unzipdir, "binaries", "linux64", "helideck.so"))
     text = subprocess.run([objdump, "-T", so], capture_output=True, text=True, check=True).stdout
     needed = max(tuple(int(x) for x in v.split(".")) for v in re.findall(r"GLIBC_(\d+(?:\.\d+)+)", text))
-    assert needed[:2] == stated, f"the binary needs GLIBC_{'.'.join(map(str, needed))}; README says {stated}"
+    assert needed[:2] == stated, f"the binary needs GLIBC_{'.'.join(map(str, needed))}; {where[0]} says {stated}"

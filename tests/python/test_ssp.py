@@ -316,29 +316,30 @@ def test_the_system_equals_helideck_motion_and_simulate_for_the_same_seed(runs, 
 
 
 # ---------------------------------------------------------------------------------------------
-# The README's system section and the operability example, as users run them.
+# The system section of docs/FMU.md and the operability example, as users run them.
 
-README_SECTION = "## The system: the ship and the helicopter in one co-simulation"
+SYSTEM_DOC = h.REPO / "docs" / "FMU.md"
+SYSTEM_SECTION = "## The system: the ship and the helicopter in one co-simulation"
 
 
-def readme_system_snippets() -> list[str]:
+def system_snippets() -> list[str]:
     import re
 
-    text = (h.REPO / "README.md").read_text()
-    assert README_SECTION in text
-    body = text.split(README_SECTION, 1)[1].split("\n## ", 1)[0]
+    text = SYSTEM_DOC.read_text()
+    assert f"\n{SYSTEM_SECTION}\n" in text, f"{SYSTEM_DOC} has no section {SYSTEM_SECTION!r}"
+    body = text.split(f"\n{SYSTEM_SECTION}\n", 1)[1].split("\n## ", 1)[0]
     return re.findall(r"```python\n(.*?)```", body, flags=re.S)
 
 
 @pytest.mark.parametrize("index, master", [(0, "libcosim"), (1, "ecos"), (2, "fmpy")])
-def test_readme_system_snippet_runs_and_gives_the_masters_common_answer(ssp, runs, index, master, tmp_path):
+def test_docs_system_snippet_runs_and_gives_the_masters_common_answer(ssp, runs, index, master, tmp_path):
     import sys
 
-    code = readme_system_snippets()[index].replace('"target/ssp/helideck-frigate.ssp"', repr(ssp))
+    code = system_snippets()[index].replace('"target/ssp/helideck-frigate.ssp"', repr(ssp))
     script = tmp_path / f"system_{master}.py"
     script.write_text(code)
     done = subprocess.run([sys.executable, str(script)], cwd=h.REPO, capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, f"README {master} snippet:\n{done.stdout}\n{done.stderr}"
+    assert done.returncode == 0, f"docs/FMU.md {master} snippet:\n{done.stdout}\n{done.stderr}"
     line = [x for x in done.stdout.splitlines() if "slide margin after 60 s" in x][-1]
     printed = float(line.rsplit(" ", 1)[-1])
     assert printed == runs[master]["helo.slide.margin"][STEPS - 1], done.stdout

@@ -28,7 +28,7 @@ import helideck_fmu as h
 WINE_DIR = h.REPO / "tests" / "wine"
 #: Relative tolerance of linux64 against win64 (the issue's figure: the two differ by libm at most).
 REL_TOL = 1e-9
-#: Where the measured figures are written (the run_all log and the README's Platforms section quote them).
+#: Where the measured figures are written (the run_all log and docs/GUIDE.md's Platforms section quote them).
 REPORT = h.REPO / "target" / "win64" / "wine_report.txt"
 #: DLLs that every Windows 10 or newer has (system DLLs and the api-ms-win-* API sets); a mingw runtime
 #: DLL (libgcc_s_seh-1.dll, libwinpthread-1.dll, libstdc++-6.dll) would have to be shipped beside ours.
@@ -288,7 +288,7 @@ def test_the_win64_binary_in_the_dynamic_mode_gives_the_linux64_motion(built, gu
                 f"{worst:.3e} of the column's scale\n")
 
 
-#: README misuse table rows the harness exercises: status (fmi2Error = 3; -1 = fmi2Instantiate gave NULL)
+#: docs/FMU.md misuse table rows the harness exercises: status (fmi2Error = 3; -1 = fmi2Instantiate gave NULL)
 #: and a word the logged message must hold.
 MISUSE = {
     "null_instance": (3, ""),

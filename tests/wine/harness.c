@@ -13,11 +13,11 @@
  * every step is printed as `label t value...` with %.17g, so that the two platforms' lines can be compared
  * number by number (tests/python/test_win64.py).
  * `dynamic-run`: the same in the dynamic mode (model.mode = 2), helo.vx/vy/vz and slide.distance added.
- * `misuse`: the rows of the README's misuse table that need no Python, one fresh instance each, printed
+ * `misuse`: the rows of docs/FMU.md's misuse table that need no Python, one fresh instance each, printed
  * as `misuse NAME STATUS LAST-LOGGED-MESSAGE`.
  * `ship-run`: the shipmotion FMU in sea state 6, heading to the waves 60 deg (from the port quarter),
  * seed 3, a 10 m/s true wind: 60 s of 0.1 s steps, the state got at 30 s and set back, serialized into a
- * second instance (of other parameters), the outputs printed like `run`'s. `ship-misuse`: the shipmotion rows of the README's misuse table.
+ * second instance (of other parameters), the outputs printed like `run`'s. `ship-misuse`: the shipmotion rows of docs/FMU.md's misuse table.
  * The FMI 2.0 types are declared here from the standard's text (fmi2TypesPlatform.h, fmi2FunctionTypes.h).
  */
 #include <math.h>

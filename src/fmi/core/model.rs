@@ -6,7 +6,7 @@
 //! checksummed bytes, and variable access by value reference.
 //!
 //! Two models implement it: [`super::helideck::Helideck`] (the helicopter on its deck) and
-//! [`super::shipmotion::ShipMotion`] (the deck motion generator). The README ("Adding a model") says how
+//! [`super::shipmotion::ShipMotion`] (the deck motion generator). docs/CONTRIBUTING.md ("Adding a model") says how
 //! to add a third.
 
 use std::fmt::Debug;
