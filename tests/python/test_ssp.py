@@ -44,7 +44,10 @@ HELO_FLAGS = ("slide.active", "liftoff.active")
 HELO_INTS = ("status", "liftoff.wheel")
 NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
       "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+      "oms": "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd"}
+#: OMSimulator's names (ComRef): no hyphen, no dot
+IDENTIFIER = r"[A-Za-z][A-Za-z0-9_]*"
 
 
 def packaged(path, how: str) -> str:
@@ -96,6 +99,28 @@ def test_system_structure_is_valid_ssp_1_0_and_connects_every_ship_output_to_the
     assert float(step.get("baseStepSize")) == STEP
     params = parameter_values(ssd)
     assert params["sea.state"] == 5 and params["ship.headingToWaves"] == math.pi / 2, "sea state 5, beam seas"
+
+
+def assert_omsimulator_can_name_and_step(ssd, name):
+    """What OMSimulator needs beyond SSP 1.0 (issue 20): the SSD and its system named by identifiers, and its
+    own fixed-step master annotation on the system, at the step the other masters take (the OSP one)."""
+    import re
+
+    assert ssd.get("name") == name and re.fullmatch(IDENTIFIER, name), ssd.get("name")
+    (system,) = ssd.findall("ssd:System", NS)
+    assert re.fullmatch(IDENTIFIER, system.get("name")), system.get("name")
+    # SSP 1.0: a system's Annotations come last in ssd:System (the schema validation checks the order too)
+    assert etree_local(list(system)[-1].tag) == "Annotations"
+    (annotation,) = system.findall("ssd:Annotations/ssc:Annotation[@type='org.openmodelica']", NS)
+    (master,) = annotation.findall("oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster", NS)
+    assert master.get("description") == "oms-ma"
+    osp = ssd.find("ssd:DefaultExperiment//osp:FixedStepAlgorithm",
+                   {**NS, "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations"})
+    assert float(master.get("stepSize")) == float(osp.get("baseStepSize")) == STEP
+
+
+def test_system_structure_names_identifiers_and_carries_omsimulators_fixed_step_master(ssd):
+    assert_omsimulator_can_name_and_step(ssd, "helideck_frigate")
 
 
 def test_shipmotion_fmu_validates_clean_in_fmpy_and_lists_helidecks_input_names_as_outputs():
@@ -291,29 +316,30 @@ def test_the_system_equals_helideck_motion_and_simulate_for_the_same_seed(runs, 
 
 
 # ---------------------------------------------------------------------------------------------
-# The README's system section and the operability example, as users run them.
+# The system section of docs/FMU.md and the operability example, as users run them.
 
-README_SECTION = "## The system: the ship and the helicopter in one co-simulation"
+SYSTEM_DOC = h.REPO / "docs" / "FMU.md"
+SYSTEM_SECTION = "## The system: the ship and the helicopter in one co-simulation"
 
 
-def readme_system_snippets() -> list[str]:
+def system_snippets() -> list[str]:
     import re
 
-    text = (h.REPO / "README.md").read_text()
-    assert README_SECTION in text
-    body = text.split(README_SECTION, 1)[1].split("\n## ", 1)[0]
+    text = SYSTEM_DOC.read_text()
+    assert f"\n{SYSTEM_SECTION}\n" in text, f"{SYSTEM_DOC} has no section {SYSTEM_SECTION!r}"
+    body = text.split(f"\n{SYSTEM_SECTION}\n", 1)[1].split("\n## ", 1)[0]
     return re.findall(r"```python\n(.*?)```", body, flags=re.S)
 
 
 @pytest.mark.parametrize("index, master", [(0, "libcosim"), (1, "ecos"), (2, "fmpy")])
-def test_readme_system_snippet_runs_and_gives_the_masters_common_answer(ssp, runs, index, master, tmp_path):
+def test_docs_system_snippet_runs_and_gives_the_masters_common_answer(ssp, runs, index, master, tmp_path):
     import sys
 
-    code = readme_system_snippets()[index].replace('"target/ssp/helideck-frigate.ssp"', repr(ssp))
+    code = system_snippets()[index].replace('"target/ssp/helideck-frigate.ssp"', repr(ssp))
     script = tmp_path / f"system_{master}.py"
     script.write_text(code)
     done = subprocess.run([sys.executable, str(script)], cwd=h.REPO, capture_output=True, text=True, timeout=300)
-    assert done.returncode == 0, f"README {master} snippet:\n{done.stdout}\n{done.stderr}"
+    assert done.returncode == 0, f"docs/FMU.md {master} snippet:\n{done.stdout}\n{done.stderr}"
     line = [x for x in done.stdout.splitlines() if "slide margin after 60 s" in x][-1]
     printed = float(line.rsplit(" ", 1)[-1])
     assert printed == runs[master]["helo.slide.margin"][STEPS - 1], done.stdout
@@ -395,11 +421,11 @@ def test_an_aircraft_files_system_lists_its_gear_and_lashings_and_fmpy_runs_it_w
     schema_dir = Path(fmpy.__file__).parent / "ssp" / "schema"
     schema = etree.XMLSchema(etree.parse(str(schema_dir / "SystemStructureDescription.xsd")))
     assert schema.validate(ssd), schema.error_log
-    assert ssd.get("name") == "nh90-frigate"
+    assert_omsimulator_can_name_and_step(ssd, "nh90_frigate")
     components = {c.get("name"): c.get("source") for c in ssd.findall("ssd:System/ssd:Elements/ssd:Component", NS)}
     assert components == {"ship": "resources/shipmotion.fmu", "helo": "resources/nh90.fmu"}
     assert set(components.values()) <= names
-    with open(h.REPO / "src" / "model" / "data" / "nh90.toml", "rb") as f:
+    with open(h.REPO / "src" / "models" / "helideck" / "data" / "nh90.toml", "rb") as f:
         nh90 = tomllib.load(f)
     gears = [g["name"] for g in nh90["gear"]]
     lashings = [x["name"] for x in nh90["lashing"]]
