@@ -1,7 +1,7 @@
-//! What a model supplies to the generic FMI 2.0 Co-Simulation layer: its configuration (identifier,
-//! markers, variable table, start values, what it needs from the resources) and its equations
-//! (initialize, step, outputs, the bytes of what its steps remember). The layer (`instance`,
-//! `snapshot`, [`super::exports`]) does everything else the same way for every model: the call-state
+//! What a model supplies to the version-neutral FMI core: its configuration (identifier, markers,
+//! variable table, log categories, start values, what it needs from the resources) and its equations
+//! (initialize, step, outputs, the bytes of what its steps remember). The core (`instance`, `snapshot`)
+//! and a face (FMI 2.0: [`crate::fmi::fmi2::exports`]) do everything else the same way for every model: the call-state
 //! machine, argument and range checks, logging, the panic guard, FMU-state copies and their versioned,
 //! checksummed bytes, and variable access by value reference.
 //!
