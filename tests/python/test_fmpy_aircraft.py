@@ -31,7 +31,7 @@ def aircraft_fmus(tmp_path_factory):
     paths = {}
     for name in AIRCRAFT:
         path = out / f"{name}.fmu"
-        cmd = [str(h.BIN_PATH), "package", "--aircraft", str(h.REPO / "src" / "model" / "data" / f"{name}.toml"),
+        cmd = [str(h.BIN_PATH), "package", "--aircraft", str(h.REPO / "src" / "models" / "helideck" / "data" / f"{name}.toml"),
                "--out", str(path)]
         run = subprocess.run(cmd, capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
         assert run.returncode == 0, f"{' '.join(cmd)} exited {run.returncode}: {run.stderr}"
@@ -40,7 +40,7 @@ def aircraft_fmus(tmp_path_factory):
 
 
 def data(name: str) -> dict:
-    with open(h.REPO / "src" / "model" / "data" / f"{name}.toml", "rb") as f:
+    with open(h.REPO / "src" / "models" / "helideck" / "data" / f"{name}.toml", "rb") as f:
         return tomllib.load(f)
 
 
