@@ -5,7 +5,7 @@
 mod common;
 
 use common::helideck;
-use helideck::models::helideck::{Aircraft, Config, Criterion, DeckState, NH90_TOML, Side, first_root};
+use helideck::models::helideck::{Aircraft, Config, Criterion, DeckState, Instant, NH90_TOML, Side};
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = helideck(args);
@@ -24,14 +24,9 @@ fn thresholds_name_each_gear_of_the_file_and_agree_with_the_model() {
     assert!(lift.get("tail_lbf").is_none(), "the NH90 has no tail wheel: {lift}");
     assert_eq!(lift["left_lbf"].as_f64().unwrap().round(), 0.0, "the uphill main lifts: {lift}");
     let ac = Aircraft::from_toml_str(NH90_TOML).unwrap();
-    let want = first_root(
-        &ac,
-        &Config::reference(ac.friction_efficiency),
-        &DeckState::default(),
-        Criterion::Liftoff,
-        Side::Starboard,
-    )
-    .unwrap();
+    let want = Instant::new(&ac, &Config::reference(ac.friction_efficiency), &DeckState::default())
+        .first_root(Criterion::Liftoff, Side::Starboard)
+        .unwrap();
     assert!((lift["ship_roll_deg"].as_f64().unwrap() - want.to_degrees()).abs() < 1e-9);
     // the shipped name reads the same file
     assert_eq!(json(&["thresholds", "--aircraft", "nh90", "--json"]), v);

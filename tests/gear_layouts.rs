@@ -6,8 +6,7 @@
 mod common;
 
 use helideck::models::helideck::{
-    Aircraft, Config, Criterion, DeckState, Prepared, RotorState, Side, SlideCriterion, Status, assess, first_root,
-    limit_angles,
+    Aircraft, Config, Criterion, DeckState, Instant, RotorState, Side, SlideCriterion, Status, assess, limit_angles,
 };
 use nalgebra::Vector3;
 
@@ -98,14 +97,15 @@ fn a_symmetric_nose_wheel_tricycle_matches_its_closed_form_to_1e_6() {
         let mid = 0.5 * (lo + hi);
         if left(mid) > 0.0 { lo = mid } else { hi = mid }
     }
-    let lim = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
+    let lim = Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Liftoff, Side::Starboard).unwrap();
     assert!((lim - lo).abs() < 1e-6 * lo, "lift-off {} deg vs closed form {} deg", lim.to_degrees(), lo.to_degrees());
     let past = assess(&ac, &cfg, &rolled(lo + 0.01));
     assert_eq!(past.liftoff_wheel, Some(2), "the uphill main lifts");
     assert_eq!(past.status, Status::Tipping, "three contacts: lift-off is tipping");
     // lumped criterion: slide at tan(phi) = eta mu
     let lumped = Config { slide_criterion: Some(SlideCriterion::Lumped), ..cfg };
-    let slide = first_root(&ac, &lumped, &DeckState::default(), Criterion::Slide, Side::Starboard).unwrap();
+    let slide =
+        Instant::new(&ac, &lumped, &DeckState::default()).first_root(Criterion::Slide, Side::Starboard).unwrap();
     let want = (cfg.friction_efficiency * cfg.friction).atan();
     assert!((slide - want).abs() < 1e-6 * want, "slide {} vs {}", slide.to_degrees(), want.to_degrees());
     // per-tyre criterion (schema 2's default): the castoring nose holds nothing, so the mains carry the side
@@ -144,7 +144,7 @@ fn a_symmetric_nose_wheel_tricycle_matches_its_closed_form_to_1e_6() {
         let mid = 0.5 * (lo + hi);
         if held(mid) > ac.weight_n * mid.sin() { lo = mid } else { hi = mid }
     }
-    let slide = first_root(&ac, &cfg, &DeckState::default(), Criterion::Slide, Side::Starboard).unwrap();
+    let slide = Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Slide, Side::Starboard).unwrap();
     assert!((slide - lo).abs() < 2e-4 * lo, "tyre slide {} vs closed form {} deg", slide.to_degrees(), lo.to_degrees());
     assert!(
         slide < 0.75 * want,
@@ -163,16 +163,16 @@ fn residual(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Option<(f64, f64, 
     if matches!(out.status, Status::Tipping | Status::Airborne) {
         return None;
     }
-    let p = Prepared::new(ac, cfg, deck);
+    let p = Instant::new(ac, cfg, deck);
     // the solution whose forces are reported: one-sided contact's when a point is off, else the bilateral one
     let eq = out.one_sided.as_ref().unwrap_or(&out.equilibrium);
     let mut f = eq.load_n;
     let mut m = eq.moment_nm + out.displacement_m.cross(&eq.load_n);
-    for (g, fi) in p.gears.as_slice().iter().zip(out.gear_forces()) {
+    for (g, fi) in p.gears().as_slice().iter().zip(out.gear_forces()) {
         f += fi;
         m += g.point_m.cross(fi);
     }
-    for (l, t) in p.lashings.as_slice().iter().zip(out.lashing_tensions()) {
+    for (l, t) in p.lashings().as_slice().iter().zip(out.lashing_tensions()) {
         f += *t * l.direction;
         m += l.point_m.cross(&(*t * l.direction));
     }
@@ -273,7 +273,8 @@ fn a_lashed_helicopter_holds_where_the_unlashed_one_slides_and_its_tensions_bala
     for ac in [Aircraft::sh2f(), load(SH60B), load(NH90)] {
         let free = Config::reference(ac.friction_efficiency);
         let lashed = Config { lashed: true, ..free };
-        let slide_free = first_root(&ac, &free, &DeckState::default(), Criterion::Slide, Side::Starboard).unwrap();
+        let slide_free =
+            Instant::new(&ac, &free, &DeckState::default()).first_root(Criterion::Slide, Side::Starboard).unwrap();
         let phi = slide_free + 0.1;
         let f = assess(&ac, &free, &rolled(phi));
         let l = assess(&ac, &lashed, &rolled(phi));
@@ -284,9 +285,9 @@ fn a_lashed_helicopter_holds_where_the_unlashed_one_slides_and_its_tensions_bala
         assert!(fr < 1e-9 && mr < 1e-9, "{}: tensions balance the load: {fr} {mr}", ac.name);
         // the lashings carry what the tyres cannot: their in-plane pull exceeds the load's excess over the
         // tyres' lumped capacity
-        let p = Prepared::new(&ac, &lashed, &rolled(phi));
+        let p = Instant::new(&ac, &lashed, &rolled(phi));
         let pull: Vector3<f64> =
-            p.lashings.as_slice().iter().zip(l.lashing_tensions()).map(|(x, t)| *t * x.direction).sum();
+            p.lashings().as_slice().iter().zip(l.lashing_tensions()).map(|(x, t)| *t * x.direction).sum();
         let load = l.equilibrium.load_n;
         assert!(pull.y * load.y < 0.0, "{}: the chains pull against the downhill load", ac.name);
         let lim = limit_angles(&ac, &lashed, &DeckState::default(), None);
@@ -305,11 +306,11 @@ fn the_uphill_lashings_take_the_load_and_the_downhill_ones_go_slack() {
     let cfg = Config { lashed: true, ..Config::reference(ac.friction_efficiency) };
     let phi = f64::to_radians(12.0);
     let out = assess(&ac, &cfg, &rolled(phi));
-    let p = Prepared::new(&ac, &cfg, &rolled(phi));
+    let p = Instant::new(&ac, &cfg, &rolled(phi));
     let eq = &out.equilibrium;
     for (j, l) in ac.lashings.iter().enumerate() {
         let t = out.lashing_tensions()[j];
-        let would_be = p.lashings.as_slice()[j].tension(&eq.displacement_m, &eq.rotation_rad);
+        let would_be = p.lashings().as_slice()[j].tension(&eq.displacement_m, &eq.rotation_rad);
         if l.deck_point_m.y > 0.0 {
             // port (uphill) chains hold the helicopter from sliding and rolling to starboard
             assert!(t > 1.5 * l.pretension_n, "{}: {t} N", l.name);
@@ -325,8 +326,8 @@ fn the_uphill_lashings_take_the_load_and_the_downhill_ones_go_slack() {
     for (t, l) in level.lashing_tensions().iter().zip(&ac.lashings) {
         assert!((t - l.pretension_n).abs() < 1e-6 * l.pretension_n, "{}: {t} N", l.name);
     }
-    let pull: f64 = Prepared::new(&ac, &cfg, &rolled(0.0))
-        .lashings
+    let pull: f64 = Instant::new(&ac, &cfg, &rolled(0.0))
+        .lashings()
         .as_slice()
         .iter()
         .map(|l| -l.pretension_n * l.direction.z)

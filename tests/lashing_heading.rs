@@ -10,7 +10,7 @@
 //! aircraft form whose rings are the deck rings seen from the helicopter at psi.
 
 use helideck::models::helideck::{
-    Aircraft, Config, DeckPointAxes, DeckState, NH90_TOML, RotorState, Side, first_roots, limit_angles,
+    Aircraft, Config, DeckPointAxes, DeckState, Instant, NH90_TOML, RotorState, Side, limit_angles,
 };
 
 const TOL_DEG: f64 = 0.1;
@@ -38,7 +38,7 @@ fn lashed(ac: &Aircraft, heading_deg: f64) -> Config {
 
 /// `[slide, lift-off]` first roots on `side`, deg (60 when none within 60 deg).
 fn roots_deg(ac: &Aircraft, cfg: &Config, side: Side) -> [f64; 2] {
-    first_roots(ac, cfg, &DeckState::default(), side).map(|r| r.map_or(60.0, |x| x.abs().to_degrees()))
+    Instant::new(ac, cfg, &DeckState::default()).first_roots(side).map(|r| r.map_or(60.0, |x| x.abs().to_degrees()))
 }
 
 #[test]

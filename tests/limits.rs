@@ -2,8 +2,7 @@
 //! rule under mirroring, the fallback, history independence.
 
 use helideck::models::helideck::{
-    Aircraft, Config, Criterion, DeckState, RotorState, SEARCH_BOUND_RAD, Side, assess, first_roots, limit_angles,
-    limit_angles_by_grid,
+    Aircraft, Config, Criterion, DeckState, Instant, RotorState, SEARCH_BOUND_RAD, Side, assess, limit_angles,
 };
 use nalgebra::Vector3;
 
@@ -113,7 +112,7 @@ fn first_roots_on_each_side_match_a_bisection_of_the_flags_to_1e_6_deg() {
     for _ in 0..150 {
         let (cfg, deck) = random_condition(&mut rng, &ac);
         for (side, sign) in [(Side::Starboard, 1.0), (Side::Port, -1.0)] {
-            let got = first_roots(&ac, &cfg, &deck, side);
+            let got = Instant::new(&ac, &cfg, &deck).first_roots(side);
             for (c, got) in [(Criterion::Slide, got[0]), (Criterion::Liftoff, got[1])] {
                 let want = bisected_root(&ac, &cfg, &deck, c, sign);
                 match (got, want) {
@@ -150,7 +149,7 @@ fn fast_search_agrees_with_the_grid_search_over_3000_random_conditions() {
     for _ in 0..n {
         let (cfg, deck) = random_condition(&mut rng, &ac);
         let fast = limit_angles(&ac, &cfg, &deck, None);
-        let grid = limit_angles_by_grid(&ac, &cfg, &deck);
+        let grid = Instant::new(&ac, &cfg, &deck).limits_by_grid();
         fallbacks += fast.fallbacks as u32;
         for (f, g) in [(fast.slide_roll_rad, grid.slide_roll_rad), (fast.liftoff_roll_rad, grid.liftoff_roll_rad)] {
             // the grid interpolates inside a 0.005-deg half cell: a few 1e-6 deg
@@ -182,8 +181,8 @@ fn mirrored_conditions_give_negated_limits_except_in_the_tie_band() {
         let (mcfg, mdeck) = mirrored(&cfg, &deck);
         let l = limit_angles(&ac, &cfg, &deck, None);
         let m = limit_angles(&ac, &mcfg, &mdeck, None);
-        let stbd = first_roots(&ac, &cfg, &deck, Side::Starboard);
-        let port = first_roots(&ac, &cfg, &deck, Side::Port);
+        let stbd = Instant::new(&ac, &cfg, &deck).first_roots(Side::Starboard);
+        let port = Instant::new(&ac, &cfg, &deck).first_roots(Side::Port);
         for (i, (a, b)) in
             [(l.slide_roll_rad, m.slide_roll_rad), (l.liftoff_roll_rad, m.liftoff_roll_rad)].into_iter().enumerate()
         {
@@ -249,7 +248,7 @@ fn the_fallback_answers_where_the_fast_path_cannot_certify_and_agrees_with_the_g
             continue;
         }
         seen += 1;
-        let grid = limit_angles_by_grid(&ac, &cfg, &deck);
+        let grid = Instant::new(&ac, &cfg, &deck).limits_by_grid();
         for (f, g) in [(fast.slide_roll_rad, grid.slide_roll_rad), (fast.liftoff_roll_rad, grid.liftoff_roll_rad)] {
             assert!(
                 (f - g).abs() < 1e-5f64.to_radians() || (f * g < 0.0 && (f.abs() - g.abs()).abs() < CELL + 1e-7),
@@ -277,8 +276,8 @@ fn the_calm_closed_form_slide_root_is_atan_eta_mu_on_a_level_pitch_to_1e_12() {
         };
         let deck = DeckState { roll_rad: 0.3, ..Default::default() };
         let want = (ac.friction_efficiency * mu).atan();
-        let stbd = first_roots(&ac, &cfg, &deck, Side::Starboard)[0].unwrap();
-        let port = first_roots(&ac, &cfg, &deck, Side::Port)[0].unwrap();
+        let stbd = Instant::new(&ac, &cfg, &deck).first_roots(Side::Starboard)[0].unwrap();
+        let port = Instant::new(&ac, &cfg, &deck).first_roots(Side::Port)[0].unwrap();
         assert!((stbd - want).abs() < 1e-12, "mu {mu}: {stbd} rad, atan(eta mu) {want} rad");
         assert!((port + want).abs() < 1e-12, "mu {mu}: {port} rad, -atan(eta mu) {} rad", -want);
     }
@@ -292,7 +291,7 @@ fn a_level_calm_step_costs_five_solves_and_no_fallback() {
     assert_eq!(l.fallbacks, 0);
     assert!(l.solves <= 5, "{} solves", l.solves);
     // the same answer as the grid (the tie rule puts both on the starboard side)
-    let g = limit_angles_by_grid(&ac, &cfg, &DeckState::default());
+    let g = Instant::new(&ac, &cfg, &DeckState::default()).limits_by_grid();
     assert!((l.slide_roll_rad - g.slide_roll_rad).abs() < 1e-5f64.to_radians());
     assert!((l.liftoff_roll_rad - g.liftoff_roll_rad).abs() < 1e-5f64.to_radians());
 }
@@ -312,7 +311,7 @@ fn fast_search_agrees_with_the_grid_for_the_other_aircraft_free_and_lashed() {
             let (cfg, deck) = random_condition(&mut rng, ac);
             let cfg = Config { lashed: i % 2 == 1 && !ac.lashings.is_empty(), ..cfg };
             let fast = limit_angles(ac, &cfg, &deck, None);
-            let grid = limit_angles_by_grid(ac, &cfg, &deck);
+            let grid = Instant::new(ac, &cfg, &deck).limits_by_grid();
             fallbacks[usize::from(cfg.lashed)] += fast.fallbacks as u32;
             n[usize::from(cfg.lashed)] += 1;
             for (f, g) in [(fast.slide_roll_rad, grid.slide_roll_rad), (fast.liftoff_roll_rad, grid.liftoff_roll_rad)] {

@@ -2,8 +2,8 @@
 //! sets, tail-wheel modes, data-file validation.
 
 use helideck::models::helideck::{
-    Aircraft, Config, Criterion, DeckState, FoldedEstimate, RotorState, Side, Status, StripEstimate, Wheel, assess,
-    first_root, limit_angles, solve,
+    Aircraft, Config, Criterion, DeckState, FoldedEstimate, Instant, RotorState, Side, Status, StripEstimate, Wheel,
+    assess, limit_angles, solve,
 };
 use nalgebra::Vector3;
 use proptest::prelude::*;
@@ -61,7 +61,8 @@ fn closed_form_check_of_model_md_section_6_to_1e_6() {
     // slide at tan(phi) = eta mu
     for mu in [0.15, 0.3, 0.5, 0.7] {
         let c = Config { friction: mu, ..cfg };
-        let got = first_root(&ac, &c, &DeckState::default(), Criterion::Slide, Side::Starboard).expect("slides");
+        let got =
+            Instant::new(&ac, &c, &DeckState::default()).first_root(Criterion::Slide, Side::Starboard).expect("slides");
         let want = (c.friction_efficiency * mu).atan();
         assert!(
             rel(got, want) < 1e-6,
@@ -81,7 +82,8 @@ fn closed_form_check_of_model_md_section_6_to_1e_6() {
         let mid = 0.5 * (lo + hi);
         if excess(mid) < 0.0 { lo = mid } else { hi = mid }
     }
-    let got = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).expect("lifts");
+    let got =
+        Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Liftoff, Side::Starboard).expect("lifts");
     assert!(rel(got, lo) < 1e-6, "lift-off at {} deg, closed form {} deg", got.to_degrees(), lo.to_degrees());
 }
 
@@ -305,7 +307,7 @@ fn no_threshold_within_60_deg_reports_60_on_the_worse_side() {
     let grippy = Config { friction: 5.0, friction_efficiency: 1.0, ..cfg };
     let deck = DeckState { accel_deck_mps2: Vector3::new(0.0, 0.5, 0.0), ..Default::default() };
     let l = limit_angles(&ac, &grippy, &deck, None);
-    assert!(first_root(&ac, &grippy, &deck, Criterion::Slide, Side::Both).is_none());
+    assert!(Instant::new(&ac, &grippy, &deck).first_root(Criterion::Slide, Side::Both).is_none());
     // +y deck acceleration throws the helicopter to starboard: starboard-down is the worse side
     assert!((l.slide_roll_rad - f64::to_radians(60.0)).abs() < 1e-12, "{} deg", l.slide_roll_rad.to_degrees());
 }
@@ -316,13 +318,13 @@ fn crosswind_toward_the_low_side_unloads_the_wheels_and_lowers_the_slide_angle()
     let calm = DeckState::default();
     let port_wind =
         DeckState { wind_speed_mps: 40.0 * KT, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
-    let calm_slide = first_root(&ac, &base, &calm, Criterion::Slide, Side::Starboard).unwrap();
+    let calm_slide = Instant::new(&ac, &base, &calm).first_root(Criterion::Slide, Side::Starboard).unwrap();
     let roll = f64::to_radians(10.0);
     let calm_out = assess(&ac, &base, &DeckState { roll_rad: roll, ..calm });
     let calm_sum: f64 = calm_out.gear_forces().iter().map(|f| f.z).sum();
     for (rotor, lifts) in [(RotorState::Turning, true), (RotorState::Stopped, true), (RotorState::Folded, false)] {
         let cfg = Config { rotor, ..base };
-        let slide = first_root(&ac, &cfg, &port_wind, Criterion::Slide, Side::Starboard).unwrap();
+        let slide = Instant::new(&ac, &cfg, &port_wind).first_root(Criterion::Slide, Side::Starboard).unwrap();
         let out = assess(&ac, &cfg, &DeckState { roll_rad: roll, ..port_wind });
         let sum: f64 = out.gear_forces().iter().map(|f| f.z).sum();
         println!(
@@ -410,7 +412,7 @@ fn past_lift_off_the_lifted_wheel_reports_zero_and_the_others_carry_the_load() {
     let n: f64 = out.gear_forces().iter().map(|f| f.z).sum();
     assert!((n + out.equilibrium.load_n.z).abs() < 1e-6, "reported normal loads carry N");
     let onset = out.onset_roll_rad.expect("onset found");
-    let limit = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
+    let limit = Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Liftoff, Side::Starboard).unwrap();
     assert!(
         (onset - limit).abs() < f64::to_radians(0.01),
         "onset {} vs limit {}",

@@ -9,9 +9,7 @@ mod common;
 use common::helideck;
 use common::layouts::{H_M, four_wheel_nh90_text, four_wheel_text, load, skids_text};
 use helideck::models::helideck::equilibrium::{Blocks, MAX_STANCE_ROTATION_RAD};
-use helideck::models::helideck::{
-    Aircraft, Config, Criterion, DeckState, Prepared, Side, Status, assess, first_root, limit_angles,
-};
+use helideck::models::helideck::{Aircraft, Config, Criterion, DeckState, Instant, Side, Status, assess, limit_angles};
 
 /// 30 kt in m/s (1 kt = 1852 m / 3600 s).
 const BEAM_WIND_MPS: f64 = 30.0 * 1852.0 / 3600.0;
@@ -97,7 +95,7 @@ fn swept_to_45_deg_every_stance_holds_its_loads_or_is_reported_tipping_for_good(
                 let deck =
                     DeckState { wind_speed_mps: wind, wind_direction_rad: f64::to_radians(90.0), ..Default::default() };
                 let side = if sign > 0.0 { Side::Starboard } else { Side::Port };
-                let lift = first_root(&ac, &cfg, &deck, Criterion::Liftoff, side).unwrap();
+                let lift = Instant::new(&ac, &cfg, &deck).first_root(Criterion::Liftoff, side).unwrap();
                 assert!(
                     tipped_at.abs() >= lift.abs() - 1e-9,
                     "{name}: tipping from {} deg, before the first lift-off {} deg",
@@ -119,7 +117,8 @@ fn the_castoring_four_wheel_tips_at_its_first_lift_off_and_reports_the_last_supp
     for nose in ["castoring", "braked"] {
         let ac = load(&four_wheel_text(nose));
         let cfg = Config { friction: 0.9, ..Config::reference(ac.friction_efficiency) };
-        let lift = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
+        let lift =
+            Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Liftoff, Side::Starboard).unwrap();
         let rolled = |phi: f64| assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
         let before = rolled(lift - 1e-4);
         assert!(!before.liftoff_active && before.status != Status::Tipping, "{nose}: {:?}", before.status);
@@ -128,9 +127,9 @@ fn the_castoring_four_wheel_tips_at_its_first_lift_off_and_reports_the_last_supp
         if nose == "castoring" {
             assert_eq!(rolled(lift + 1e-4).status, Status::Tipping, "castoring: tipping from the first lift-off");
             // the stance left: one braked point and two castoring ones, not definite
-            let p = Prepared::new(&ac, &cfg, &DeckState { roll_rad: lift, ..Default::default() });
-            let b = Blocks::new(&p.gears, 0b0111, &p.lashings, 0);
-            assert!(!b.holds(&p.gears, &p.lashings, &p.inertial_force_n), "castoring: the three-point stance holds");
+            let p = Instant::new(&ac, &cfg, &DeckState { roll_rad: lift, ..Default::default() });
+            let b = Blocks::new(p.gears(), 0b0111, p.lashings(), 0);
+            assert!(!b.holds(p.gears(), p.lashings(), &p.inertial_load().0), "castoring: the three-point stance holds");
         }
         assert_eq!(past.status, Status::Tipping, "{nose}: {} deg past lift-off", 0.02f64.to_degrees());
         // the last supported solution: reported at a roll at or before the present one, past the lift-off, its
@@ -155,16 +154,16 @@ fn the_castoring_four_wheel_tips_at_its_first_lift_off_and_reports_the_last_supp
 fn a_castoring_nose_off_leaves_a_stance_on_two_braked_mains_that_holds() {
     let ac = load(&four_wheel_nh90_text());
     let cfg = Config { friction: 1.5, ..Config::reference(ac.friction_efficiency) };
-    let lift = first_root(&ac, &cfg, &DeckState::default(), Criterion::Liftoff, Side::Starboard).unwrap();
+    let lift = Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Liftoff, Side::Starboard).unwrap();
     let rolled = |phi: f64| assess(&ac, &cfg, &DeckState { roll_rad: phi, ..Default::default() });
     let past = rolled(lift + 0.01);
     assert_eq!(ac.gear_name(past.liftoff_wheel.unwrap()), "nose_l", "the uphill nose lifts first");
     assert_ne!(past.status, Status::Tipping, "three points, two of them braked, hold");
     let one_sided = past.one_sided.unwrap();
     assert_eq!(one_sided.active_gear, 0b1101, "nose_r and both mains carry the helicopter");
-    let p = Prepared::new(&ac, &cfg, &DeckState { roll_rad: lift + 0.01, ..Default::default() });
-    let b = Blocks::new(&p.gears, 0b1101, &p.lashings, 0);
-    assert!(b.holds(&p.gears, &p.lashings, &one_sided.load_n));
+    let p = Instant::new(&ac, &cfg, &DeckState { roll_rad: lift + 0.01, ..Default::default() });
+    let b = Blocks::new(p.gears(), 0b1101, p.lashings(), 0);
+    assert!(b.holds(p.gears(), p.lashings(), &one_sided.load_n));
     // roll on: the uphill main lifts as well and the stance is lost for good
     let mut phi = lift + 0.01;
     while rolled(phi).status != Status::Tipping {

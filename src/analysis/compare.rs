@@ -2,7 +2,9 @@
 //! sections 5 and 10): the comparison an analyst makes before choosing a securing state for a given
 //! helicopter on a given ship. Pure functions; the chart is `helideck compare`.
 
-use crate::models::helideck::{Aircraft, Config, DeckState, SEARCH_BOUND_RAD, Side, assess, limit_angles};
+#[cfg(test)]
+use crate::models::helideck::assess;
+use crate::models::helideck::{Aircraft, Config, DeckState, Instant, SEARCH_BOUND_RAD, Side};
 
 /// One point of a curve: both limit angles (signed, either side, the FMU's `limit.*` with its tie rule),
 /// the roll at which a lashing reaches its breaking load (lashed only), and the allowable roll, the
@@ -41,7 +43,8 @@ pub fn securing_roll_on(ac: &Aircraft, cfg: &Config, deck: &DeckState, which: Si
     if !cfg.lashed || ac.lashings.is_empty() {
         return None;
     }
-    let margin = |roll: f64| assess(ac, cfg, &DeckState { roll_rad: roll, ..*deck }).securing_margin;
+    let at = Instant::new(ac, cfg, deck);
+    let margin = |roll: f64| at.rolled(roll).assess().securing_margin;
     if margin(0.0) <= 0.0 {
         return Some(0.0);
     }
@@ -77,7 +80,7 @@ pub fn allowable_vs_wind(ac: &Aircraft, cfg: &Config, direction_rad: f64, speeds
         .iter()
         .map(|&v| {
             let deck = DeckState { wind_speed_mps: v, wind_direction_rad: direction_rad, ..Default::default() };
-            let l = limit_angles(ac, cfg, &deck, None);
+            let l = Instant::new(ac, cfg, &deck).limits(None);
             Point {
                 wind_speed_mps: v,
                 slide_roll_rad: l.slide_roll_rad,

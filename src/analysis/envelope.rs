@@ -6,16 +6,16 @@
 //! port (90 deg = port beam); ship roll + is starboard side down. A wind from port pushes the helicopter
 //! toward starboard, so it loads the starboard-down side.
 //!
-//! Each grid point is the first roots of both criteria on each side ([`first_roots`], equal to
-//! [`crate::models::helideck::first_root`] per criterion and side), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
+//! Each grid point is the first roots of both criteria on each side ([`Instant::first_roots`], equal to
+//! [`Instant::first_root`] per criterion and side), so the answer is the same as `helideck thresholds` gives for that wind, whatever the grid,
 //! the order of evaluation or the number of threads. Points are evaluated in parallel with rayon.
 
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
 
-use crate::models::helideck::{Aircraft, Config, DeckState, Side, first_roots};
 #[cfg(test)]
-use crate::models::helideck::{Criterion, first_root};
+use crate::models::helideck::Criterion;
+use crate::models::helideck::{Aircraft, Config, DeckState, Instant, Side};
 
 /// The polar grid: `directions` equally spaced from 0 (wind from ahead) round the full circle, and `speeds`
 /// equally spaced from 0 to `max_speed_mps` inclusive.
@@ -210,8 +210,9 @@ impl Envelope {
 /// wind are replaced).
 pub fn point(ac: &Aircraft, cfg: &Config, deck: &DeckState, direction_rad: f64, speed_mps: f64) -> Point {
     let d = DeckState { roll_rad: 0.0, wind_speed_mps: speed_mps, wind_direction_rad: direction_rad, ..*deck };
-    let [slide_stbd, liftoff_stbd] = first_roots(ac, cfg, &d, Side::Starboard);
-    let [slide_port, liftoff_port] = first_roots(ac, cfg, &d, Side::Port);
+    let at = Instant::new(ac, cfg, &d);
+    let [slide_stbd, liftoff_stbd] = at.first_roots(Side::Starboard);
+    let [slide_port, liftoff_port] = at.first_roots(Side::Port);
     Point {
         direction_rad,
         speed_mps,
@@ -254,7 +255,7 @@ mod tests {
         let ac = Aircraft::sh2f();
         let cfg = Config::reference(ac.friction_efficiency);
         let env = small();
-        let calm = first_root(&ac, &cfg, &DeckState::default(), Criterion::Slide, Side::Starboard);
+        let calm = Instant::new(&ac, &cfg, &DeckState::default()).first_root(Criterion::Slide, Side::Starboard);
         for i in 0..4 {
             assert_eq!(env.at(i, 0).slide.starboard, calm);
         }

@@ -1,9 +1,7 @@
 //! Threshold rolls for one condition: the ship roll at which the helicopter starts to slide and at which a
 //! wheel lifts, each with the helicopter's roll and wheel loads there (the reference analysis's tables).
 
-use crate::models::helideck::{
-    Aircraft, Config, Criterion, DeckState, MAX_GEAR, MAX_LASHING, Side, assess, first_root,
-};
+use crate::models::helideck::{Aircraft, Config, Criterion, DeckState, Instant, MAX_GEAR, MAX_LASHING, Side};
 
 /// The state at one threshold.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,8 +33,10 @@ pub struct Thresholds {
     pub securing: Option<ThresholdPoint>,
 }
 
-fn point(ac: &Aircraft, cfg: &Config, deck: &DeckState, roll: f64) -> ThresholdPoint {
-    let out = assess(ac, cfg, &DeckState { roll_rad: roll, ..*deck });
+/// The state of the instant `at` rolled to `roll`.
+fn point(at: &Instant, roll: f64) -> ThresholdPoint {
+    let out = at.rolled(roll).assess();
+    let cfg = at.config();
     ThresholdPoint {
         ship_roll_rad: roll,
         helo_roll_rad: out.rotation_rad.x,
@@ -63,14 +63,15 @@ impl ThresholdPoint {
 
 /// Slide and lift-off thresholds on `side` for the condition `deck` (its roll is ignored).
 pub fn thresholds(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> Thresholds {
-    let slide = first_root(ac, cfg, deck, Criterion::Slide, side);
-    let liftoff = first_root(ac, cfg, deck, Criterion::Liftoff, side);
-    let mut s = slide.map(|r| point(ac, cfg, deck, r));
-    let l = liftoff.map(|r| point(ac, cfg, deck, r));
+    let at = Instant::new(ac, cfg, deck);
+    let slide = at.first_root(Criterion::Slide, side);
+    let liftoff = at.first_root(Criterion::Liftoff, side);
+    let mut s = slide.map(|r| point(&at, r));
+    let l = liftoff.map(|r| point(&at, r));
     if let (Some(sp), Some(lp)) = (s.as_mut(), l.as_ref()) {
         sp.beyond_liftoff =
             sp.ship_roll_rad.signum() == lp.ship_roll_rad.signum() && sp.ship_roll_rad.abs() > lp.ship_roll_rad.abs();
     }
-    let securing = super::compare::securing_roll_on(ac, cfg, deck, side).map(|r| point(ac, cfg, deck, r));
+    let securing = super::compare::securing_roll_on(ac, cfg, deck, side).map(|r| point(&at, r));
     Thresholds { slide: s, liftoff: l, securing }
 }

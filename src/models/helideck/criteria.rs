@@ -1,13 +1,12 @@
 //! Slide, wheel lift-off and airborne criteria, margins, and what is reported past lift-off
-//! (MODEL.md section 5).
+//! (MODEL.md section 5): what an [`Instant`] answers about itself ([`Instant::assess`],
+//! [`Instant::margins`], [`Instant::onset`]).
 
-use nalgebra::Vector3;
-
-use nalgebra::{Matrix3, Vector2};
+use nalgebra::{Matrix3, Vector2, Vector3};
 
 use super::aircraft::{Aircraft, GearLayout};
 use super::conditions::{Config, DeckState};
-use super::equilibrium::{Equilibrium, Prepared, PreparedRef, Support};
+use super::equilibrium::{Equilibrium, Instant};
 use super::gear::{GearSet, MAX_GEAR, MAX_LASHING};
 use super::slide::{self, SlideCriterion, TyreHold};
 
@@ -148,66 +147,58 @@ fn per_tyre_slide_margin(cfg: &Config, gears: &GearSet, eq: &Equilibrium) -> f64
     slide::tyre_margin(&tyres[..gears.len()], force, moment)
 }
 
-/// Margins of a bilateral solution (MODEL.md sections 5 and 10).
-pub fn margins(ac: &Aircraft, cfg: &Config, eq: &Equilibrium) -> Margins {
-    margins_with(ac, &ac.gear_set(cfg), cfg, eq)
-}
+impl Instant<'_> {
+    /// Slide and lift-off margins at this instant (one solve).
+    pub fn margins(&self) -> Margins {
+        self.margins_of(&self.solve())
+    }
 
-/// [`margins`] with the configuration's contact points given (`ac.gear_set(cfg)`, or a [`Support`]'s).
-pub fn margins_with(ac: &Aircraft, gears: &GearSet, cfg: &Config, eq: &Equilibrium) -> Margins {
-    let (mut slide, pressing_n) = if eq.active_lashing != 0 && eq.converged {
-        tyre_slide_margin(cfg, eq)
-    } else {
-        (slide_margin(cfg, &eq.load_n), -eq.load_n.z)
-    };
-    // with taut lashings the tyres' share of the spring solution is judged: conservative, since tyres that
-    // start to slip may hand load to the chains (MODEL.md section 10, tests/slide_onset.rs)
-    if eq.converged && ac.slide_criterion_in(cfg) == SlideCriterion::Tyres {
-        slide = per_tyre_slide_margin(cfg, gears, eq);
+    /// Margins of a bilateral solution of this instant (MODEL.md sections 5 and 10).
+    pub(crate) fn margins_of(&self, eq: &Equilibrium) -> Margins {
+        let (ac, cfg, gears) = (self.aircraft(), self.config(), self.gears());
+        let (mut slide, pressing_n) = if eq.active_lashing != 0 && eq.converged {
+            tyre_slide_margin(cfg, eq)
+        } else {
+            (slide_margin(cfg, &eq.load_n), -eq.load_n.z)
+        };
+        // with taut lashings the tyres' share of the spring solution is judged: conservative, since tyres that
+        // start to slip may hand load to the chains (MODEL.md section 10, tests/slide_onset.rs)
+        if eq.converged && ac.slide_criterion_in(cfg) == SlideCriterion::Tyres {
+            slide = per_tyre_slide_margin(cfg, gears, eq);
+            if pressing_n.is_nan() || pressing_n <= 0.0 {
+                // airborne: as `slide_margin` says
+                slide = slide.min(0.0);
+            }
+            slide = clamp_margin(slide);
+        }
+        let mut normals = [0.0; MAX_GEAR];
+        if eq.converged {
+            for (n, f) in normals.iter_mut().zip(eq.gear_forces()) {
+                *n = f.z;
+            }
+        } else {
+            normals = rigid_normal_loads(ac, gears, eq);
+        }
+        let mut liftoff = f64::INFINITY;
+        let mut critical_gear = 0;
+        for (i, g) in gears.as_slice().iter().enumerate() {
+            let m = normals[i] / g.preload_n;
+            if m < liftoff {
+                liftoff = m;
+                critical_gear = i;
+            }
+        }
+        if !eq.converged {
+            // no equilibrium exists: the helicopter is tipping whatever the rigid estimate says
+            liftoff = liftoff.min(MARGIN_FLOOR);
+        }
         if pressing_n.is_nan() || pressing_n <= 0.0 {
-            // airborne: as `slide_margin` says
-            slide = slide.min(0.0);
+            // Airborne: no wheel carries load; an airborne status never reads a secure lift-off margin (the
+            // slide margin says the same through `slide_margin`).
+            liftoff = liftoff.min(0.0);
         }
-        slide = clamp_margin(slide);
+        Margins { slide, liftoff: clamp_margin(liftoff), critical_gear, pressing_n }
     }
-    let mut normals = [0.0; MAX_GEAR];
-    if eq.converged {
-        for (n, f) in normals.iter_mut().zip(eq.gear_forces()) {
-            *n = f.z;
-        }
-    } else {
-        normals = rigid_normal_loads(ac, gears, eq);
-    }
-    let mut liftoff = f64::INFINITY;
-    let mut critical_gear = 0;
-    for (i, g) in gears.as_slice().iter().enumerate() {
-        let m = normals[i] / g.preload_n;
-        if m < liftoff {
-            liftoff = m;
-            critical_gear = i;
-        }
-    }
-    if !eq.converged {
-        // no equilibrium exists: the helicopter is tipping whatever the rigid estimate says
-        liftoff = liftoff.min(MARGIN_FLOOR);
-    }
-    if pressing_n.is_nan() || pressing_n <= 0.0 {
-        // Airborne: no wheel carries load; an airborne status never reads a secure lift-off margin (the
-        // slide margin says the same through `slide_margin`).
-        liftoff = liftoff.min(0.0);
-    }
-    Margins { slide, liftoff: clamp_margin(liftoff), critical_gear, pressing_n }
-}
-
-/// Slide and lift-off margins at the given deck state (one solve).
-pub fn margins_at(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Margins {
-    margins_at_with(ac, &Support::new(ac, cfg), cfg, deck)
-}
-
-/// [`margins_at`] on the configuration's support.
-pub fn margins_at_with(ac: &Aircraft, support: &Support, cfg: &Config, deck: &DeckState) -> Margins {
-    let eq = support.prepare(ac, cfg, deck).solve();
-    margins_with(ac, &support.gears, cfg, &eq)
 }
 
 /// Everything the FMU reports for one instant.
@@ -256,16 +247,10 @@ impl Assessment {
     }
 }
 
-/// Solves the instant and applies the criteria of MODEL.md section 5.
+/// Solves the instant `deck` and applies the criteria of MODEL.md section 5: [`Instant::assess`] of a
+/// fresh instant.
 pub fn assess(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Assessment {
-    assess_with(ac, &Support::new(ac, cfg), cfg, deck)
-}
-
-/// [`assess`] on a support built for this configuration ([`Support::new`]`(ac, cfg)`, kept between calls):
-/// the same answer, bit for bit, without building the gear again.
-pub fn assess_with(ac: &Aircraft, support: &Support, cfg: &Config, deck: &DeckState) -> Assessment {
-    let eq = support.prepare(ac, cfg, deck).solve();
-    assess_solution_in(ac, cfg, deck, eq, Some(support))
+    Instant::new(ac, cfg, deck).assess()
 }
 
 /// `1 - max_j T_j / tb_j`, clamped (MODEL.md section 10).
@@ -277,150 +262,183 @@ fn securing_margin(ac: &Aircraft, cfg: &Config, tensions: &[f64]) -> f64 {
     clamp_margin(1.0 - worst)
 }
 
-/// The criteria applied to a bilateral solution already computed for `deck`.
-pub fn assess_solution(ac: &Aircraft, cfg: &Config, deck: &DeckState, eq: Equilibrium) -> Assessment {
-    assess_solution_in(ac, cfg, deck, eq, None)
-}
+impl Instant<'_> {
+    /// Solves the instant and applies the criteria of MODEL.md section 5: margins, flags, status and the
+    /// reported loads (one-sided, redistributed past lift-off, zero when airborne).
+    pub fn assess(&self) -> Assessment {
+        self.judge(self.solve())
+    }
 
-/// [`assess_solution`] on the configuration's support when the caller has one (else the contact points are
-/// built here, and the support only where one-sided contact or the lift-off onset needs solves).
-fn assess_solution_in(
-    ac: &Aircraft,
-    cfg: &Config,
-    deck: &DeckState,
-    eq: Equilibrium,
-    support: Option<&Support>,
-) -> Assessment {
-    let own_gears;
-    let gears = match support {
-        Some(s) => &s.gears,
-        None => {
-            own_gears = ac.gear_set(cfg);
-            &own_gears
-        }
-    };
-    let margins = margins_with(ac, gears, cfg, &eq);
-    let airborne = margins.pressing_n <= 0.0;
-    let slide_active = margins.slide <= 0.0;
-    let liftoff_active = margins.liftoff <= 0.0;
-    let mut tipping = liftoff_active;
-    let mut out = Assessment {
-        equilibrium: eq,
-        one_sided: None,
-        margins,
-        gear_force_n: eq.gear_force_n,
-        gear_count: eq.gear_count,
-        lashing_tension_n: eq.lashing_tension_n,
-        lashing_count: eq.lashing_count,
-        securing_margin: 1.0,
-        rotation_rad: eq.rotation_rad,
-        displacement_m: eq.displacement_m,
-        slide_active,
-        liftoff_active,
-        liftoff_wheel: liftoff_active.then_some(margins.critical_gear),
-        onset_roll_rad: None,
-        status: Status::Secure,
-    };
-    if eq.gear_count >= 4 {
-        // one-sided contact while a stable support remains, every stance on the way checked, the bilateral
-        // one included (MODEL.md section 10)
-        let owned;
-        let prepared = match support {
-            Some(s) => s.prepare(ac, cfg, deck),
-            None => {
-                owned = Prepared::new(ac, cfg, deck);
-                owned.view()
-            }
+    /// The criteria applied to this instant's bilateral solution `eq`.
+    fn judge(&self, eq: Equilibrium) -> Assessment {
+        let (ac, cfg, gears) = (self.aircraft(), self.config(), self.gears());
+        let margins = self.margins_of(&eq);
+        let airborne = margins.pressing_n <= 0.0;
+        let slide_active = margins.slide <= 0.0;
+        let liftoff_active = margins.liftoff <= 0.0;
+        let mut tipping = liftoff_active;
+        let mut out = Assessment {
+            equilibrium: eq,
+            one_sided: None,
+            margins,
+            gear_force_n: eq.gear_force_n,
+            gear_count: eq.gear_count,
+            lashing_tension_n: eq.lashing_tension_n,
+            lashing_count: eq.lashing_count,
+            securing_margin: 1.0,
+            rotation_rad: eq.rotation_rad,
+            displacement_m: eq.displacement_m,
+            slide_active,
+            liftoff_active,
+            liftoff_wheel: liftoff_active.then_some(margins.critical_gear),
+            onset_roll_rad: None,
+            status: Status::Secure,
         };
-        let (one_sided, supported) = prepared.solve_one_sided(&eq);
-        let supported = supported && eq.converged;
-        if liftoff_active || !supported {
-            tipping = !supported;
-            out.liftoff_active = true;
-            out.liftoff_wheel = Some(margins.critical_gear);
-            out.gear_force_n = one_sided.gear_force_n;
-            out.lashing_tension_n = one_sided.lashing_tension_n;
-            out.rotation_rad = one_sided.rotation_rad;
-            out.displacement_m = one_sided.displacement_m;
-            out.one_sided = Some(one_sided);
-            if !supported {
-                // past the loss of the stance: the last supported solution on the way back toward a level
-                // deck, as the onset solution of three points; none (the stance is lost at a level deck
-                // too): the level static state, the rigid split of the load clamped at zero
-                match last_supported(ac, cfg, deck, &prepared) {
-                    Some((roll, last)) => {
-                        out.onset_roll_rad = Some(roll);
-                        out.gear_force_n = last.gear_force_n;
-                        out.lashing_tension_n = last.lashing_tension_n;
-                        out.rotation_rad = last.rotation_rad;
-                        out.displacement_m = last.displacement_m;
-                    }
-                    None => {
-                        out.gear_force_n = rigid_forces(ac, gears, &eq);
-                        out.lashing_tension_n = [0.0; MAX_LASHING];
-                        out.rotation_rad = Vector3::zeros();
-                        out.displacement_m = Vector3::zeros();
+        if eq.gear_count >= 4 {
+            // one-sided contact while a stable support remains, every stance on the way checked, the bilateral
+            // one included (MODEL.md section 10)
+            let (one_sided, supported) = self.solve_one_sided(&eq);
+            let supported = supported && eq.converged;
+            if liftoff_active || !supported {
+                tipping = !supported;
+                out.liftoff_active = true;
+                out.liftoff_wheel = Some(margins.critical_gear);
+                out.gear_force_n = one_sided.gear_force_n;
+                out.lashing_tension_n = one_sided.lashing_tension_n;
+                out.rotation_rad = one_sided.rotation_rad;
+                out.displacement_m = one_sided.displacement_m;
+                out.one_sided = Some(one_sided);
+                if !supported {
+                    // past the loss of the stance: the last supported solution on the way back toward a level
+                    // deck, as the onset solution of three points; none (the stance is lost at a level deck
+                    // too): the level static state, the rigid split of the load clamped at zero
+                    match self.last_supported() {
+                        Some((roll, last)) => {
+                            out.onset_roll_rad = Some(roll);
+                            out.gear_force_n = last.gear_force_n;
+                            out.lashing_tension_n = last.lashing_tension_n;
+                            out.rotation_rad = last.rotation_rad;
+                            out.displacement_m = last.displacement_m;
+                        }
+                        None => {
+                            out.gear_force_n = rigid_forces(ac, gears, &eq);
+                            out.lashing_tension_n = [0.0; MAX_LASHING];
+                            out.rotation_rad = Vector3::zeros();
+                            out.displacement_m = Vector3::zeros();
+                        }
                     }
                 }
             }
+        } else if liftoff_active {
+            let wheel = margins.critical_gear;
+            if let Some((roll, onset)) = self.onset_from(wheel, &eq) {
+                out.onset_roll_rad = Some(roll);
+                out.rotation_rad = onset.rotation_rad;
+                out.displacement_m = onset.displacement_m;
+            }
+            out.gear_force_n = redistribute(ac, gears, &eq, wheel);
         }
-    } else if liftoff_active {
-        let wheel = margins.critical_gear;
-        let found = match support {
-            Some(s) => onset_in(ac, s, cfg, deck, wheel),
-            None => onset(ac, cfg, deck, wheel),
+        out.status = if airborne {
+            Status::Airborne
+        } else if tipping {
+            Status::Tipping
+        } else if slide_active {
+            Status::Sliding
+        } else {
+            Status::Secure
         };
-        if let Some((roll, onset)) = found {
-            out.onset_roll_rad = Some(roll);
-            out.rotation_rad = onset.rotation_rad;
-            out.displacement_m = onset.displacement_m;
+        if airborne {
+            out.gear_force_n = [Vector3::zeros(); MAX_GEAR];
         }
-        out.gear_force_n = redistribute(ac, gears, &eq, wheel);
+        for f in out.gear_force_n.iter_mut() {
+            f.z = f.z.max(0.0);
+        }
+        for t in out.lashing_tension_n.iter_mut() {
+            *t = t.max(0.0);
+        }
+        out.securing_margin = securing_margin(ac, cfg, &out.lashing_tension_n[..out.lashing_count]);
+        out
     }
-    out.status = if airborne {
-        Status::Airborne
-    } else if tipping {
-        Status::Tipping
-    } else if slide_active {
-        Status::Sliding
-    } else {
-        Status::Secure
-    };
-    if airborne {
-        out.gear_force_n = [Vector3::zeros(); MAX_GEAR];
-    }
-    for f in out.gear_force_n.iter_mut() {
-        f.z = f.z.max(0.0);
-    }
-    for t in out.lashing_tension_n.iter_mut() {
-        *t = t.max(0.0);
-    }
-    out.securing_margin = securing_margin(ac, cfg, &out.lashing_tension_n[..out.lashing_count]);
-    out
-}
 
-/// Four or more contact points past the loss of their stance (MODEL.md section 10): the ship roll nearest
-/// the present one, on the way back toward a level deck, at which the one-sided solution still holds
-/// ([`PreparedRef::solve_one_sided`], every stance checked), with that solution; other inputs as now.
-/// Bisection on the roll to 1e-9 rad (the held/lost verdict has no slope to follow). `None` when the stance
-/// is lost at a level deck too (not caused by roll).
-fn last_supported(ac: &Aircraft, cfg: &Config, deck: &DeckState, p: &PreparedRef) -> Option<(f64, Equilibrium)> {
-    let at = |roll: f64| {
-        let q = p.rolled(ac, cfg, deck, roll);
-        let eq = q.solve();
-        let (one_sided, held) = q.solve_one_sided(&eq);
-        (held && eq.converged).then_some(one_sided)
-    };
-    let (mut a, mut held) = (0.0, at(0.0)?);
-    let mut b = deck.roll_rad;
-    while (b - a).abs() > 1e-9 {
-        let c = 0.5 * (a + b);
-        match at(c) {
-            Some(eq) => (a, held) = (c, eq),
-            None => b = c,
+    /// Four or more contact points past the loss of their stance (MODEL.md section 10): the ship roll
+    /// nearest the present one, on the way back toward a level deck, at which the one-sided solution still
+    /// holds ([`Instant::solve_one_sided`], every stance checked), with that solution; other inputs as now.
+    /// Bisection on the roll to 1e-9 rad (the held/lost verdict has no slope to follow). `None` when the
+    /// stance is lost at a level deck too (not caused by roll).
+    fn last_supported(&self) -> Option<(f64, Equilibrium)> {
+        let at = |roll: f64| {
+            let q = self.rolled(roll);
+            let eq = q.solve();
+            let (one_sided, held) = q.solve_one_sided(&eq);
+            (held && eq.converged).then_some(one_sided)
+        };
+        let (mut a, mut held) = (0.0, at(0.0)?);
+        let mut b = self.deck().roll_rad;
+        while (b - a).abs() > 1e-9 {
+            let c = 0.5 * (a + b);
+            match at(c) {
+                Some(eq) => (a, held) = (c, eq),
+                None => b = c,
+            }
         }
+        Some((a, held))
     }
-    Some((a, held))
+
+    /// The ship roll nearest the present one, on the way back toward a level deck, at which `wheel`'s
+    /// 3-wheel normal load crosses zero, with the 3-wheel solution there (other inputs as now). `None` when
+    /// the wheel is off at a level deck too (lift-off not caused by roll).
+    pub fn onset(&self, wheel: usize) -> Option<(f64, Equilibrium)> {
+        self.onset_from(wheel, &self.solve())
+    }
+
+    /// [`Instant::onset`] from this instant's bilateral solution `eq` (the solve at the present roll).
+    fn onset_from(&self, wheel: usize, eq: &Equilibrium) -> Option<(f64, Equilibrium)> {
+        let share = self.gears()[wheel].preload_n;
+        let margin = |eq: &Equilibrium| if eq.converged { eq.gear_force_n[wheel].z / share } else { -1.0 };
+        let at = |roll: f64| {
+            let eq = self.rolled(roll).solve();
+            (margin(&eq), eq)
+        };
+        let (g0, eq0) = at(0.0);
+        if g0.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+            return None;
+        }
+        let roll = self.deck().roll_rad;
+        let g1 = margin(eq);
+        if g1 > 0.0 {
+            return Some((roll, *eq));
+        }
+        // Illinois regula falsi on [0, roll]: deterministic, a few solves
+        let (mut a, mut fa, mut ea) = (0.0, g0, eq0);
+        let (mut b, mut fb) = (roll, g1);
+        let mut side = 0;
+        for _ in 0..80 {
+            if (b - a).abs() < 1e-10 {
+                break;
+            }
+            let c = (a * fb - b * fa) / (fb - fa);
+            let c = if c.is_finite() && (c - a) * (c - b) < 0.0 { c } else { 0.5 * (a + b) };
+            let (fc, ec) = at(c);
+            if fc > 0.0 {
+                (a, fa, ea) = (c, fc, ec);
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            } else {
+                (b, fb) = (c, fc);
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            }
+            if fc == 0.0 {
+                break;
+            }
+        }
+        // the last solution with the wheel still (just) on the deck
+        Some((a, ea))
+    }
 }
 
 /// The rigid split of the applied load ([`rigid_normal_loads`]) as contact forces, normal loads clamped at
@@ -474,67 +492,6 @@ fn redistribute(ac: &Aircraft, gears: &GearSet, eq: &Equilibrium, lifted: usize)
     out
 }
 
-/// The ship roll nearest the present one, on the way back toward a level deck, at which `wheel`'s
-/// 3-wheel normal load crosses zero, with the 3-wheel solution there. `None` when the wheel is off at a
-/// level deck too (lift-off not caused by roll).
-pub fn onset(ac: &Aircraft, cfg: &Config, deck: &DeckState, wheel: usize) -> Option<(f64, Equilibrium)> {
-    onset_in(ac, &Support::new(ac, cfg), cfg, deck, wheel)
-}
-
-fn onset_in(
-    ac: &Aircraft,
-    support: &Support,
-    cfg: &Config,
-    deck: &DeckState,
-    wheel: usize,
-) -> Option<(f64, Equilibrium)> {
-    let share = support.gears[wheel].preload_n;
-    let at = |roll: f64| {
-        let d = DeckState { roll_rad: roll, ..*deck };
-        let eq = support.prepare(ac, cfg, &d).solve();
-        let g = if eq.converged { eq.gear_force_n[wheel].z / share } else { -1.0 };
-        (g, eq)
-    };
-    let (g0, eq0) = at(0.0);
-    if g0.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-        return None;
-    }
-    let (g1, eq1) = at(deck.roll_rad);
-    if g1 > 0.0 {
-        return Some((deck.roll_rad, eq1));
-    }
-    // Illinois regula falsi on [0, roll]: deterministic, a few solves
-    let (mut a, mut fa, mut ea) = (0.0, g0, eq0);
-    let (mut b, mut fb) = (deck.roll_rad, g1);
-    let mut side = 0;
-    for _ in 0..80 {
-        if (b - a).abs() < 1e-10 {
-            break;
-        }
-        let c = (a * fb - b * fa) / (fb - fa);
-        let c = if c.is_finite() && (c - a) * (c - b) < 0.0 { c } else { 0.5 * (a + b) };
-        let (fc, ec) = at(c);
-        if fc > 0.0 {
-            (a, fa, ea) = (c, fc, ec);
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, fb) = (c, fc);
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-        if fc == 0.0 {
-            break;
-        }
-    }
-    // the last solution with the wheel still (just) on the deck
-    Some((a, ea))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -555,7 +512,7 @@ mod tests {
             wind_direction_rad: 1.0,
             ..Default::default()
         };
-        let eq = Prepared::new(&ac, &cfg, &deck).solve();
+        let eq = Instant::new(&ac, &cfg, &deck).solve();
         let rigid = rigid_normal_loads(&ac, &ac.gears(true), &eq);
         for (w, (r, f)) in rigid.iter().zip(&eq.gear_force_n).enumerate() {
             assert!((r - f.z).abs() < 1e-3 * ac.weight_n, "wheel {w}: {r} vs {}", f.z);

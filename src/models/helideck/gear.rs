@@ -1,7 +1,7 @@
 //! Gear as data (MODEL.md sections 4 and 10): contact points with their tyre law, lashings with their
 //! tension-only law, the stiffness they give about the c.g., the level-deck preloads of any layout and the
-//! support-polygon tests of one-sided contact. No aircraft-file parsing here (aircraft.rs) and no
-//! equilibrium solve (equilibrium.rs); both use these laws.
+//! support-polygon tests of one-sided contact. No aircraft-file parsing here (aircraft/) and no
+//! equilibrium solve (equilibrium/); both use these laws.
 
 use nalgebra::{Matrix3, Matrix6, Vector2, Vector3, Vector6};
 use std::ops::AddAssign;

@@ -9,6 +9,10 @@
 //! let out = assess(&ac, &cfg, &deck);
 //! assert!(out.gear_force_n[0].z > out.gear_force_n[1].z); // starboard side down loads the right wheel
 //! ```
+//!
+//! The entry object is [`Instant`]: one instant (aircraft, configuration, deck state) prepared once, which
+//! answers its equilibrium, assessment, margins, lift-off onset and limit angles; [`solve`], [`assess`] and
+//! [`limit_angles`] are one-line conveniences over a fresh one.
 
 pub mod aero;
 pub mod aircraft;
@@ -32,15 +36,10 @@ pub use aircraft::{
     STABILITY_WARNING_FRACTION, StabilityAxis, StabilityLimit, ThreeWheel, Tyre, Wheel,
 };
 pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
-pub use criteria::{
-    Assessment, MARGIN_FLOOR, Margins, Status, assess, assess_solution, assess_with, margins, margins_at, onset,
-};
+pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess};
 pub use dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Energy, Plant, default_step_s};
-pub use equilibrium::{Equilibrium, Prepared, PreparedRef, Support, solve};
+pub use equilibrium::{Equilibrium, Instant, Support, solve};
 pub use frames::STANDARD_GRAVITY;
-pub use limits::{
-    Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, first_root, first_roots, limit_angles,
-    limit_angles_by_grid, limit_angles_with,
-};
+pub use limits::{Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, limit_angles};
 pub use slide::SlideCriterion;
 pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepOutputs, StepResult, StepSettings, Stepper};

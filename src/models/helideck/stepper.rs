@@ -12,11 +12,11 @@ use nalgebra::Vector3;
 
 use super::aircraft::{Aircraft, DataError};
 use super::conditions::{Config, DeckState, Field, InputError};
-use super::criteria::{Assessment, Status, assess_with};
+use super::criteria::{Assessment, Status};
 use super::dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
-use super::equilibrium::Support;
+use super::equilibrium::{Instant, Support};
 use super::gear::Mask;
-use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
+use super::limits::{LimitAngles, LimitSeed};
 
 /// Backward differences of ship roll and pitch for `ship.differentiateAngles` (INTERFACE.md): at step k,
 /// rate = (angle_k - angle_{k-1}) / h_{k-1} and accel = (rate_k - rate_{k-1}) / h_{k-1}; rates 0 on the
@@ -392,7 +392,8 @@ impl Stepper {
                 &fresh
             }
         };
-        let assessment = assess_with(&self.aircraft, support, cfg, &deck);
+        let at = Instant::on(support, &self.aircraft, cfg, &deck);
+        let assessment = at.assess();
         let mut dynamic = None;
         let mut tipped_now = false;
         let mut off_deck_now = false;
@@ -403,7 +404,7 @@ impl Stepper {
         );
         if let Mode::Dynamic(params) = &settings.mode {
             params.validate()?;
-            let plant = Plant::on(&self.aircraft, cfg, support, &deck).with_edges(settings.edges);
+            let plant = Plant::at(&at).with_edges(settings.edges);
             plant.check_step(params.step_s)?;
             let mut state =
                 if memory.dynamic.started { memory.dynamic } else { plant.start(&self.aircraft, cfg, &deck, params) };
@@ -416,8 +417,7 @@ impl Stepper {
             }
             dynamic = Some(plant.report(&self.aircraft, &state));
         }
-        let limits =
-            settings.limits.then(|| limit_angles_with(&self.aircraft, support, cfg, &deck, Some(&self.memory.seed)));
+        let limits = settings.limits.then(|| at.limits(Some(&self.memory.seed)));
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }

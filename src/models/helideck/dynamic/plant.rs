@@ -7,7 +7,7 @@ use nalgebra::{Matrix3, Matrix6, Vector2, Vector3};
 use crate::models::helideck::aero::{AeroInputs, aero_load_rotated};
 use crate::models::helideck::aircraft::Aircraft;
 use crate::models::helideck::conditions::{Config, DeckState};
-use crate::models::helideck::equilibrium::{Support, instant_parts};
+use crate::models::helideck::equilibrium::{Instant, Support};
 use crate::models::helideck::frames::{DeckFrame, STANDARD_GRAVITY};
 use crate::models::helideck::gear::{self, MAX_GEAR, MAX_LASHING, Mask};
 
@@ -93,14 +93,15 @@ pub(super) struct Eval {
 }
 
 impl<'a> Plant<'a> {
-    pub fn new(ac: &'a Aircraft, cfg: &Config, deck: &DeckState) -> Plant<'a> {
-        Plant::on(ac, cfg, &Support::new(ac, cfg), deck)
+    pub fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Plant<'a> {
+        Plant::at(&Instant::new(ac, cfg, deck))
     }
 
-    /// The plant on a gear already built for `cfg` (the stepping core keeps one per configuration): equal
-    /// field for field to [`Plant::new`].
-    pub fn on(ac: &'a Aircraft, cfg: &Config, support: &Support, deck: &DeckState) -> Plant<'a> {
-        let (_, _, aero, has_air) = instant_parts(ac, cfg, deck);
+    /// The plant of a prepared instant (the stepping core's, on the gear it keeps per configuration): equal
+    /// field for field to [`Plant::new`] of the instant's aircraft, configuration and deck state.
+    pub fn at(at: &Instant<'a>) -> Plant<'a> {
+        let (ac, cfg, deck, support) = (at.aircraft(), at.config(), at.deck(), at.support());
+        let (aero, has_air) = (*at.aero(), at.has_air());
         let gears = &support.gears;
         let n = gears.len();
         let mut contacts = [Contact {

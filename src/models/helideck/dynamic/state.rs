@@ -7,7 +7,7 @@ use std::ops::AddAssign;
 
 use crate::models::helideck::aircraft::Aircraft;
 use crate::models::helideck::conditions::{Config, DeckState};
-use crate::models::helideck::equilibrium::Prepared;
+use crate::models::helideck::equilibrium::Instant;
 use crate::models::helideck::frames::skew;
 use crate::models::helideck::gear::{self, MAX_GEAR, MAX_LASHING, Mask};
 
@@ -199,6 +199,6 @@ impl Plant<'_> {
 
 /// The quasi-steady equilibrium's `(u, r)` for the initial state, when it exists.
 pub fn initial_equilibrium(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Option<(Vector3<f64>, Vector3<f64>)> {
-    let eq = Prepared::new(ac, cfg, deck).solve();
+    let eq = Instant::new(ac, cfg, deck).solve();
     eq.converged.then_some((eq.displacement_m, eq.rotation_rad))
 }

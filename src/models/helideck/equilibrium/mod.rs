@@ -4,7 +4,7 @@
 //!
 //! Files: [`blocks`] the stiffness blocks of one stance, its linear solve and its stability;
 //! [`instant`] a configuration's support and the instant prepared on it (gravity, inertia, the
-//! aerodynamic inputs); [`solve`] the fixed point, lashings going slack and one-sided contact;
+//! aerodynamic inputs): [`Instant`], the model's entry object; [`solve`] the fixed point, lashings going slack and one-sided contact;
 //! [`roll`] the roll-affine system of a calm instant.
 
 use nalgebra::{Vector2, Vector3};
@@ -19,8 +19,7 @@ pub mod roll;
 pub mod solve;
 
 pub use blocks::Blocks;
-pub(crate) use instant::instant_parts;
-pub use instant::{Prepared, PreparedRef, Support, has_air, inertial_load};
+pub use instant::{Instant, Support, has_air, inertial_load};
 pub use roll::RollSystem;
 pub use solve::MAX_STANCE_ROTATION_RAD;
 
@@ -30,7 +29,7 @@ pub const ROTATION_TOLERANCE_RAD: f64 = 1e-12;
 pub const MAX_PASSES: u32 = 60;
 
 /// The solution for one instant (all H axes): with every contact point bilateral (the "3-wheel solution" of
-/// MODEL.md section 5 for three points), or after one-sided contact ([`Prepared::solve_one_sided`]).
+/// MODEL.md section 5 for three points), or after one-sided contact ([`Instant::solve_one_sided`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Equilibrium {
     /// `u`: c.g. displacement from its level-deck position, m.
@@ -89,5 +88,5 @@ pub(crate) fn finite_or_zero(v: Vector3<f64>) -> Vector3<f64> {
 
 /// The 3-wheel equilibrium for one instant; allocates nothing.
 pub fn solve(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Equilibrium {
-    Prepared::new(ac, cfg, deck).solve()
+    Instant::new(ac, cfg, deck).solve()
 }

@@ -3,21 +3,19 @@
 
 use nalgebra::{Matrix3, Vector3, Vector6};
 
-use crate::models::helideck::aircraft::Aircraft;
-use crate::models::helideck::conditions::{Config, DeckState};
 use crate::models::helideck::frames::{DeckFrame, STANDARD_GRAVITY};
 use crate::models::helideck::gear::{GearSet, MAX_GEAR};
 
-use super::{Support, has_air};
+use super::Instant;
 
 /// `S^-1` as the adjugate's columns over the determinant, `r`, `u` ([`RollSystem`]'s Schur solve).
 type SchurSolution = ([Vector3<f64>; 3], Vector3<f64>, Vector3<f64>);
 
 /// Without aerodynamics, the system of one instant as a function of the ship roll `phi` alone (MODEL.md
 /// sections 3-4): the applied force is `F = A + sin(phi) B + cos(phi) C` in H axes (gravity and inertia, the
-/// moment does not depend on the roll), so the Schur system `S r = d` of [`Prepared`] has `S` and `d` affine
+/// moment does not depend on the roll), so the Schur system `S r = d` of an [`Instant`] has `S` and `d` affine
 /// in `F`. Evaluating it needs neither the frame nor the gear stiffness again; it equals a solve of
-/// [`Prepared::new`] at that roll to round-off (not bit for bit: `F` is summed in another order).
+/// the [`Instant`] at that roll to round-off (not bit for bit: `F` is summed in another order).
 #[derive(Debug, Clone, Copy)]
 pub struct RollSystem<'a> {
     /// `A`, `B`, `C`, N.
@@ -34,12 +32,15 @@ pub struct RollSystem<'a> {
 }
 
 impl<'a> RollSystem<'a> {
-    /// `None` when the instant has aerodynamics (wind or thrust: they depend on the roll otherwise) or
-    /// lashings (which go slack as the roll changes).
-    pub fn new(ac: &Aircraft, cfg: &Config, deck: &DeckState, support: &'a Support) -> Option<RollSystem<'a>> {
-        if has_air(cfg, deck) || !support.lashings.is_empty() {
+    /// The instant `at` as a function of its ship roll (its own roll does not enter); `None` when it has
+    /// aerodynamics (wind or thrust: they depend on the roll otherwise) or lashings (which go slack as the
+    /// roll changes).
+    pub fn of(at: &'a Instant<'_>) -> Option<RollSystem<'a>> {
+        let support = at.support();
+        if at.has_air() || !support.lashings.is_empty() {
             return None;
         }
+        let (ac, cfg, deck) = (at.aircraft(), at.config(), at.deck());
         let frame = DeckFrame::new(0.0, deck.pitch_rad, cfg.heading_rad);
         let omega = Vector3::new(deck.roll_rate_radps, deck.pitch_rate_radps, 0.0);
         let alpha = Vector3::new(deck.roll_accel_radps2, deck.pitch_accel_radps2, 0.0);
@@ -113,7 +114,7 @@ impl<'a> RollSystem<'a> {
     /// inverse: with `F' = cos(phi) B - sin(phi) C`, differentiating `S r = d` gives
     /// `r' = -S^-1 (F' x u + A21 K11^-1 F')`, `A21 K11^-1 F' = H^T F' + F x (K11^-1 F')`, and
     /// `u' = K11^-1 F' - H r'` (the loads equal `normal_loads`' bit for bit). Used by the limit search's
-    /// Newton steps (src/models/helideck/limits.rs).
+    /// Newton steps (src/models/helideck/limits/search.rs).
     pub fn normal_loads_and_slopes(&self, s: f64, c: f64) -> Option<([f64; MAX_GEAR], [f64; MAX_GEAR])> {
         let force = self.load(s, c);
         let (cols, r, u) = self.schur_solve(&force)?;

@@ -5,9 +5,9 @@ use nalgebra::{Vector3, Vector6};
 
 use crate::models::helideck::gear::{self, GearSet, LashSet, MAX_GEAR, MAX_LASHING};
 
-use super::{Blocks, Equilibrium, MAX_PASSES, PreparedRef, ROTATION_TOLERANCE_RAD, finite_or_zero, normal_centre};
+use super::{Blocks, Equilibrium, Instant, MAX_PASSES, ROTATION_TOLERANCE_RAD, finite_or_zero, normal_centre};
 
-impl PreparedRef<'_> {
+impl Instant<'_> {
     /// Fixed-point iteration on the aerodynamics from `r = 0` (MODEL.md section 4) until
     /// `|delta r| < 1e-12 rad`, every contact point bilateral, lashings going slack taken out (MODEL.md
     /// section 10).
@@ -15,14 +15,15 @@ impl PreparedRef<'_> {
         self.solve_from(Vector3::zeros(), ROTATION_TOLERANCE_RAD)
     }
 
-    /// [`PreparedRef::solve`] with the fixed point started from `r0` instead of `r = 0` and stopped at
+    /// [`Instant::solve`] with the fixed point started from `r0` instead of `r = 0` and stopped at
     /// `|delta r| < tolerance` (the limit search starts it near the answer and needs less than 1e-12 rad).
-    pub fn solve_from(&self, r0: Vector3<f64>, tolerance_rad: f64) -> Equilibrium {
-        if self.blocks.lashings == 0 {
+    pub(crate) fn solve_from(&self, r0: Vector3<f64>, tolerance_rad: f64) -> Equilibrium {
+        let blocks = &self.support().blocks;
+        if blocks.lashings == 0 {
             // (in tail position: the solution is built where the caller wants it, not copied)
-            self.fixed_point(self.blocks, r0, tolerance_rad)
+            self.fixed_point(blocks, r0, tolerance_rad)
         } else {
-            self.slacken(self.fixed_point(self.blocks, r0, tolerance_rad), *self.blocks, tolerance_rad)
+            self.slacken(self.fixed_point(blocks, r0, tolerance_rad), *blocks, tolerance_rad)
         }
     }
 
@@ -30,13 +31,13 @@ impl PreparedRef<'_> {
     /// lashing left is taut (each pass takes one out: at most [`MAX_LASHING`] passes).
     fn slacken(&self, mut eq: Equilibrium, mut blocks: Blocks, tolerance_rad: f64) -> Equilibrium {
         while blocks.lashings != 0 && eq.converged {
-            let slack = (0..self.lashings.len())
+            let slack = (0..self.lashings().len())
                 .filter(|j| blocks.lashings & (1 << j) != 0)
-                .map(|j| (j, self.lashings.as_slice()[j].tension(&eq.displacement_m, &eq.rotation_rad)))
+                .map(|j| (j, self.lashings().as_slice()[j].tension(&eq.displacement_m, &eq.rotation_rad)))
                 .filter(|(_, t)| *t < 0.0)
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let Some((j, _)) = slack else { break };
-            blocks = Blocks::new(self.gears, blocks.gears, self.lashings, blocks.lashings & !(1 << j));
+            blocks = Blocks::new(self.gears(), blocks.gears, self.lashings(), blocks.lashings & !(1 << j));
             eq = self.fixed_point(&blocks, eq.rotation_rad, tolerance_rad);
         }
         eq
@@ -47,44 +48,44 @@ impl PreparedRef<'_> {
     /// force ([`Blocks::holds`]), and the helicopter's rotation on its gear within
     /// [`MAX_STANCE_ROTATION_RAD`].
     pub fn stance_holds(&self, eq: &Equilibrium) -> bool {
-        let blocks = Blocks::new(self.gears, eq.active_gear, self.lashings, eq.active_lashing);
-        stance_holds_in(self.gears, self.lashings, &blocks, eq)
+        let blocks = Blocks::new(self.gears(), eq.active_gear, self.lashings(), eq.active_lashing);
+        stance_holds_in(self.gears(), self.lashings(), &blocks, eq)
     }
 
     /// One-sided contact with four or more points (MODEL.md section 10): from the bilateral solution `eq`,
     /// takes out the point whose normal load is most negative and solves again, as long as the points left
     /// give a stable support (at least three not on one line, the centre of the normal load inside their
-    /// polygon) and every stance on the way holds ([`PreparedRef::stance_holds`]: the bilateral one too).
+    /// polygon) and every stance on the way holds ([`Instant::stance_holds`]: the bilateral one too).
     /// Returns the last solution and whether the support held (false: the helicopter is tipping; the
     /// solution is then the last one before the support was lost, not a supported one: criteria.rs reports
     /// the solution at the last supported roll instead). With three points nothing is taken out and nothing
     /// checked (MODEL.md section 5).
     pub fn solve_one_sided(&self, eq: &Equilibrium) -> (Equilibrium, bool) {
         let mut eq = *eq;
-        if self.gears.len() < 4 || !eq.converged {
+        if self.gears().len() < 4 || !eq.converged {
             return (eq, true);
         }
-        let mut blocks = Blocks::new(self.gears, eq.active_gear, self.lashings, eq.active_lashing);
-        if !stance_holds_in(self.gears, self.lashings, &blocks, &eq) {
+        let mut blocks = Blocks::new(self.gears(), eq.active_gear, self.lashings(), eq.active_lashing);
+        if !stance_holds_in(self.gears(), self.lashings(), &blocks, &eq) {
             return (eq, false);
         }
         loop {
-            let lifted = (0..self.gears.len())
+            let lifted = (0..self.gears().len())
                 .filter(|i| blocks.gears & (1 << i) != 0)
                 .map(|i| (i, eq.gear_force_n[i].z))
                 .filter(|(_, n)| *n < 0.0)
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let Some((i, _)) = lifted else { return (eq, true) };
             let keep = blocks.gears & !(1 << i);
-            let Some(centre) = normal_centre(self.gears, &eq) else { return (eq, false) };
-            if !gear::stable_support(self.gears.as_slice(), keep, &centre) {
+            let Some(centre) = normal_centre(self.gears(), &eq) else { return (eq, false) };
+            if !gear::stable_support(self.gears().as_slice(), keep, &centre) {
                 return (eq, false);
             }
-            blocks = Blocks::new(self.gears, keep, self.lashings, blocks.lashings);
+            blocks = Blocks::new(self.gears(), keep, self.lashings(), blocks.lashings);
             let next = self.fixed_point(&blocks, eq.rotation_rad, ROTATION_TOLERANCE_RAD);
             let next = self.slacken(next, blocks, ROTATION_TOLERANCE_RAD);
-            blocks = Blocks::new(self.gears, next.active_gear, self.lashings, next.active_lashing);
-            if !stance_holds_in(self.gears, self.lashings, &blocks, &next) {
+            blocks = Blocks::new(self.gears(), next.active_gear, self.lashings(), next.active_lashing);
+            if !stance_holds_in(self.gears(), self.lashings(), &blocks, &next) {
                 return (eq, false);
             }
             eq = next;
@@ -107,7 +108,7 @@ impl PreparedRef<'_> {
             x = next;
             let g = x.fixed_rows::<3>(3).into_owned();
             let f = g - r;
-            if !self.has_air || f.amax() < tolerance_rad {
+            if !self.has_air() || f.amax() < tolerance_rad {
                 converged = true;
                 break;
             }
@@ -127,7 +128,7 @@ impl PreparedRef<'_> {
         let r = x.fixed_rows::<3>(3).into_owned();
         let u = x.fixed_rows::<3>(0).into_owned();
         let mut gear_force_n = [Vector3::zeros(); MAX_GEAR];
-        for (i, (out, g)) in gear_force_n.iter_mut().zip(self.gears.as_slice()).enumerate() {
+        for (i, (out, g)) in gear_force_n.iter_mut().zip(self.gears().as_slice()).enumerate() {
             if blocks.gears & (1 << i) != 0 {
                 // F_i = F0_i - K_i T_i x, T_i x = u + r x p_i
                 let d = u + r.cross(&g.point_m);
@@ -135,7 +136,7 @@ impl PreparedRef<'_> {
             }
         }
         let mut lashing_tension_n = [0.0; MAX_LASHING];
-        for (j, (t, l)) in lashing_tension_n.iter_mut().zip(self.lashings.as_slice()).enumerate() {
+        for (j, (t, l)) in lashing_tension_n.iter_mut().zip(self.lashings().as_slice()).enumerate() {
             if blocks.lashings & (1 << j) != 0 {
                 *t = l.tension(&u, &r);
             }
@@ -149,10 +150,10 @@ impl PreparedRef<'_> {
             displacement_m: x.fixed_rows::<3>(0).into_owned(),
             rotation_rad: x.fixed_rows::<3>(3).into_owned(),
             gear_force_n,
-            gear_count: self.gears.len(),
+            gear_count: self.gears().len(),
             active_gear: blocks.gears,
             lashing_tension_n,
-            lashing_count: self.lashings.len(),
+            lashing_count: self.lashings().len(),
             active_lashing: blocks.lashings,
             load_n: finite_or_zero(force),
             moment_nm: finite_or_zero(moment),
@@ -170,7 +171,7 @@ impl PreparedRef<'_> {
 /// most 6.2 deg calm and 8.4 deg in a 30 kt beam wind, swept to 45 deg of ship roll).
 pub const MAX_STANCE_ROTATION_RAD: f64 = 15.0 * std::f64::consts::PI / 180.0;
 
-/// [`PreparedRef::stance_holds`] on the stance's blocks.
+/// [`Instant::stance_holds`] on the stance's blocks.
 fn stance_holds_in(gears: &GearSet, lashings: &LashSet, blocks: &Blocks, eq: &Equilibrium) -> bool {
     eq.converged && eq.rotation_rad.amax() <= MAX_STANCE_ROTATION_RAD && blocks.holds(gears, lashings, &eq.load_n)
 }

@@ -2,19 +2,15 @@
 //! 5 deg scanned outward from a level deck, the bracketing interval narrowed to one cell by regula falsi on
 //! the grid, and the root inside the cell by bisection and a final linear interpolation.
 
-use crate::models::helideck::aircraft::Aircraft;
-use crate::models::helideck::conditions::{Config, DeckState};
-use crate::models::helideck::criteria::{Margins, margins_at_with};
-use crate::models::helideck::equilibrium::Support;
+use crate::models::helideck::criteria::Margins;
+use crate::models::helideck::equilibrium::Instant;
 
 use super::{CELL_RAD, COARSE_CELLS, Criterion, FINAL_BISECTIONS};
 
 /// Margin evaluations along one side's grid, cached so that both criteria share each solve.
 pub(super) struct SideGrid<'a> {
-    ac: &'a Aircraft,
-    support: &'a Support,
-    cfg: &'a Config,
-    deck: DeckState,
+    /// The instant whose ship roll the grid varies.
+    at: &'a Instant<'a>,
     sign: f64,
     cache: [(u32, Margins); 48],
     used: usize,
@@ -22,26 +18,15 @@ pub(super) struct SideGrid<'a> {
 }
 
 impl<'a> SideGrid<'a> {
-    pub(super) fn new(
-        ac: &'a Aircraft,
-        support: &'a Support,
-        cfg: &'a Config,
-        deck: &DeckState,
-        sign: f64,
-    ) -> SideGrid<'a> {
+    pub(super) fn new(at: &'a Instant<'a>, sign: f64) -> SideGrid<'a> {
         let dummy = Margins { slide: 0.0, liftoff: 0.0, critical_gear: 0, pressing_n: 0.0 };
-        SideGrid { ac, support, cfg, deck: *deck, sign, cache: [(u32::MAX, dummy); 48], used: 0, next: 0 }
+        SideGrid { at, sign, cache: [(u32::MAX, dummy); 48], used: 0, next: 0 }
     }
 
     /// Starboard and port grids sharing the level-deck solve.
-    pub(super) fn pair(
-        ac: &'a Aircraft,
-        support: &'a Support,
-        cfg: &'a Config,
-        deck: &DeckState,
-    ) -> (SideGrid<'a>, SideGrid<'a>) {
-        let mut stbd = SideGrid::new(ac, support, cfg, deck, 1.0);
-        let mut port = SideGrid::new(ac, support, cfg, deck, -1.0);
+    pub(super) fn pair(at: &'a Instant<'a>) -> (SideGrid<'a>, SideGrid<'a>) {
+        let mut stbd = SideGrid::new(at, 1.0);
+        let mut port = SideGrid::new(at, -1.0);
         let level = stbd.at(0);
         port.cache[0] = (0, level);
         port.used = 1;
@@ -54,7 +39,7 @@ impl<'a> SideGrid<'a> {
     }
 
     fn at_roll(&self, roll: f64) -> Margins {
-        margins_at_with(self.ac, self.support, self.cfg, &DeckState { roll_rad: roll, ..self.deck })
+        self.at.rolled(roll).margins()
     }
 
     pub(super) fn at(&mut self, k: u32) -> Margins {

@@ -55,7 +55,7 @@
 use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
 use super::criteria::Margins;
-use super::equilibrium::Support;
+use super::equilibrium::Instant;
 
 mod closed_form;
 mod grid;
@@ -157,70 +157,64 @@ fn tie(starboard: Option<f64>, port: Option<f64>) -> Option<f64> {
     }
 }
 
-/// The first root of one criterion on one side (or both, with the tie rule).
-pub fn first_root(ac: &Aircraft, cfg: &Config, deck: &DeckState, c: Criterion, side: Side) -> Option<f64> {
-    let support = Support::new(ac, cfg);
-    Search::new(ac, &support, cfg, deck).pick(c, side)
-}
-
-/// The first roots of both criteria (slide, lift-off) on one side, sharing every solve between them; each
-/// equals [`first_root`] for that criterion and side.
-pub fn first_roots(ac: &Aircraft, cfg: &Config, deck: &DeckState, side: Side) -> [Option<f64>; 2] {
-    let support = Support::new(ac, cfg);
-    let mut s = Search::new(ac, &support, cfg, deck);
-    [s.pick(Criterion::Slide, side), s.pick(Criterion::Liftoff, side)]
-}
-
-/// Both limit angles over both sides, as the FMU reports them: where a side has no root within 60 deg,
-/// 60 deg with the sign of the side whose margin is lower there. The seed (cells of the previous step) is
-/// used only by the grid fallback, where it changes the work, not the answer.
+/// Both limit angles of the instant `deck` ([`Instant::limits`] of a fresh instant).
 pub fn limit_angles(ac: &Aircraft, cfg: &Config, deck: &DeckState, seed: Option<&LimitSeed>) -> LimitAngles {
-    limit_angles_with(ac, &Support::new(ac, cfg), cfg, deck, seed)
+    Instant::new(ac, cfg, deck).limits(seed)
 }
 
-/// [`limit_angles`] on a support built for this configuration ([`Support::new`]`(ac, cfg)`, kept between
-/// calls): the same answer, bit for bit.
-pub fn limit_angles_with(
-    ac: &Aircraft,
-    support: &Support,
-    cfg: &Config,
-    deck: &DeckState,
-    seed: Option<&LimitSeed>,
-) -> LimitAngles {
-    let seed = seed.copied().unwrap_or_default();
-    let mut s = Search::new(ac, support, cfg, deck);
-    let (slide, slide_cells) = s.both(Criterion::Slide, seed.slide);
-    let (liftoff, liftoff_cells) = s.both(Criterion::Liftoff, seed.liftoff);
-    let slide_roll_rad = slide.unwrap_or_else(|| s.no_root(Criterion::Slide));
-    let liftoff_roll_rad = liftoff.unwrap_or_else(|| s.no_root(Criterion::Liftoff));
-    LimitAngles {
-        slide_roll_rad,
-        liftoff_roll_rad,
-        seed: LimitSeed { slide: slide_cells, liftoff: liftoff_cells },
-        fallbacks: s.fallbacks,
-        solves: s.solves.get(),
+/// The limit angles of an instant: the ship roll at which its slide and lift-off criteria are first met,
+/// every other input as in the instant (its own roll does not enter).
+impl Instant<'_> {
+    /// Both limit angles over both sides, as the FMU reports them: where a side has no root within 60 deg,
+    /// 60 deg with the sign of the side whose margin is lower there. The seed (cells of the previous step)
+    /// is used only by the grid fallback, where it changes the work, not the answer.
+    pub fn limits(&self, seed: Option<&LimitSeed>) -> LimitAngles {
+        let seed = seed.copied().unwrap_or_default();
+        let mut s = Search::new(self);
+        let (slide, slide_cells) = s.both(Criterion::Slide, seed.slide);
+        let (liftoff, liftoff_cells) = s.both(Criterion::Liftoff, seed.liftoff);
+        let slide_roll_rad = slide.unwrap_or_else(|| s.no_root(Criterion::Slide));
+        let liftoff_roll_rad = liftoff.unwrap_or_else(|| s.no_root(Criterion::Liftoff));
+        LimitAngles {
+            slide_roll_rad,
+            liftoff_roll_rad,
+            seed: LimitSeed { slide: slide_cells, liftoff: liftoff_cells },
+            fallbacks: s.fallbacks,
+            solves: s.solves.get(),
+        }
     }
-}
 
-/// The grid search alone (the fallback for every criterion and side), with the same tie rule: the
-/// reference the fast path is tested against.
-#[doc(hidden)]
-pub fn limit_angles_by_grid(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> LimitAngles {
-    let support = Support::new(ac, cfg);
-    let (mut stbd, mut port) = SideGrid::pair(ac, &support, cfg, deck);
-    let mut one = |c: Criterion| {
-        let kp = stbd.first_cell(c, MAX_CELLS, None);
-        let km = port.first_cell(c, MAX_CELLS, None);
-        let p = kp.map(|k| stbd.refine(c, k));
-        let m = km.map(|k| port.refine(c, k));
-        let roll = tie(p, m);
-        let roll = roll.unwrap_or_else(|| {
-            let (ms, mp) = (c.of(&stbd.at(MAX_CELLS)), c.of(&port.at(MAX_CELLS)));
-            if mp < ms { -SEARCH_BOUND_RAD } else { SEARCH_BOUND_RAD }
-        });
-        (roll, [kp, km])
-    };
-    let (slide_roll_rad, slide) = one(Criterion::Slide);
-    let (liftoff_roll_rad, liftoff) = one(Criterion::Liftoff);
-    LimitAngles { slide_roll_rad, liftoff_roll_rad, seed: LimitSeed { slide, liftoff }, fallbacks: 4, solves: 0 }
+    /// The first root of one criterion on one side (or both, with the tie rule); `None` within 60 deg.
+    pub fn first_root(&self, c: Criterion, side: Side) -> Option<f64> {
+        Search::new(self).pick(c, side)
+    }
+
+    /// The first roots of both criteria (slide, lift-off) on one side, sharing every solve between them;
+    /// each equals [`Instant::first_root`] for that criterion and side.
+    pub fn first_roots(&self, side: Side) -> [Option<f64>; 2] {
+        let mut s = Search::new(self);
+        [s.pick(Criterion::Slide, side), s.pick(Criterion::Liftoff, side)]
+    }
+
+    /// The grid search alone (the fallback for every criterion and side), with the same tie rule: the
+    /// reference the fast path is tested against.
+    #[doc(hidden)]
+    pub fn limits_by_grid(&self) -> LimitAngles {
+        let (mut stbd, mut port) = SideGrid::pair(self);
+        let mut one = |c: Criterion| {
+            let kp = stbd.first_cell(c, MAX_CELLS, None);
+            let km = port.first_cell(c, MAX_CELLS, None);
+            let p = kp.map(|k| stbd.refine(c, k));
+            let m = km.map(|k| port.refine(c, k));
+            let roll = tie(p, m);
+            let roll = roll.unwrap_or_else(|| {
+                let (ms, mp) = (c.of(&stbd.at(MAX_CELLS)), c.of(&port.at(MAX_CELLS)));
+                if mp < ms { -SEARCH_BOUND_RAD } else { SEARCH_BOUND_RAD }
+            });
+            (roll, [kp, km])
+        };
+        let (slide_roll_rad, slide) = one(Criterion::Slide);
+        let (liftoff_roll_rad, liftoff) = one(Criterion::Liftoff);
+        LimitAngles { slide_roll_rad, liftoff_roll_rad, seed: LimitSeed { slide, liftoff }, fallbacks: 4, solves: 0 }
+    }
 }

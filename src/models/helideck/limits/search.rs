@@ -4,10 +4,8 @@
 
 use nalgebra::Vector3;
 
-use crate::models::helideck::aircraft::Aircraft;
-use crate::models::helideck::conditions::{Config, DeckState};
-use crate::models::helideck::criteria::{MARGIN_FLOOR, Margins, margins_at_with, margins_with, slide_margin};
-use crate::models::helideck::equilibrium::{PreparedRef, ROTATION_TOLERANCE_RAD, RollSystem, Support};
+use crate::models::helideck::criteria::{MARGIN_FLOOR, Margins, slide_margin};
+use crate::models::helideck::equilibrium::{Instant, ROTATION_TOLERANCE_RAD, RollSystem};
 use crate::models::helideck::gear::MAX_GEAR;
 use crate::models::helideck::slide::SlideCriterion;
 
@@ -38,16 +36,13 @@ const MODEL_TRUST_RAD: f64 = 3.0 * std::f64::consts::PI / 180.0;
 /// point to count as clear without a solve.
 const MODEL_CUSHION: f64 = 1e-3;
 
-/// Everything one limit search needs: the roll-independent parts of the solve, the level-deck solve, the
-/// model, the exact margins at +-60 deg once needed, and the fallback grids once needed.
+/// Everything one limit search needs: the instant whose ship roll it varies (every exact solve is that
+/// instant rolled), the level-deck solve, the model, the exact margins at +-60 deg once needed, and the
+/// fallback grids once needed.
 pub(super) struct Search<'a> {
-    ac: &'a Aircraft,
-    support: &'a Support,
-    cfg: &'a Config,
-    deck: DeckState,
-    /// The level-deck instant, which every solve rolls; `None` where the roll system answers instead (calm
-    /// air, no lashings: its loads are not needed).
-    base: Option<PreparedRef<'a>>,
+    at: &'a Instant<'a>,
+    /// The instant as a function of the roll; `None` with aerodynamics or lashings (then each evaluation is
+    /// a solve of the rolled instant).
     sys: Option<RollSystem<'a>>,
     level: Sample,
     fit: [Sample; 2],
@@ -68,16 +63,14 @@ fn side_sign(side: usize) -> f64 {
 }
 
 impl<'a> Search<'a> {
-    pub(super) fn new(ac: &'a Aircraft, support: &'a Support, cfg: &'a Config, deck: &DeckState) -> Search<'a> {
-        let deck = DeckState { roll_rad: 0.0, ..*deck };
-        let sys = RollSystem::new(ac, cfg, &deck, support);
-        let base = sys.is_none().then(|| support.prepare(ac, cfg, &deck));
-        let gears = &support.gears;
+    pub(super) fn new(at: &'a Instant<'a>) -> Search<'a> {
+        let (ac, cfg, gears) = (at.aircraft(), at.config(), at.gears());
+        let sys = RollSystem::of(at);
         // without aerodynamics the level deck is one evaluation of the roll system, as every other roll
-        let level = sys.as_ref().and_then(|sys| calm_sample(sys, cfg, gears, 0.0, 1.0)).unwrap_or_else(|| {
-            let level = base.unwrap_or_else(|| support.prepare(ac, cfg, &deck));
-            sample_of(ac, cfg, &level, Vector3::zeros())
-        });
+        let level = sys
+            .as_ref()
+            .and_then(|sys| calm_sample(sys, cfg, gears, 0.0, 1.0))
+            .unwrap_or_else(|| sample_of(&at.rolled(0.0), Vector3::zeros()));
         let (fs, fc) = FIT_SC;
         // without aerodynamics each wheel's slope comes with its load from the same solve
         let mut slopes = None;
@@ -91,14 +84,12 @@ impl<'a> Search<'a> {
             }
         } else {
             // what `sample` gives at +-FIT_RAD, not warm-started
-            let level_instant = base.unwrap_or_else(|| support.prepare(ac, cfg, &deck));
-            [FIT_RAD, -FIT_RAD]
-                .map(|roll| sample_of(ac, cfg, &level_instant.rolled(ac, cfg, &deck, roll), Vector3::zeros()))
+            [FIT_RAD, -FIT_RAD].map(|roll| sample_of(&at.rolled(roll), Vector3::zeros()))
         };
         let [p, m] = &fit;
         let fits = finite_sample(&level) && finite_sample(p) && finite_sample(m);
         // lashings going slack bend the margins: no model, the grid answers (module doc)
-        let model = (fits && support.lashings.is_empty()).then(|| {
+        let model = (fits && at.lashings().is_empty()).then(|| {
             let wave = |f: &dyn Fn(&Sample) -> f64| Wave::fit(f(&level), f(p), f(m));
             let gear_count = gears.len();
             Model {
@@ -115,11 +106,7 @@ impl<'a> Search<'a> {
         });
         // the level deck and the two fits
         Search {
-            ac,
-            support,
-            cfg,
-            deck,
-            base,
+            at,
             sys,
             level,
             fit,
@@ -139,7 +126,7 @@ impl<'a> Search<'a> {
     fn sample(&self, roll: f64, s: f64, c: f64, warm: bool) -> Sample {
         self.solves.set(self.solves.get() + 1);
         if let Some(sys) = &self.sys {
-            return calm_sample(sys, self.cfg, &self.support.gears, s, c)
+            return calm_sample(sys, self.at.config(), self.at.gears(), s, c)
                 .unwrap_or(Sample { converged: false, ..self.level });
         }
         let r0 = if warm {
@@ -149,20 +136,14 @@ impl<'a> Search<'a> {
         } else {
             Vector3::zeros()
         };
-        // the rolled level instant, or (only where the roll system was singular) the instant prepared at this
-        // roll: equal field for field
-        let rolled = match &self.base {
-            Some(base) => base.rolled(self.ac, self.cfg, &self.deck, roll),
-            None => self.support.prepare(self.ac, self.cfg, &DeckState { roll_rad: roll, ..self.deck }),
-        };
-        sample_of(self.ac, self.cfg, &rolled, r0)
+        sample_of(&self.at.rolled(roll), r0)
     }
 
     /// The exact margin of `c` at `roll`. Without aerodynamics the slide margin is that of the applied load
     /// alone.
     fn exact_sc(&self, c: Criterion, roll: f64, s: f64, co: f64) -> f64 {
         match (c, &self.sys) {
-            (Criterion::Slide, Some(sys)) => slide_margin(self.cfg, &sys.load(s, co)),
+            (Criterion::Slide, Some(sys)) => slide_margin(self.at.config(), &sys.load(s, co)),
             _ => c.of(&self.sample(roll, s, co, true).margins),
         }
     }
@@ -182,7 +163,8 @@ impl<'a> Search<'a> {
     fn fast(&mut self, c: Criterion, side: usize) -> Result<Option<f64>, ()> {
         let sign = side_sign(side);
         if let (Criterion::Slide, Some(sys)) = (c, &self.sys) {
-            return calm_slide_root(sys, self.cfg.friction_efficiency * self.cfg.friction, sign)
+            let cfg = self.at.config();
+            return calm_slide_root(sys, cfg.friction_efficiency * cfg.friction, sign)
                 .map(|root| root.map(|r| sign * r));
         }
         let model = self.model.as_ref().ok_or(())?;
@@ -222,7 +204,7 @@ impl<'a> Search<'a> {
     /// [`ROOT_TOLERANCE_RAD`], which is then applied (its error is of the order of the square of the last
     /// correction). `err` gathers the model's error at the evaluated points.
     fn calm_liftoff_newton(&self, sys: &RollSystem, model: &Model, sign: f64, x0: f64, err: &mut f64) -> Option<f64> {
-        let gears = self.support.gears.as_slice();
+        let gears = self.at.gears().as_slice();
         let mut x = x0;
         for _ in 0..MAX_NEWTON_STEPS {
             let (s, co) = x.sin_cos();
@@ -320,9 +302,8 @@ impl<'a> Search<'a> {
             Ok(root) => (root, root.map(|r| ((r.abs() / CELL_RAD) as u32).min(MAX_CELLS - 1))),
             Err(()) => {
                 self.fallbacks += u8::from(!by_grid);
-                let (ac, support, cfg, deck) = (self.ac, self.support, self.cfg, self.deck);
-                let (stbd, port) =
-                    &mut **self.grids.get_or_insert_with(|| Box::new(SideGrid::pair(ac, support, cfg, &deck)));
+                let at = self.at;
+                let (stbd, port) = &mut **self.grids.get_or_insert_with(|| Box::new(SideGrid::pair(at)));
                 let grid = if side == 0 { stbd } else { port };
                 let k = grid.first_cell(c, MAX_CELLS, seed);
                 (k.map(|k| grid.refine(c, k)), k)
@@ -349,9 +330,7 @@ impl<'a> Search<'a> {
     /// 60 deg with the sign of the side whose margin is lower there.
     pub(super) fn no_root(&mut self, c: Criterion) -> f64 {
         let (ms, mp) = if c == Criterion::Slide && self.tyres {
-            let at = |roll: f64| {
-                margins_at_with(self.ac, self.support, self.cfg, &DeckState { roll_rad: roll, ..self.deck })
-            };
+            let at = |roll: f64| self.at.rolled(roll).margins();
             (c.of(&at(SEARCH_BOUND_RAD)), c.of(&at(-SEARCH_BOUND_RAD)))
         } else {
             (c.of(&self.bound_margins(0)), c.of(&self.bound_margins(1)))
@@ -360,12 +339,15 @@ impl<'a> Search<'a> {
     }
 }
 
-fn sample_of(ac: &Aircraft, cfg: &Config, p: &PreparedRef, r0: Vector3<f64>) -> Sample {
-    let eq = p.solve_from(r0, if r0 == Vector3::zeros() { ROTATION_TOLERANCE_RAD } else { SEARCH_TOLERANCE_RAD });
-    let margins = margins_with(ac, p.gears, cfg, &eq);
+/// One exact solve of an instant as a [`Sample`], the fixed point started from `r0` (stopped at
+/// [`SEARCH_TOLERANCE_RAD`] when warm-started, else as [`Instant::solve`]).
+fn sample_of(at: &Instant, r0: Vector3<f64>) -> Sample {
+    let eq = at.solve_from(r0, if r0 == Vector3::zeros() { ROTATION_TOLERANCE_RAD } else { SEARCH_TOLERANCE_RAD });
+    let margins = at.margins_of(&eq);
+    let gears = at.gears();
     let mut wheels = [0.0; MAX_GEAR];
-    for (i, w) in wheels[..p.gears.len()].iter_mut().enumerate() {
-        *w = eq.gear_force_n[i].z / p.gears[i].preload_n;
+    for (i, w) in wheels[..gears.len()].iter_mut().enumerate() {
+        *w = eq.gear_force_n[i].z / gears[i].preload_n;
     }
     Sample { margins, wheels, load_n: eq.load_n, rotation: eq.rotation_rad, converged: eq.converged }
 }
