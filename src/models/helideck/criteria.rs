@@ -266,19 +266,19 @@ impl Instant<'_> {
     /// Solves the instant and applies the criteria of MODEL.md section 5: margins, flags, status and the
     /// reported loads (one-sided, redistributed past lift-off, zero when airborne).
     pub fn assess(&self) -> Assessment {
-        self.judge(self.solve())
+        self.judge(&self.solve())
     }
 
     /// The criteria applied to this instant's bilateral solution `eq`.
-    fn judge(&self, eq: Equilibrium) -> Assessment {
+    fn judge(&self, eq: &Equilibrium) -> Assessment {
         let (ac, cfg, gears) = (self.aircraft(), self.config(), self.gears());
-        let margins = self.margins_of(&eq);
+        let margins = self.margins_of(eq);
         let airborne = margins.pressing_n <= 0.0;
         let slide_active = margins.slide <= 0.0;
         let liftoff_active = margins.liftoff <= 0.0;
         let mut tipping = liftoff_active;
         let mut out = Assessment {
-            equilibrium: eq,
+            equilibrium: *eq,
             one_sided: None,
             margins,
             gear_force_n: eq.gear_force_n,
@@ -297,7 +297,7 @@ impl Instant<'_> {
         if eq.gear_count >= 4 {
             // one-sided contact while a stable support remains, every stance on the way checked, the bilateral
             // one included (MODEL.md section 10)
-            let (one_sided, supported) = self.solve_one_sided(&eq);
+            let (one_sided, supported) = self.solve_one_sided(eq);
             let supported = supported && eq.converged;
             if liftoff_active || !supported {
                 tipping = !supported;
@@ -321,7 +321,7 @@ impl Instant<'_> {
                             out.displacement_m = last.displacement_m;
                         }
                         None => {
-                            out.gear_force_n = rigid_forces(ac, gears, &eq);
+                            out.gear_force_n = rigid_forces(ac, gears, eq);
                             out.lashing_tension_n = [0.0; MAX_LASHING];
                             out.rotation_rad = Vector3::zeros();
                             out.displacement_m = Vector3::zeros();
@@ -331,12 +331,12 @@ impl Instant<'_> {
             }
         } else if liftoff_active {
             let wheel = margins.critical_gear;
-            if let Some((roll, onset)) = self.onset_from(wheel, &eq) {
+            if let Some((roll, onset)) = self.onset_from(wheel, eq) {
                 out.onset_roll_rad = Some(roll);
                 out.rotation_rad = onset.rotation_rad;
                 out.displacement_m = onset.displacement_m;
             }
-            out.gear_force_n = redistribute(ac, gears, &eq, wheel);
+            out.gear_force_n = redistribute(ac, gears, eq, wheel);
         }
         out.status = if airborne {
             Status::Airborne

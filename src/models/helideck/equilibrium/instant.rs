@@ -5,7 +5,7 @@
 
 use nalgebra::Vector3;
 
-use crate::models::helideck::aero::{AeroInputs, RotorSet, aero_load};
+use crate::models::helideck::aero::{AeroInputs, RotorSet, RotorState, aero_load};
 use crate::models::helideck::aircraft::Aircraft;
 use crate::models::helideck::conditions::{Config, DeckState};
 use crate::models::helideck::frames::{DeckFrame, STANDARD_GRAVITY};
@@ -98,50 +98,35 @@ pub struct Instant<'a> {
 impl<'a> Instant<'a> {
     /// The instant `deck` of `ac` in `cfg`, with the configuration's support built for it.
     pub fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Instant<'a> {
-        Instant::prepare(ac, cfg, deck, Held::Built(Support::new(ac, cfg)))
+        let (inertial_force_n, inertial_moment_nm, aero, has_air, air_e_mps) = instant_parts(ac, cfg, deck);
+        Instant {
+            ac,
+            cfg,
+            deck: *deck,
+            support: Held::Built(Support::new(ac, cfg)),
+            inertial_force_n,
+            inertial_moment_nm,
+            aero,
+            has_air,
+            air_e_mps,
+        }
     }
 
     /// The instant `deck` on a support built for this configuration ([`Support::new`]`(ac, cfg)`, kept
     /// between instants): equal field for field to [`Instant::new`], borrowing the gear instead of building
     /// it.
     pub fn on(support: &'a Support, ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Instant<'a> {
-        Instant::prepare(ac, cfg, deck, Held::Kept(support))
-    }
-
-    /// Gravity and inertia, the aerodynamic inputs, and whether there is air to iterate on.
-    fn prepare(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState, support: Held<'a>) -> Instant<'a> {
-        let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
-        let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, deck, &frame);
-        let air_e_mps = air_e(deck);
-        let rotor = match cfg.rotor {
-            crate::models::helideck::RotorState::Turning => {
-                RotorSet::Turning { rotor: &ac.turning, thrust_n: deck.rotor_thrust_n }
-            }
-            crate::models::helideck::RotorState::Stopped => {
-                RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad }
-            }
-            crate::models::helideck::RotorState::Folded => RotorSet::Folded { table: &ac.folded },
-        };
-        let aero = AeroInputs {
-            fuselage_side_area_m2: ac.fuselage_side_area_m2,
-            fuselage_drag_area_m2: ac.fuselage_drag_area_m2,
-            fuselage_height_m: ac.fuselage_height_m,
-            fuselage_table: ac.fuselage_table.as_ref(),
-            density_kgpm3: ac.air_density_kgpm3,
-            rotor,
-            air_h_mps: frame.e_to_h * air_e_mps,
-            up_h: frame.up_h(),
-            pitch_rate_radps: deck.pitch_rate_radps,
-        };
+        // (the fields written in place: a support passed by value would be a kilobyte copied)
+        let (inertial_force_n, inertial_moment_nm, aero, has_air, air_e_mps) = instant_parts(ac, cfg, deck);
         Instant {
             ac,
             cfg,
             deck: *deck,
-            support,
+            support: Held::Kept(support),
             inertial_force_n,
             inertial_moment_nm,
             aero,
-            has_air: has_air(cfg, deck),
+            has_air,
             air_e_mps,
         }
     }
@@ -229,6 +214,35 @@ impl<'a> Instant<'a> {
     }
 }
 
+/// The parts of an instant that depend on the deck state: gravity and inertia, the aerodynamic inputs,
+/// whether there is air to iterate on, and the air velocity over the deck in E.
+fn instant_parts<'a>(
+    ac: &'a Aircraft,
+    cfg: &Config,
+    deck: &DeckState,
+) -> (Vector3<f64>, Vector3<f64>, AeroInputs<'a>, bool, Vector3<f64>) {
+    let frame = DeckFrame::new(deck.roll_rad, deck.pitch_rad, cfg.heading_rad);
+    let (inertial_force_n, inertial_moment_nm) = inertial_load(ac, cfg, deck, &frame);
+    let air_e_mps = air_e(deck);
+    let rotor = match cfg.rotor {
+        RotorState::Turning => RotorSet::Turning { rotor: &ac.turning, thrust_n: deck.rotor_thrust_n },
+        RotorState::Stopped => RotorSet::Stopped { table: &ac.stopped, blade_azimuth_rad: cfg.blade_azimuth_rad },
+        RotorState::Folded => RotorSet::Folded { table: &ac.folded },
+    };
+    let aero = AeroInputs {
+        fuselage_side_area_m2: ac.fuselage_side_area_m2,
+        fuselage_drag_area_m2: ac.fuselage_drag_area_m2,
+        fuselage_height_m: ac.fuselage_height_m,
+        fuselage_table: ac.fuselage_table.as_ref(),
+        density_kgpm3: ac.air_density_kgpm3,
+        rotor,
+        air_h_mps: frame.e_to_h * air_e_mps,
+        up_h: frame.up_h(),
+        pitch_rate_radps: deck.pitch_rate_radps,
+    };
+    (inertial_force_n, inertial_moment_nm, aero, has_air(cfg, deck), air_e_mps)
+}
+
 /// Air velocity over the deck in E: `v_E = -V (cos psi_WS, sin psi_WS, 0)` (roll-independent).
 fn air_e(deck: &DeckState) -> Vector3<f64> {
     let (sw, cw) = deck.wind_direction_rad.sin_cos();
@@ -237,6 +251,6 @@ fn air_e(deck: &DeckState) -> Vector3<f64> {
 
 /// Whether an instant has aerodynamic loads to iterate on: wind over the deck, or thrust of a turning rotor.
 pub fn has_air(cfg: &Config, deck: &DeckState) -> bool {
-    let thrust = matches!(cfg.rotor, crate::models::helideck::RotorState::Turning) && deck.rotor_thrust_n != 0.0;
+    let thrust = matches!(cfg.rotor, RotorState::Turning) && deck.rotor_thrust_n != 0.0;
     deck.wind_speed_mps != 0.0 || thrust
 }
