@@ -57,12 +57,12 @@ impl Support {
 }
 
 /// An instant's support: built for it, or borrowed from a cache or from the instant it was rolled from.
-/// Built inline, not boxed: an instant allocates nothing. The solves and the limit search borrow instants
-/// and roll them into new ones (the borrowing variant, a pointer); none is moved by value in a loop.
-#[derive(Debug, Clone, Copy)]
-#[allow(clippy::large_enum_variant)]
+/// A built one is boxed (one allocation by [`Instant::new`]; [`Instant::on`] and [`Instant::rolled`]
+/// allocate nothing), so that an instant stays a few hundred bytes: inline, every instant on the stepping
+/// core's stack would carry a kilobyte and a half whatever its support.
+#[derive(Debug, Clone)]
 enum Held<'a> {
-    Built(Support),
+    Built(Box<Support>),
     Kept(&'a Support),
 }
 
@@ -96,14 +96,15 @@ pub struct Instant<'a> {
 }
 
 impl<'a> Instant<'a> {
-    /// The instant `deck` of `ac` in `cfg`, with the configuration's support built for it.
+    /// The instant `deck` of `ac` in `cfg`, with the configuration's support built for it (boxed: the one
+    /// allocation of an instant).
     pub fn new(ac: &'a Aircraft, cfg: &'a Config, deck: &DeckState) -> Instant<'a> {
         let (inertial_force_n, inertial_moment_nm, aero, has_air, air_e_mps) = instant_parts(ac, cfg, deck);
         Instant {
             ac,
             cfg,
             deck: *deck,
-            support: Held::Built(Support::new(ac, cfg)),
+            support: Held::Built(Box::new(Support::new(ac, cfg))),
             inertial_force_n,
             inertial_moment_nm,
             aero,

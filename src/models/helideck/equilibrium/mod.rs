@@ -86,7 +86,8 @@ pub(crate) fn finite_or_zero(v: Vector3<f64>) -> Vector3<f64> {
     if v.iter().all(|c| c.is_finite()) { v } else { Vector3::zeros() }
 }
 
-/// The 3-wheel equilibrium for one instant; allocates nothing.
+/// The 3-wheel equilibrium for one instant ([`Instant::solve`] of a fresh instant; the solve itself allocates
+/// nothing).
 pub fn solve(ac: &Aircraft, cfg: &Config, deck: &DeckState) -> Equilibrium {
     Instant::new(ac, cfg, deck).solve()
 }
