@@ -7,7 +7,8 @@
 //! target/release/examples/fmu_step_profile calm_on 3000` (cases as in tests/bench/fmu_step.rs: `calm_off`,
 //! `calm_on`, level deck in calm air, `set_roll(0)` + `doStep`; `wind_off`, `wind_on`, 30 kt port beam,
 //! rotor turning, the deck rolling 0.2 sin(0.1 k) rad; `master`, all 12 inputs set, one step, all 20 Real
-//! outputs read, limits off). The library is `target/release/libhelideck_fmu.so` (from `cargo build --release`),
+//! outputs read, limits off; `dyn_off`, `dyn_on`, the dynamic mode (`model.mode = 2`, internal step 0.002 s)
+//! in tests/bench/dynamic.rs's 20 kt wind, the deck rolling as in `wind_*`). The library is `target/release/libhelideck_fmu.so` (from `cargo build --release`),
 //! or the path given as the third argument.
 
 #[path = "../src/tools/fmu.rs"]
@@ -35,9 +36,15 @@ fn main() {
         .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"));
     let limits = case.ends_with("_on");
     let wind = case.starts_with("wind");
+    let dynamic = case.starts_with("dyn");
     assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
     if wind {
         assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[15.4, std::f64::consts::FRAC_PI_2]), fmi2OK);
+    }
+    if dynamic {
+        // tests/bench/dynamic.rs's wind; the deck rolls as in the `wind_*` cases
+        assert_eq!(inst.set_integer(&[vr::MODEL_MODE], &[2]), fmi2OK);
+        assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[10.3, 1.0]), fmi2OK);
     }
     assert_eq!(inst.initialize(), fmi2OK);
     let h = 1.0 / 3.0;
@@ -68,7 +75,7 @@ fn main() {
         }
     } else {
         for k in 0..n {
-            let roll = if wind { 0.2 * (0.1 * k as f64).sin() } else { 0.0 };
+            let roll = if wind || dynamic { 0.2 * (0.1 * k as f64).sin() } else { 0.0 };
             let s = inst.set_real(&[vr::SHIP_ROLL], &[black_box(roll)]).max(inst.do_step(black_box(k as f64 * h), h));
             worst = worst.max(s);
         }
