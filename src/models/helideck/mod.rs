@@ -11,7 +11,7 @@
 //! ```
 //!
 //! The entry object is [`Instant`]: one instant (aircraft, configuration, deck state) prepared once, which
-//! answers its equilibrium, assessment, margins, lift-off onset and limit angles; [`solve`], [`assess`] and
+//! answers its equilibrium, assessment, margins, lift-off onset and limit angles; [`solve()`], [`assess`] and
 //! [`limit_angles`] are one-line conveniences over a fresh one.
 
 pub mod aero;

@@ -3,7 +3,7 @@
 //!
 //! The model room does no I/O: callers read the file and pass its text to [`Aircraft::from_toml_str`].
 //!
-//! - [`file`]: the file schema as written (schema 1 and 2, units, origins) and its validation into an
+//! - [`file`](mod@file): the file schema as written (schema 1 and 2, units, origins) and its validation into an
 //!   [`Aircraft`];
 //! - [`layout`]: the gear and lashing layout (three wheels or contact points, tyres, damping, lashing
 //!   points) and the contact points and lashings a configuration solves on;
@@ -62,7 +62,7 @@ fn err(field: &str, message: impl Into<String>) -> DataError {
     DataError { field: field.to_string(), message: message.into() }
 }
 
-/// Aircraft data in SI units, validated and ready for [`super::solve`].
+/// Aircraft data in SI units, validated and ready for [`super::solve`](fn@super::solve).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Aircraft {
     pub name: String,

@@ -27,7 +27,7 @@ impl DeckEdges {
     /// a 22 m deck, on the centre line of a 14 m wide deck.
     pub const FRIGATE: DeckEdges = DeckEdges { forward_m: 10.0, aft_m: 12.0, port_m: 7.0, starboard_m: 7.0 };
 
-    /// Refuses a distance outside [`EDGE_RANGE_M`] (non-positive ones, NaN).
+    /// Refuses a distance outside [`EDGE_RANGE_M`](super::EDGE_RANGE_M) (non-positive ones, NaN).
     pub fn validate(&self) -> Result<(), InputError> {
         in_bounds(Field::DeckEdgeForward, self.forward_m)?;
         in_bounds(Field::DeckEdgeAft, self.aft_m)?;

@@ -41,7 +41,7 @@ pub struct DynamicState {
     /// Tyres that slipped in any internal step of the last communication step (what `gear.*.slipping` reports).
     pub slipped: Mask,
     /// Tyres on the deck that do not hold in the direction their contact point moves at the last evaluation:
-    /// locked tyres rolling along their axis, castoring tyres moving ([`ROLL_SPEED_MPS`]).
+    /// locked tyres rolling along their axis, castoring tyres moving ([`ROLL_SPEED_MPS`](super::ROLL_SPEED_MPS)).
     pub rolling: Mask,
     /// Gross sliding at the last evaluation (MODEL.md section 9).
     pub gross_slide: bool,

@@ -1,6 +1,6 @@
 //! A configuration's support and one instant prepared on it (MODEL.md sections 3-4): everything about an
 //! instant that does not depend on the helicopter's rotation `r`, prepared once. [`Instant`] is the model's
-//! entry object: its solves are in [`super::solve`], its criteria (assessment, margins, lift-off onset) in
+//! entry object: its solves are in [`super::solve`](mod@super::solve), its criteria (assessment, margins, lift-off onset) in
 //! [`crate::models::helideck::criteria`], its limit angles in [`crate::models::helideck::limits`].
 
 use nalgebra::Vector3;

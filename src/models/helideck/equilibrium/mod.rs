@@ -4,7 +4,7 @@
 //!
 //! Files: [`blocks`] the stiffness blocks of one stance, its linear solve and its stability;
 //! [`instant`] a configuration's support and the instant prepared on it (gravity, inertia, the
-//! aerodynamic inputs): [`Instant`], the model's entry object; [`solve`] the fixed point, lashings going slack and one-sided contact;
+//! aerodynamic inputs): [`Instant`], the model's entry object; [`solve`](mod@solve) the fixed point, lashings going slack and one-sided contact;
 //! [`roll`] the roll-affine system of a calm instant.
 
 use nalgebra::{Vector2, Vector3};

@@ -16,7 +16,7 @@
 //!   finishes to round-off (`calm_slide_root`). The certification is exact up to round-off: no root is
 //!   missed.
 //! - Calm lift-off: Newton's method on the exact lift-off margin (the least wheel load over its share),
-//!   each step one solve of the roll-affine system ([`RollSystem::normal_loads_and_slopes`]: the loads and
+//!   each step one solve of the roll-affine system ([`RollSystem::normal_loads_and_slopes`](super::equilibrium::RollSystem::normal_loads_and_slopes): the loads and
 //!   their analytic derivatives from one inverse), from the model's root. The root is accepted when the next
 //!   correction is under 1e-7 rad, or, after one solve, when Newton's own error estimate for the corrected
 //!   point, `|f''| delta^2 / (2 |f'|)` with `f''` the model's, times 4, is under 2e-9 rad (1e-7 deg) and
@@ -48,9 +48,9 @@
 //! final angles; otherwise starboard. A mirrored condition therefore gives the negated angle except where
 //! the two sides are within 0.01 deg, where both answers are on the starboard side.
 //!
-//! Files: [`search`] the fast path (the model's roots finished on the exact margin and certified),
-//! [`model`] the margins' model fitted through three solves, [`closed_form`] the calm air's exact forms
-//! (the slide quartic, the roll-affine samples), [`grid`] the fallback grid search.
+//! Files: `search.rs` the fast path (the model's roots finished on the exact margin and certified),
+//! `model.rs` the margins' model fitted through three solves, `closed_form.rs` the calm air's exact forms
+//! (the slide quartic, the roll-affine samples), `grid.rs` the fallback grid search.
 
 use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
