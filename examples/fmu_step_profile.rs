@@ -7,12 +7,13 @@
 //! target/release/examples/fmu_step_profile calm_on 3000` (cases as in tests/bench/fmu_step.rs: `calm_off`,
 //! `calm_on`, level deck in calm air, `set_roll(0)` + `doStep`; `wind_off`, `wind_on`, 30 kt port beam,
 //! rotor turning, the deck rolling 0.2 sin(0.1 k) rad; `master`, all 12 inputs set, one step, all 20 Real
-//! outputs read, limits off; `dyn_off`, `dyn_on`, the dynamic mode (`model.mode` = 2, internal step 0.002 s)
-//! in a 20 kt wind with the nine deck-motion inputs set before each step of 1/3 s, as tests/bench/dynamic.rs
-//! (a synthetic beam-sea roll and heave instead of its sea-state-6 record); and two floors: `setget`,
-//! `fmi2SetReal(ship.roll)` + `fmi2GetReal` of one output and no step (the C boundary and the layer's
-//! set and get alone), and `ship`, one `fmi2DoStep` of the shipmotion FMU (256 `sin_cos` a step)). The
-//! library is `target/release/libhelideck_fmu.so` (`libshipmotion_fmu.so` for `ship`; from `cargo build
+//! outputs read, limits off; `dyn_off`, `dyn_on`, the dynamic mode (`model.mode = 2`, internal step 0.002 s)
+//! in tests/bench/dynamic.rs's 20 kt wind, the deck rolling as in `wind_*`; `deck9_off`, `deck9_on`, the
+//! dynamic mode with the nine deck-motion inputs set before each step of 1/3 s, as tests/bench/dynamic.rs
+//! sets them (a synthetic beam-sea roll and heave instead of its sea-state-6 record); and two floors:
+//! `setget`, `fmi2SetReal(ship.roll)` + `fmi2GetReal` of one output and no step (the C boundary and the
+//! layer's set and get alone), and `ship`, one `fmi2DoStep` of the shipmotion FMU (256 `sin_cos` a step)).
+//! The library is `target/release/libhelideck_fmu.so` (`libshipmotion_fmu.so` for `ship`; from `cargo build
 //! --release`), or the path given as the third argument (a build kept from another commit, for a
 //! before-and-after in the same run).
 
@@ -44,7 +45,8 @@ fn main() {
         .unwrap_or_else(|e| panic!("fmi2Instantiate: {e}"));
     let limits = case.ends_with("_on");
     let wind = case.starts_with("wind");
-    let dynamic = case.starts_with("dyn");
+    let nine = case.starts_with("deck9");
+    let dynamic = case.starts_with("dyn") || nine;
     if !ship {
         assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
     }
@@ -52,6 +54,7 @@ fn main() {
         assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[15.4, std::f64::consts::FRAC_PI_2]), fmi2OK);
     }
     if dynamic {
+        // tests/bench/dynamic.rs's wind; the deck rolls as in the `wind_*` cases, or moves in all nine inputs
         assert_eq!(inst.set_integer(&[vr::MODEL_MODE], &[2]), fmi2OK);
         assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[10.3, 1.0]), fmi2OK);
     }
@@ -70,7 +73,7 @@ fn main() {
             worst = worst.max(inst.set_real(&[vr::SHIP_ROLL], &[black_box(roll)])).max(s);
             checksum += out[0];
         }
-    } else if dynamic {
+    } else if nine {
         // a beam sea's roll (10 s period, 5 deg) and heave (0.5 m/s2), the deck motion as the ship-motion
         // inputs carry it: angles, rates and accelerations of the same sinusoids
         let inputs = [
@@ -119,7 +122,7 @@ fn main() {
         }
     } else {
         for k in 0..n {
-            let roll = if wind { 0.2 * (0.1 * k as f64).sin() } else { 0.0 };
+            let roll = if wind || dynamic { 0.2 * (0.1 * k as f64).sin() } else { 0.0 };
             let s = inst.set_real(&[vr::SHIP_ROLL], &[black_box(roll)]).max(inst.do_step(black_box(k as f64 * h), h));
             worst = worst.max(s);
         }

@@ -1,13 +1,13 @@
-//! What a model supplies to the generic FMI 2.0 Co-Simulation layer: its configuration (identifier,
-//! markers, variable table, start values, what it needs from the resources) and its equations
-//! (initialize, step, outputs, the bytes of what its steps remember). The layer (`instance`,
-//! `snapshot`, [`super::exports`]) does everything else the same way for every model: the call-state
+//! What a model supplies to the version-neutral FMI core: its configuration (identifier, markers,
+//! variable table, log categories, start values, what it needs from the resources) and its equations
+//! (initialize, step, outputs, the bytes of what its steps remember). The core (`instance`, `snapshot`)
+//! and a face (FMI 2.0: [`crate::fmi::fmi2::exports`]) do everything else the same way for every model: the call-state
 //! machine, argument and range checks, logging, the panic guard, FMU-state copies and their versioned,
 //! checksummed bytes, and variable access by value reference.
 //!
-//! Two models implement it: [`super::helideck::Helideck`] (the helicopter on its deck) and
-//! [`super::shipmotion::ShipMotion`] (the deck motion generator). The README ("Adding a model") says how
-//! to add a third.
+//! Two models implement it: [`crate::models::helideck::fmu::Helideck`] (the helicopter on its deck) and
+//! [`crate::models::shipmotion::fmu::ShipMotion`] (the deck motion generator). docs/CONTRIBUTING.md
+//! ("Adding a model") says how to add a third.
 
 use std::fmt::Debug;
 
@@ -96,6 +96,9 @@ pub trait FmiModel: Sized + 'static {
     const STATE_VERSION: u32;
     /// Length of [`FmiModel::write_memory`]'s bytes.
     const MEMORY_BYTES: usize;
+    /// The log categories of its model description, `(name, description)` in declaration order; the
+    /// core's four ([`super::log`]) among them.
+    const LOG_CATEGORIES: super::log::Categories;
     /// What the resource digest stands for, in messages: "aircraft data (...)".
     const RESOURCE_WORDS: &'static str;
     /// The largest |time| the model answers for, s (fmi2SetupExperiment's start and every step's end are

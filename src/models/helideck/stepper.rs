@@ -13,11 +13,11 @@ use nalgebra::Vector3;
 use super::aircraft::{Aircraft, DataError};
 use super::codes::Code;
 use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
-use super::criteria::{Assessment, Status, assess_with};
+use super::criteria::{Assessment, Status};
 use super::dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
-use super::equilibrium::Support;
+use super::equilibrium::{Instant, Support};
 use super::gear::Mask;
-use super::limits::{LimitAngles, LimitSeed, limit_angles_with};
+use super::limits::{LimitAngles, LimitSeed};
 
 /// The inputs `ship.differentiateAngles` derives from the angles (and checks at each step).
 const DERIVED: [Field; 4] = [Field::ShipRollRate, Field::ShipPitchRate, Field::ShipRollAccel, Field::ShipPitchAccel];
@@ -496,7 +496,8 @@ impl Stepper {
                 &fresh
             }
         };
-        let assessment = assess_with(&self.aircraft, support, cfg, &deck);
+        let at = Instant::on(support, &self.aircraft, cfg, &deck);
+        let assessment = at.assess();
         let mut dynamic = None;
         let mut tipped_now = false;
         let mut off_deck_now = false;
@@ -509,7 +510,7 @@ impl Stepper {
             if checks == Checks::All {
                 params.validate()?;
             }
-            let plant = Plant::on(&self.aircraft, cfg, support, &deck).with_edges(settings.edges);
+            let plant = Plant::at(&at).with_edges(settings.edges);
             plant.check_step(params.step_s)?;
             let mut state =
                 if memory.dynamic.started { memory.dynamic } else { plant.start(&self.aircraft, cfg, &deck, params) };
@@ -522,8 +523,7 @@ impl Stepper {
             }
             dynamic = Some(plant.report(&self.aircraft, &state));
         }
-        let limits =
-            settings.limits.then(|| limit_angles_with(&self.aircraft, support, cfg, &deck, Some(&self.memory.seed)));
+        let limits = settings.limits.then(|| at.limits(Some(&self.memory.seed)));
         if let Some(l) = &limits {
             memory.seed = l.seed;
         }
