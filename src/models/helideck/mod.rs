@@ -16,6 +16,7 @@
 
 pub mod aero;
 pub mod aircraft;
+pub mod codes;
 pub mod conditions;
 pub mod criteria;
 pub mod dynamic;
@@ -35,11 +36,15 @@ pub use aircraft::{
     MAX_GEAR, MAX_LASHING, NH90_TOML, PointLayout, RESOURCE_FILE_NAME, SH2F_TOML, SH60B_TOML, SHIPPED,
     STABILITY_WARNING_FRACTION, StabilityAxis, StabilityLimit, ThreeWheel, Tyre, Wheel,
 };
-pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, bound};
+pub use codes::{Code, Codes};
+pub use conditions::{BOUNDS, Bound, Config, DeckState, Field, InputError, Kind, Range, SPECS, Spec, bound, in_bounds};
 pub use criteria::{Assessment, MARGIN_FLOOR, Margins, Status, assess};
 pub use dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Energy, Plant, default_step_s};
 pub use equilibrium::{Equilibrium, Instant, Support, solve};
 pub use frames::STANDARD_GRAVITY;
 pub use limits::{Criterion, LimitAngles, LimitSeed, SEARCH_BOUND_RAD, Side, limit_angles};
 pub use slide::SlideCriterion;
-pub use stepper::{AngleHistory, Mode, StepError, StepMemory, StepOutputs, StepResult, StepSettings, Stepper};
+pub use stepper::{
+    AngleHistory, CheckedSettings, Mode, ModeKind, StepError, StepMemory, StepOutputs, StepResult, StepSettings,
+    Stepper,
+};

@@ -3,8 +3,6 @@
 
 use nalgebra::Vector2;
 
-use crate::models::helideck::conditions::{Field, InputError, in_bounds};
-
 /// The landing spot's distances to the flight deck's edges, m, deck axes (the FMU's `deck.edgeForward`,
 /// `deck.edgeAft`, `deck.edgePort`, `deck.edgeStarboard`). The landing spot is the deck point below the
 /// c.g. in its level static state; a wheel's contact point past an edge is off the deck (status 5 in the
@@ -27,13 +25,8 @@ impl DeckEdges {
     /// a 22 m deck, on the centre line of a 14 m wide deck.
     pub const FRIGATE: DeckEdges = DeckEdges { forward_m: 10.0, aft_m: 12.0, port_m: 7.0, starboard_m: 7.0 };
 
-    /// Refuses a distance outside [`EDGE_RANGE_M`](super::EDGE_RANGE_M) (non-positive ones, NaN).
-    pub fn validate(&self) -> Result<(), InputError> {
-        in_bounds(Field::DeckEdgeForward, self.forward_m)?;
-        in_bounds(Field::DeckEdgeAft, self.aft_m)?;
-        in_bounds(Field::DeckEdgePort, self.port_m)?;
-        in_bounds(Field::DeckEdgeStarboard, self.starboard_m)
-    }
+    // `validate` (each distance within [`EDGE_RANGE_M`](super::EDGE_RANGE_M)) is the field declaration's
+    // (super::super::conditions).
 
     /// The distance in the deck plane from a point (H x, y relative to the landing spot, m) to the nearest
     /// edge, m: negative past an edge. The heading `psi` turns H into deck axes (`x_D = Rz(psi) x_H`).

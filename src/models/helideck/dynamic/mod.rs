@@ -49,7 +49,7 @@
 //! [`edges`] the deck's edges.
 
 use super::aircraft::Aircraft;
-use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
+use super::conditions::{Config, DeckState};
 
 pub mod edges;
 pub mod integrator;
@@ -117,13 +117,8 @@ pub struct DynamicParams {
     pub sink_rate_mps: f64,
 }
 
-impl DynamicParams {
-    /// Refuses a step or sink rate outside its declared range ([`super::conditions::BOUNDS`]).
-    pub fn validate(&self) -> Result<(), InputError> {
-        in_bounds(Field::DynamicStepSize, self.step_s)?;
-        in_bounds(Field::SinkRate, self.sink_rate_mps)
-    }
-}
+// `DynamicParams::validate` (the step and sink rate within their declared ranges) is the field
+// declaration's (super::conditions).
 
 impl Default for DynamicParams {
     fn default() -> DynamicParams {
