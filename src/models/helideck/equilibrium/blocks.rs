@@ -92,6 +92,7 @@ impl Blocks {
     /// `G = [[0, 0], [skew(F), 0]]` the destabilising moment of the load as the c.g. shifts; `u` is
     /// eliminated and a 3x3 Schur complement gives `r`:
     /// `(K22 - A21 K11^-1 K12) r = b2 - A21 K11^-1 b1`, `A21 = K12^T + skew(F)`, `u = K11^-1 (b1 - K12 r)`.
+    #[inline]
     pub(super) fn linear(&self, force: &Vector3<f64>, moment: &Vector3<f64>) -> Option<Vector6<f64>> {
         let b1 = self.preload.fixed_rows::<3>(0) + force;
         let b2 = self.preload.fixed_rows::<3>(3) + moment;
