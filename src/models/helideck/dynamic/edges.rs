@@ -26,7 +26,7 @@ impl DeckEdges {
     pub const FRIGATE: DeckEdges = DeckEdges { forward_m: 10.0, aft_m: 12.0, port_m: 7.0, starboard_m: 7.0 };
 
     // `validate` (each distance within [`EDGE_RANGE_M`](super::EDGE_RANGE_M)) is the field declaration's
-    // (crate::models::helideck::conditions).
+    // (super::super::conditions).
 
     /// The distance in the deck plane from a point (H x, y relative to the landing spot, m) to the nearest
     /// edge, m: negative past an edge. The heading `psi` turns H into deck axes (`x_D = Rz(psi) x_H`).
