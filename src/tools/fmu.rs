@@ -20,6 +20,16 @@ use std::sync::Mutex;
 // functions that the FMU's exports are made from.
 helideck::fmi2_functions!(@list [loader]);
 
+/// The `cargo build` arguments that build into the profile folder `target/<profile>` this program (or test)
+/// runs from: none for `debug`, `--release`, else `--profile <profile>`.
+pub fn profile_args(profile: &str) -> Vec<String> {
+    match profile {
+        "debug" => Vec::new(),
+        "release" => vec!["--release".to_string()],
+        other => vec!["--profile".to_string(), other.to_string()],
+    }
+}
+
 /// A loaded FMU binary. Never unloaded: a Rust cdylib registers thread-local destructors, and
 /// unloading it while threads live is unsafe.
 pub struct Library {

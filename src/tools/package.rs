@@ -118,15 +118,7 @@ pub fn build_fmu_binaries() -> Result<(), ToolError> {
     let profile = exe.parent().and_then(Path::file_name).and_then(|p| p.to_str()).unwrap_or("release").to_string();
     let mut cmd = std::process::Command::new(cargo);
     cmd.arg("build").current_dir(manifest);
-    match profile.as_str() {
-        "debug" => {}
-        "release" => {
-            cmd.arg("--release");
-        }
-        other => {
-            cmd.args(["--profile", other]);
-        }
-    }
+    cmd.args(super::fmu::profile_args(&profile));
     for id in [MODEL_IDENTIFIER, shipmotion::MODEL_IDENTIFIER] {
         cmd.args(["-p", &fmu_member(id).0]);
     }

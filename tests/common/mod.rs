@@ -129,15 +129,7 @@ pub fn fmu_binary(identifier: &str) -> PathBuf {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.args(["build", "-p", &format!("{identifier}-fmu"), "--target-dir"]).arg(target);
-    match profile.as_str() {
-        "debug" => {}
-        "release" => {
-            cmd.arg("--release");
-        }
-        other => {
-            cmd.args(["--profile", other]);
-        }
-    }
+    cmd.args(fmu::profile_args(&profile));
     let out = cmd.current_dir(env!("CARGO_MANIFEST_DIR")).output().expect("run cargo build");
     assert!(out.status.success(), "cargo build -p {identifier}-fmu: {}", String::from_utf8_lossy(&out.stderr));
     profile_dir.join(format!("lib{identifier}_fmu.so"))
