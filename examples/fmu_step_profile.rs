@@ -20,6 +20,8 @@
 mod fmu;
 
 use helideck::fmi::fmi2::types::fmi2OK;
+use helideck::models::helideck::Field;
+use helideck::models::helideck::fmu::binding::variable;
 use helideck::models::helideck::fmu::variables::{Causality, VARIABLES, VarType, vr};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -73,17 +75,8 @@ fn main() {
     } else if dynamic {
         // a beam sea's roll (10 s period, 5 deg) and heave (0.5 m/s2), the deck motion as the ship-motion
         // inputs carry it: angles, rates and accelerations of the same sinusoids
-        let inputs = [
-            vr::SHIP_ROLL,
-            vr::SHIP_PITCH,
-            vr::SHIP_ROLL_RATE,
-            vr::SHIP_PITCH_RATE,
-            vr::SHIP_ROLL_ACCEL,
-            vr::SHIP_PITCH_ACCEL,
-            vr::SHIP_ACCEL_X,
-            vr::SHIP_ACCEL_Y,
-            vr::SHIP_ACCEL_Z,
-        ];
+        // the model's deck-motion fields in DeckState's order, by their FMU variables
+        let inputs = Field::DECK_MOTION.map(|f| variable(f).vr);
         let w = std::f64::consts::TAU / 10.0;
         for k in 0..n {
             let t = k as f64 * h;
