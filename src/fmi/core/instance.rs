@@ -16,6 +16,7 @@ use super::log::Logger;
 use super::model::{FmiModel, TableVariable, ValueArrays};
 use super::state::{CallState, Words};
 use super::status::Status;
+use super::step::{StepEnd, StepWatch};
 use super::variable::{Causality, SetPhase, VarType};
 
 /// Everything that determines the instance's future answers besides the model's memory: an FMU state
@@ -255,8 +256,13 @@ impl<M: FmiModel> Instance<M> {
         let memory = self.model.memory();
         self.spare = self.core.values;
         self.model.evaluate(&mut self.spare, end, step)?;
-        // No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and
-        // this holds it to that before anything is committed.
+        self.check_outputs(memory)
+    }
+
+    /// No NaN ever reaches the importer: the model promises finite outputs for finite inputs, and this
+    /// holds it to that before anything is committed (the model's `memory` before the step is put back on
+    /// a refusal).
+    fn check_outputs(&mut self, memory: M::Memory) -> Result<(), String> {
         let real = self.spare.real();
         if let Some(bad) = self.model.variables().iter().find(|v| v.ty == VarType::Real && !real[v.slot].is_finite()) {
             let text = format!(
@@ -271,6 +277,40 @@ impl<M: FmiModel> Instance<M> {
 
     /// fmi2DoStep(t, h): t must continue the last step (a few ulps of drift accepted).
     pub fn do_step(&mut self, t: f64, h: f64) -> Answer {
+        let end = self.check_step(t, h)?;
+        let before = M::event_code(&self.core.values);
+        self.evaluate(end, Some(h))?;
+        self.commit_step(t, h, end, before);
+        OK
+    }
+
+    /// fmi3DoStep(t, h) with what the importer allows ([`StepWatch`]): the step may end before `t + h`
+    /// (at an event the model locates, or where the importer's intermediate update asks); the next step
+    /// then starts where it ended. The same checks, outputs and logging as [`Instance::do_step`], which it
+    /// equals bit for bit when the step runs to its end.
+    pub fn do_step_watched(&mut self, t: f64, h: f64, watch: &mut dyn StepWatch) -> Result<(Status, StepEnd), String> {
+        let full_end = self.check_step(t, h)?;
+        let before = M::event_code(&self.core.values);
+        let discrete = M::discrete_code(&self.core.values);
+        let memory = self.model.memory();
+        self.spare = self.core.values;
+        let taken = self.model.evaluate_watched(&mut self.spare, t, h, watch)?;
+        if !(taken > 0.0 && taken <= h) {
+            self.model.set_memory(memory);
+            return Err(format!(
+                "internal fault: the model took {taken} s of a step of {h} s; the step is refused and the previous outputs kept"
+            ));
+        }
+        self.check_outputs(memory)?;
+        let early = taken < h;
+        let end = if early { t + taken } else { full_end };
+        self.commit_step(t, taken, end, before);
+        let event = M::discrete_code(&self.core.values) != discrete;
+        Ok((Status::Ok, StepEnd { end, early, event }))
+    }
+
+    /// The checks every step makes before it runs; the step's end `t + h`.
+    fn check_step(&self, t: f64, h: f64) -> Result<f64, String> {
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("communicationStepSize = {h} must be finite and > 0"));
         }
@@ -296,8 +336,11 @@ impl<M: FmiModel> Instance<M> {
         if end.abs() > M::MAX_TIME_S {
             return Err(format!("t + h = {} s is beyond this FMU's time range +-{} s", end.show(), M::MAX_TIME_S));
         }
-        let before = M::event_code(&self.core.values);
-        self.evaluate(end, Some(h))?;
+        Ok(end)
+    }
+
+    /// Commits the evaluated step (t, h) ending at `end`, and logs its event.
+    fn commit_step(&mut self, t: f64, h: f64, end: f64, before: i32) {
         self.core.values = self.spare;
         self.core.last_step = Some((t, h));
         self.core.time = end;
@@ -310,7 +353,6 @@ impl<M: FmiModel> Instance<M> {
                 self.log.warning(&w);
             }
         }
-        OK
     }
 
     // ---------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 //! - [`log`]: the importer's logger, over the log categories the model declares.
 //! - [`uri`]: the resource location as a file URI.
 //! - [`status`]: the status every call answers with.
+//! - [`step`]: how a step may end early (events, the importer's intermediate updates).
 
 pub mod instance;
 pub mod log;
@@ -16,6 +17,7 @@ pub mod model;
 pub mod snapshot;
 pub mod state;
 pub mod status;
+pub mod step;
 pub mod uri;
 pub mod variable;
 

@@ -144,6 +144,27 @@ pub trait FmiModel: Sized + 'static {
     /// `end`, `None` before the first step (Initialization Mode, at `end` = the start time). Only outputs
     /// are written; on a refusal the copy is dropped.
     fn evaluate(&mut self, values: &mut Self::Values, end: f64, step: Option<f64>) -> Result<(), String>;
+    /// A step that may end before `t + h` ([`super::step`]): at the first event the model locates inside
+    /// it, when `watch` allows an early return, or where the importer's intermediate update asks. Returns
+    /// the part of `h` taken (`h` for the whole step; else [`super::step::taken`] of the time the step
+    /// ended at), the outputs at that time in `values`. By default the whole step ([`FmiModel::evaluate`]):
+    /// events then fall on the step's end.
+    fn evaluate_watched(
+        &mut self,
+        values: &mut Self::Values,
+        t: f64,
+        h: f64,
+        _watch: &mut dyn super::step::StepWatch,
+    ) -> Result<f64, String> {
+        self.evaluate(values, t + h, Some(h)).map(|()| h)
+    }
+    /// The model's discrete state, as a code that changes exactly when an event happens (FMI 3.0
+    /// `eventHandlingNeeded`); by default [`FmiModel::event_code`].
+    fn discrete_code(values: &Self::Values) -> u64 {
+        Self::event_code(values) as u32 as u64
+    }
+    /// Whether the model may end a step early at an event it locates (FMI 3.0 `mightReturnEarlyFromDoStep`).
+    const RETURNS_EARLY: bool = false;
     /// A code that changes when something worth an event happens in a step (0 when nothing does), and the
     /// event's text.
     fn event_code(values: &Self::Values) -> i32;

@@ -1,5 +1,5 @@
 //! An instance's state in the life cycle every FMI version's Co-Simulation shares: instantiated, in
-//! initialization, stepping, terminated, or in error. A face adds its own rules of which function may be
+//! initialization, stepping, terminated, or in error (and FMI 3.0's Event Mode). A face adds its own rules of which function may be
 //! called in which state (FMI 2.0: [`crate::fmi::fmi2::calls`]) and names the states in its standard's
 //! words ([`Words`]).
 
@@ -15,16 +15,19 @@ pub enum CallState {
     /// committed, so the instance stays consistent): only getters, the FMU-state functions, reset, the
     /// logging switch and freeing remain (FMI 2.0.4 section 2.1.3).
     Error,
+    /// FMI 3.0 Event Mode (a face without events never enters it).
+    Event,
 }
 
 impl CallState {
     /// Every state, in code order.
-    pub const ALL: [CallState; 5] = [
+    pub const ALL: [CallState; 6] = [
         CallState::Instantiated,
         CallState::Initialization,
         CallState::Stepping,
         CallState::Terminated,
         CallState::Error,
+        CallState::Event,
     ];
 
     /// Code in a serialized FMU state (1-based; the same for every face).
@@ -44,7 +47,7 @@ pub struct Words {
     /// "fmi2": a function is named `{prefix}{Name}` ("fmi2DoStep").
     pub prefix: &'static str,
     /// The name of each state of [`CallState::ALL`], in that order.
-    pub states: [&'static str; 5],
+    pub states: [&'static str; 6],
     /// The names of the Real, Integer, Boolean and String types ("Real", or FMI 3.0's "Float64").
     pub types: [&'static str; 4],
 }
@@ -69,6 +72,6 @@ mod tests {
             assert_eq!(CallState::from_code(s.code()), Some(s));
         }
         assert_eq!(CallState::from_code(0), None);
-        assert_eq!(CallState::from_code(6), None);
+        assert_eq!(CallState::from_code(7), None);
     }
 }

@@ -30,7 +30,14 @@ const READABLE: u16 = INITIALIZATION_MODE | STEP_COMPLETE | STEP_FAILED | STEP_C
 /// FMI 2.0's words for the core's messages.
 pub static WORDS: Words = Words {
     prefix: "fmi2",
-    states: ["Instantiated", "Initialization Mode", "Step Complete", "Terminated", "Error"],
+    states: [
+        "Instantiated",
+        "Initialization Mode",
+        "Step Complete",
+        "Terminated",
+        "Error",
+        "Event Mode (FMI 3.0 only)",
+    ],
     types: ["Real", "Integer", "Boolean", "String"],
 };
 
@@ -41,6 +48,8 @@ fn bit(state: CallState) -> u16 {
         CallState::Stepping => STEP_COMPLETE,
         CallState::Terminated => TERMINATED,
         CallState::Error => ERROR,
+        // never entered through this face
+        CallState::Event => 0,
     }
 }
 
