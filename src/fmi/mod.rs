@@ -7,8 +7,11 @@
 //! - [`fmi2`]: the FMI 2.0 Co-Simulation face over the core: the C types of the headers, the one list of
 //!   the 34 functions with their call-state rules, and the exports ([`crate::export_fmi2`] exports them
 //!   unmangled for one model from a cdylib, `src/fmus/<model>`).
+//! - [`fmi3`]: the FMI 3.0 Co-Simulation face over the same core; its model description is written from
+//!   the same variable table as FMI 2's ([`fmi3::description`]).
 
 pub mod core;
 pub mod fmi2;
+pub mod fmi3;
 
 pub use core::model::{FmiModel, Slots, TableVariable, ValueArrays};

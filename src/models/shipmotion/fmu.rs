@@ -29,6 +29,7 @@ use crate::fmi::core::instance::{Scalar, fnv1a};
 use crate::fmi::core::log::Logger;
 use crate::fmi::core::model::{FmiModel, Slots, TableVariable};
 use crate::fmi::core::variable::{Causality, VarType, lookup_in, vr_index};
+use crate::fmi::fmi3::description::Capabilities3;
 
 // The generated table holds the XML's literals (pi/2 among them).
 #[allow(clippy::approx_constant, dead_code)]
@@ -43,6 +44,24 @@ pub use generated::{
 /// The model description shipped in the FMU, byte for byte the file the table was generated from.
 pub const MODEL_DESCRIPTION_XML: &str =
     include_str!(concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/shipmotion.xml"));
+
+/// What shipmotion's FMI 3.0 steps do: a sampled record has no events, so a step never returns early and
+/// calls no intermediate update; it accepts Event Mode (FMI 3.0 section 4.3.1: `hasEventMode` declares that
+/// the importer may use it, so a master that runs its system with `eventModeUsed` keeps this FMU in step
+/// with one that has events) and never asks for it (`eventHandlingNeeded` stays false).
+pub const CAPABILITIES_FMI3: Capabilities3 = Capabilities3 {
+    has_event_mode: true,
+    might_return_early_from_do_step: false,
+    can_return_early_after_intermediate_update: false,
+    provides_intermediate_update: false,
+};
+
+/// The FMI 3.0 model description: [`MODEL_DESCRIPTION_XML`]'s header and the same rows ([`VARIABLES`]), in
+/// FMI 3.0's words ([`crate::fmi::fmi3::description`]).
+pub fn model_description_fmi3_xml() -> String {
+    crate::fmi::fmi3::description::model_description_xml(MODEL_DESCRIPTION_XML, &VARIABLES, CAPABILITIES_FMI3)
+        .expect("modelDescription/shipmotion.xml has an FMI 3.0 twin")
+}
 
 /// Every variable's value, by type and slot.
 pub type ShipValues = Slots<N_REAL, N_INTEGER, N_BOOLEAN>;

@@ -4,10 +4,14 @@
 //! aircraft's name), GUID and description, and for any aircraft but the built-in SH-2F a header comment
 //! of its own; ModelVariables and ModelStructure are written from the table. For the built-in SH-2F the
 //! result is the committed file byte for byte (tests/fmu_aircraft.rs).
+//!
+//! [`model_description_fmi3_xml`] writes the FMI 3.0 twin from the same table and this text's header, with
+//! helideck's FMI 3.0 capabilities ([`CAPABILITIES_FMI3`]).
 
 use super::AIRCRAFT_RESOURCE;
 use super::table::{Table, TableVariable};
 use super::variables::{Causality, GUID, Initial, MODEL_DESCRIPTION_XML, Value, VarType};
+use crate::fmi::fmi3::description::Capabilities3;
 
 /// An XML attribute value: `&`, `<` and `"` escaped.
 fn attr(s: &str) -> String {
@@ -139,4 +143,26 @@ pub fn model_description_xml(table: &Table) -> String {
     s.push_str("</fmiModelDescription>\n");
     debug_assert!(table.variables.iter().all(|v| v.ty != VarType::String));
     s
+}
+
+/// What helideck's FMI 3.0 steps do: in the dynamic mode (`model.mode = 2`) a step locates the events
+/// inside it (a change of `slide.active`, `liftoff.active` or `status`, or a lashing breaking) and may
+/// return early there; it calls the intermediate update callback and ends where the importer asks; it
+/// accepts Event Mode and asks for it (`eventHandlingNeeded`) when a flag changed.
+pub const CAPABILITIES_FMI3: Capabilities3 = Capabilities3 {
+    has_event_mode: true,
+    might_return_early_from_do_step: true,
+    can_return_early_after_intermediate_update: true,
+    provides_intermediate_update: true,
+};
+
+/// The FMI 3.0 model description of the FMU whose variables are `table`: the FMI 2.0 one's header and
+/// the same rows, in FMI 3.0's words ([`crate::fmi::fmi3::description`]).
+pub fn model_description_fmi3_xml(table: &Table) -> String {
+    crate::fmi::fmi3::description::model_description_xml(
+        &model_description_xml(table),
+        &table.variables,
+        CAPABILITIES_FMI3,
+    )
+    .expect("the FMI 2.0 writer's description has an FMI 3.0 twin")
 }

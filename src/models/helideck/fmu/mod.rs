@@ -13,7 +13,7 @@ pub mod description;
 pub mod table;
 pub mod variables;
 
-pub use description::model_description_xml;
+pub use description::{CAPABILITIES_FMI3, model_description_fmi3_xml, model_description_xml};
 pub use table::{Table, TableVariable, guid_for};
 pub use variables::{GUID, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, VARIABLES};
 
