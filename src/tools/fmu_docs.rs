@@ -245,7 +245,7 @@ fn platform_html(glibc: Option<&str>, win64: bool) -> String {
 }
 
 /// A documentation page: the common head and style, a title and the body.
-fn page(title: &str, body: &str) -> String {
+pub fn page(title: &str, body: &str) -> String {
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{title}</title>

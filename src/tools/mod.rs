@@ -6,6 +6,7 @@ pub mod default_run;
 pub mod dynamic_plot;
 pub mod envelope;
 pub mod fields;
+pub mod fmi3_docs;
 pub mod fmu;
 pub mod fmu_docs;
 pub mod history_plot;

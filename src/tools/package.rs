@@ -24,18 +24,37 @@
 //! with `--ship-win64 FILE`, and `documentation/index.html`) and `target/ssp/helideck-frigate.ssp`
 //! ([`super::ssp`]: SystemStructure.ssd and both FMUs); with `--aircraft FILE`, `target/ssp/<file
 //! stem>-frigate.ssp` holding `<file stem>.fmu`, its connectors that aircraft's.
+//!
+//! Beside every FMI 2.0 FMU it writes its FMI 3.0 twin ([`fmi3_path`]: `<stem>-fmi3.fmu` beside
+//! `<stem>.fmu`, so `target/fmu/helideck-fmi3.fmu`, `target/fmu/shipmotion-fmi3.fmu`, with `--aircraft FILE`
+//! `target/fmu/<file stem>-fmi3.fmu`, with `--out PATH` `<PATH stem>-fmi3.fmu` in PATH's folder), FMI 3.0
+//! section 2.5's layout:
+//!
+//! - `modelDescription.xml`: the FMI 3.0 model description written from the same table and the FMI 2.0
+//!   one's header (`helideck::fmi::fmi3::description`);
+//! - `binaries/x86_64-linux/<id>.so` and, with `--win64` / `--ship-win64`, `binaries/x86_64-windows/<id>.dll`:
+//!   the same files as the FMI 2.0 FMU's `binaries/linux64` and `binaries/win64` (one binary exports both
+//!   faces);
+//! - `resources/` as the FMI 2.0 FMU's;
+//! - `documentation/index.html`: the FMI 3.0 semantics ([`super::fmi3_docs`]), and `documentation/fmi2.html`,
+//!   the FMI 2.0 FMU's index.html unchanged.
+//!
+//! All archives of a run are written together or none. The SSP holds the FMI 2.0 FMUs only (libcosim, its
+//! importer here, has no FMI 3.0).
 
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
 
 use helideck::models::helideck::SH2F_TOML;
 use helideck::models::helideck::fmu::{
-    AIRCRAFT_RESOURCE, DEFAULT_RESOURCE, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, Table,
+    AIRCRAFT_RESOURCE, CAPABILITIES_FMI3, DEFAULT_RESOURCE, MODEL_DESCRIPTION_XML, MODEL_IDENTIFIER, Table,
+    model_description_fmi3_xml,
 };
 use helideck::models::shipmotion::fmu as shipmotion;
 use zip::write::SimpleFileOptions;
 
 use super::ToolError;
+use super::fmi3_docs;
 use super::fmu_docs;
 use super::output::{self, Format, Target, outln};
 use super::ssp;
@@ -156,6 +175,8 @@ pub fn locate_fmu_binary(identifier: &str) -> Result<PathBuf, ToolError> {
 /// variable table the documentation lists.
 pub struct Content {
     pub model_description: String,
+    /// The FMI 3.0 FMU's model description (from the same table).
+    pub model_description_fmi3: String,
     /// File name in `resources/`.
     pub resource: &'static str,
     pub aircraft_file: String,
@@ -167,6 +188,7 @@ impl Content {
     pub fn sh2f() -> Content {
         Content {
             model_description: MODEL_DESCRIPTION_XML.to_string(),
+            model_description_fmi3: model_description_fmi3_xml(&Table::sh2f()),
             resource: DEFAULT_RESOURCE,
             aircraft_file: SH2F_TOML.to_string(),
             table: Table::sh2f(),
@@ -183,6 +205,7 @@ impl Content {
         let table = Table::new(&ac, text.as_bytes());
         Ok(Content {
             model_description: helideck::models::helideck::fmu::model_description_xml(&table),
+            model_description_fmi3: model_description_fmi3_xml(&table),
             resource: AIRCRAFT_RESOURCE,
             aircraft_file: text,
             table,
@@ -219,22 +242,59 @@ pub fn run(args: &Args) -> Result<(), ToolError> {
         None => default_path(fmu_dir().join(format!("{stem}.fmu")))?,
     };
     let helo = fmu_archive(&library, args.win64.as_deref(), &content)?;
-    let mut archives = vec![(if args.out.is_some() { "--out" } else { "package" }, out, helo)];
+    let helo3 = fmu3_archive(&library, args.win64.as_deref(), &content)?;
+    let option = if args.out.is_some() { "--out" } else { "package" };
+    let out3 = fmi3_path(&out);
+    let mut binaries = vec![library.clone()];
+    let mut system_archives = Vec::new();
     if system {
         let ship_library = locate_shipmotion()?;
         let ship = shipmotion_archive(&ship_library, args.ship_win64.as_deref())?;
-        let ssp = ssp_archive(&archives[0].2, &ship, &content.table, &stem)?;
-        archives.push(("package", fmu_dir().join(format!("{}.fmu", shipmotion::MODEL_IDENTIFIER)), ship));
-        archives.push(("package", default_path(target_dir().join("ssp").join(format!("{stem}-frigate.ssp")))?, ssp));
+        let ship3 = shipmotion3_archive(&ship_library, args.ship_win64.as_deref())?;
+        let ssp = ssp_archive(&helo, &ship, &content.table, &stem)?;
+        let ship_out = fmu_dir().join(format!("{}.fmu", shipmotion::MODEL_IDENTIFIER));
+        system_archives.push(("package", fmi3_path(&ship_out), ship3));
+        system_archives.insert(0, ("package", ship_out, ship));
+        system_archives.push((
+            "package",
+            default_path(target_dir().join("ssp").join(format!("{stem}-frigate.ssp")))?,
+            ssp,
+        ));
+        binaries.push(ship_library);
     }
+    let mut archives = vec![(option, out, helo), (option, out3, helo3)];
+    archives.extend(system_archives);
     write_all(&archives)?;
     for (_, path, _) in &archives {
         outln!("wrote {}", path.display())?;
+    }
+    for lib in &binaries {
+        if !exports_fmi3(lib) {
+            outln!(
+                "note: {} exports no fmi3InstantiateCoSimulation: its -fmi3.fmu is written but no FMI 3.0 importer can instantiate it (build the FMI 3.0 face)",
+                lib.display()
+            )?;
+        }
     }
     if args.win64.is_none() {
         outln!("{WIN64_HINT}")?;
     }
     Ok(())
+}
+
+/// The FMI 3.0 twin of the FMI 2.0 FMU at `fmu2`: `<stem>-fmi3.<extension>` in the same folder (`.fmu`
+/// when `fmu2` has no extension): `target/fmu/helideck.fmu` -> `target/fmu/helideck-fmi3.fmu`.
+pub fn fmi3_path(fmu2: &Path) -> PathBuf {
+    let stem = fmu2.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| MODEL_IDENTIFIER.into());
+    let ext = fmu2.extension().map(|e| e.to_string_lossy().into_owned()).unwrap_or_else(|| "fmu".into());
+    fmu2.with_file_name(format!("{stem}-fmi3.{ext}"))
+}
+
+/// Whether a binary names `fmi3InstantiateCoSimulation` (its dynamic symbol table does when it exports the
+/// FMI 3.0 face).
+fn exports_fmi3(library: &Path) -> bool {
+    const NAME: &[u8] = b"fmi3InstantiateCoSimulation";
+    std::fs::read(library).is_ok_and(|b| b.windows(NAME.len()).any(|w| w == NAME))
 }
 
 /// `path`, a default output path under target/, with its folder made (a folder given with `--out` must
@@ -293,7 +353,27 @@ fn read_dll(option: &str, path: &Path) -> Result<Vec<u8>, ToolError> {
 pub fn shipmotion_archive(library: &Path, win64: Option<&Path>) -> Result<Vec<u8>, ToolError> {
     let doc = fmu_docs::shipmotion_index_html;
     let win64 = win64.map(|p| ("--ship-win64", p));
-    fmu_zip(shipmotion::MODEL_IDENTIFIER, shipmotion::MODEL_DESCRIPTION_XML, library, win64, None, doc)
+    let doc = |glibc: Option<&str>, win64: bool| vec![("index.html".to_string(), doc(glibc, win64))];
+    fmu_zip(Fmi::V2, shipmotion::MODEL_IDENTIFIER, shipmotion::MODEL_DESCRIPTION_XML, library, win64, None, doc)
+}
+
+/// The shipmotion FMU's FMI 3.0 twin: its FMI 3.0 model description, the same binaries, the FMI 3.0
+/// documentation and the FMI 2.0 one beside it.
+pub fn shipmotion3_archive(library: &Path, win64: Option<&Path>) -> Result<Vec<u8>, ToolError> {
+    let id = shipmotion::MODEL_IDENTIFIER;
+    let doc = |glibc: Option<&str>, win64: bool| {
+        let caps = shipmotion::CAPABILITIES_FMI3;
+        let name = shipmotion::MODEL_IDENTIFIER; // its modelName too
+        vec![
+            (
+                "index.html".to_string(),
+                fmi3_docs::index_html(fmi3_docs::Model::Shipmotion, id, name, shipmotion::GUID, caps, glibc, win64),
+            ),
+            (fmi3_docs::FMI2_PAGE.to_string(), fmu_docs::shipmotion_index_html(glibc, win64)),
+        ]
+    };
+    let win64 = win64.map(|p| ("--ship-win64", p));
+    fmu_zip(Fmi::V3, id, &shipmotion::model_description_fmi3_xml(), library, win64, None, doc)
 }
 
 /// The SSP archive: SystemStructure.ssd for `helo_table` and the two FMUs under resources/, the helicopter's
@@ -316,37 +396,80 @@ pub fn package(library: &Path, out: &Path) -> Result<(), ToolError> {
 /// The helideck FMU archive of `content`: the linux64 binary `library`, and the win64 one when given.
 pub fn fmu_archive(library: &Path, win64: Option<&Path>, content: &Content) -> Result<Vec<u8>, ToolError> {
     let resource = (format!("resources/{}", content.resource), content.aircraft_file.as_bytes());
-    let doc =
-        |glibc: Option<&str>, win64: bool| fmu_docs::index_html_for(&content.table, content.resource, glibc, win64);
+    let doc = |glibc: Option<&str>, win64: bool| {
+        vec![("index.html".to_string(), fmu_docs::index_html_for(&content.table, content.resource, glibc, win64))]
+    };
     let win64 = win64.map(|p| ("--win64", p));
-    fmu_zip(MODEL_IDENTIFIER, &content.model_description, library, win64, Some(resource), doc)
+    fmu_zip(Fmi::V2, MODEL_IDENTIFIER, &content.model_description, library, win64, Some(resource), doc)
 }
 
-/// An FMU archive (FMI 2.0 section 2.4) of model `id`: `model_description`, the linux64 binary `library`
-/// and the win64 DLL (given with its option) as binaries/<platform>/<id>, the resource file, and
-/// documentation/index.html, which `doc` writes from the binary's glibc requirement and whether win64 ships.
+/// The FMI 3.0 twin of the helideck FMU archive of `content`: its FMI 3.0 model description, the same
+/// binaries and resource file, the FMI 3.0 documentation and the FMI 2.0 one beside it.
+pub fn fmu3_archive(library: &Path, win64: Option<&Path>, content: &Content) -> Result<Vec<u8>, ToolError> {
+    let resource = (format!("resources/{}", content.resource), content.aircraft_file.as_bytes());
+    let doc = |glibc: Option<&str>, win64: bool| {
+        let t = &content.table;
+        let model = fmi3_docs::Model::Helideck;
+        vec![
+            (
+                "index.html".to_string(),
+                fmi3_docs::index_html(model, MODEL_IDENTIFIER, &t.model_name, &t.guid, CAPABILITIES_FMI3, glibc, win64),
+            ),
+            (fmi3_docs::FMI2_PAGE.to_string(), fmu_docs::index_html_for(t, content.resource, glibc, win64)),
+        ]
+    };
+    let win64 = win64.map(|p| ("--win64", p));
+    fmu_zip(Fmi::V3, MODEL_IDENTIFIER, &content.model_description_fmi3, library, win64, Some(resource), doc)
+}
+
+/// The FMI version of an archive, for its binaries' folders.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fmi {
+    V2,
+    V3,
+}
+
+impl Fmi {
+    /// The folders under `binaries/` of Linux and Windows x86_64: FMI 2.0's `linux64` and `win64` (section
+    /// 2.4), FMI 3.0's platform tuples `x86_64-linux` and `x86_64-windows` (section 2.5.1.1).
+    pub fn platforms(self) -> (&'static str, &'static str) {
+        match self {
+            Fmi::V2 => ("linux64", "win64"),
+            Fmi::V3 => ("x86_64-linux", "x86_64-windows"),
+        }
+    }
+}
+
+/// An FMU archive (FMI 2.0 section 2.4, FMI 3.0 section 2.5) of model `id`: `model_description`, the
+/// Linux binary `library` and the Windows DLL (given with its option) as binaries/<platform>/<id> in
+/// `fmi`'s folders, the resource file, and the documentation/ pages (index.html first), which `doc`
+/// writes from the binary's glibc requirement and whether the DLL ships.
 fn fmu_zip(
+    fmi: Fmi,
     id: &str,
     model_description: &str,
     library: &Path,
     win64: Option<(&str, &Path)>,
     resource: Option<(String, &[u8])>,
-    doc: impl FnOnce(Option<&str>, bool) -> String,
+    doc: impl FnOnce(Option<&str>, bool) -> Vec<(String, String)>,
 ) -> Result<Vec<u8>, ToolError> {
+    let (linux, windows) = fmi.platforms();
     let binary = read_elf(library)?;
     let dll = win64.map(|(option, p)| read_dll(option, p)).transpose()?;
-    let html = doc(glibc_requirement(&binary).as_deref(), dll.is_some());
+    let pages = doc(glibc_requirement(&binary).as_deref(), dll.is_some());
     let mut entries = vec![
         ("modelDescription.xml".to_string(), model_description.as_bytes(), false),
-        (format!("binaries/linux64/{id}.so"), &binary[..], true),
+        (format!("binaries/{linux}/{id}.so"), &binary[..], true),
     ];
     if let Some(dll) = &dll {
-        entries.push((format!("binaries/win64/{id}.dll"), dll, true));
+        entries.push((format!("binaries/{windows}/{id}.dll"), dll, true));
     }
     if let Some((name, bytes)) = resource {
         entries.push((name, bytes, false));
     }
-    entries.push(("documentation/index.html".into(), html.as_bytes(), false));
+    for (name, html) in &pages {
+        entries.push((format!("documentation/{name}"), html.as_bytes(), false));
+    }
     zip_archive(&entries)
 }
 
