@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The FMUs with a win64 binary beside linux64, built on Debian 12 (x86_64):
 #   bash build/win64.sh            # cross-builds shipmotion.dll and helideck.dll, then packages
-#                                  # target/fmu/helideck.fmu and target/fmu/shipmotion.fmu with both platforms
+#                                  # target/fmu/helideck.fmu and target/fmu/shipmotion.fmu with both platforms,
+#                                  # their FMI 3.0 twins *-fmi3.fmu with the same DLLs (binaries/x86_64-windows)
 #                                  # and target/ssp/helideck-frigate.ssp of the two
 #   bash build/win64.sh --dll-only # cross-builds the two DLLs only
 #   bash build/win64.sh --test     # cross-builds the library's unit tests and runs them under wine64 (the

@@ -4,7 +4,11 @@
 //! start, min, max, unit, displayUnit and description (FMI 2.0's function and status names in FMI 3.0's),
 //! the type element named as FMI 3.0 names it; FMI 3.0 has nothing else but `time`; the units, log
 //! categories and default experiment are the same elements; the ModelStructure lists the same outputs and
-//! initial unknowns, by value reference, in the same order; the capability flags are each model's.
+//! initial unknowns, by value reference, in the same order; the capability flags are each model's. And
+//! `helideck package --aircraft FILE --out PATH` writes `<PATH stem>-fmi3.fmu` beside PATH, the FMI 3.0
+//! layout around the same binary, resources and FMI 2.0 documentation.
+
+mod common;
 
 use helideck::fmi::fmi3::description::{Capabilities3, TIME_VALUE_REFERENCE};
 use helideck::models::helideck::fmu::{Table, model_description_fmi3_xml, model_description_xml};
@@ -293,4 +297,39 @@ fn a_table_that_takes_times_value_reference_is_refused() {
     )
     .expect_err("refused");
     assert!(e.contains("independent variable"), "{e}");
+}
+
+fn zip_entry(fmu: &std::path::Path, name: &str) -> Option<Vec<u8>> {
+    use std::io::Read;
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut entry = archive.by_name(name).ok()?;
+    let mut bytes = Vec::new();
+    entry.read_to_end(&mut bytes).unwrap();
+    Some(bytes)
+}
+
+#[test]
+fn package_writes_the_fmi3_twin_beside_the_out_path() {
+    let file = format!("{}/src/models/helideck/data/nh90.toml", env!("CARGO_MANIFEST_DIR"));
+    let dir = common::scratch_dir("fmi3_description", "package");
+    let (fmu2, fmu3) = (dir.join("my nh90.fmu"), dir.join("my nh90-fmi3.fmu"));
+    let o = common::helideck(&["package", "--aircraft", &file, "--out", fmu2.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains(&format!("wrote {}", fmu3.display())), "{stdout}");
+    let entry = |fmu: &std::path::Path, name: &str| {
+        zip_entry(fmu, name).unwrap_or_else(|| panic!("{} has no {name}", fmu.display()))
+    };
+    let table = helideck_table("nh90");
+    assert_eq!(String::from_utf8(entry(&fmu3, "modelDescription.xml")).unwrap(), model_description_fmi3_xml(&table));
+    assert_eq!(entry(&fmu3, "binaries/x86_64-linux/helideck.so"), entry(&fmu2, "binaries/linux64/helideck.so"));
+    assert_eq!(entry(&fmu3, "resources/aircraft.toml"), entry(&fmu2, "resources/aircraft.toml"));
+    assert_eq!(entry(&fmu3, "documentation/fmi2.html"), entry(&fmu2, "documentation/index.html"));
+    let html = String::from_utf8(entry(&fmu3, "documentation/index.html")).unwrap();
+    for words in
+        ["FMI 3.0", "earlyReturn", "lastSuccessfulTime", "eventHandlingNeeded", "1e-6 s", "fmi2.html", &table.guid]
+    {
+        assert!(html.contains(words), "the FMI 3.0 page says {words}");
+    }
+    assert!(zip_entry(&fmu3, "binaries/linux64/helideck.so").is_none(), "no FMI 2.0 folder in the FMI 3.0 FMU");
 }

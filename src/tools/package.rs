@@ -61,7 +61,8 @@ use super::ssp;
 
 #[derive(clap::Args, Debug, Default)]
 pub struct Args {
-    /// Where to write the FMU [target/fmu/helideck.fmu; with --aircraft, target/fmu/<file stem>.fmu]
+    /// Where to write the FMU [target/fmu/helideck.fmu; with --aircraft, target/fmu/<file stem>.fmu]; its FMI 3.0
+    /// twin goes beside it as <stem>-fmi3.fmu
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Package the FMU for this aircraft data file (TOML, schema 1 or 2): its variables are named after
