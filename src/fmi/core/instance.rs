@@ -291,7 +291,7 @@ impl<M: FmiModel> Instance<M> {
     pub fn do_step_watched(&mut self, t: f64, h: f64, watch: &mut dyn StepWatch) -> Result<(Status, StepEnd), String> {
         let full_end = self.check_step(t, h)?;
         let before = M::event_code(&self.core.values);
-        let discrete = M::discrete_code(&self.core.values);
+        let discrete = self.model.discrete_code(&self.core.values);
         let memory = self.model.memory();
         self.spare = self.core.values;
         let taken = self.model.evaluate_watched(&mut self.spare, t, h, watch)?;
@@ -305,7 +305,7 @@ impl<M: FmiModel> Instance<M> {
         let early = taken < h;
         let end = if early { t + taken } else { full_end };
         self.commit_step(t, taken, end, before);
-        let event = M::discrete_code(&self.core.values) != discrete;
+        let event = self.model.discrete_code(&self.core.values) != discrete;
         Ok((Status::Ok, StepEnd { end, early, event }))
     }
 

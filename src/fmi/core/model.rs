@@ -159,8 +159,9 @@ pub trait FmiModel: Sized + 'static {
         self.evaluate(values, t + h, Some(h)).map(|()| h)
     }
     /// The model's discrete state, as a code that changes exactly when an event happens (FMI 3.0
-    /// `eventHandlingNeeded`); by default [`FmiModel::event_code`].
-    fn discrete_code(values: &Self::Values) -> u64 {
+    /// `eventHandlingNeeded`); by default [`FmiModel::event_code`]. Asked with the values and the
+    /// model's memory of the same instant (before a step, and after it).
+    fn discrete_code(&self, values: &Self::Values) -> u64 {
         Self::event_code(values) as u32 as u64
     }
     /// Whether the model may end a step early at an event it locates (FMI 3.0 `mightReturnEarlyFromDoStep`).

@@ -14,7 +14,7 @@ use super::aircraft::{Aircraft, DataError};
 use super::codes::Code;
 use super::conditions::{Config, DeckState, Field, InputError, in_bounds};
 use super::criteria::{Assessment, Status};
-use super::dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Plant};
+use super::dynamic::{DeckEdges, DynamicError, DynamicParams, DynamicReport, DynamicState, Ended, Observer, Plant};
 use super::equilibrium::{Instant, Support};
 use super::gear::Mask;
 use super::limits::{LimitAngles, LimitSeed};
@@ -321,6 +321,13 @@ impl std::fmt::Display for StepError {
 
 impl std::error::Error for StepError {}
 
+/// A watched step's start time, observer and where it records how it ended.
+struct Watch<'a> {
+    t: f64,
+    obs: &'a mut dyn Observer,
+    ended: &'a mut Ended,
+}
+
 /// The stepping core.
 #[derive(Debug, Clone)]
 pub struct Stepper {
@@ -363,6 +370,11 @@ impl Stepper {
         self.memory
     }
 
+    /// The lashings broken in the dynamic mode's motion (latched; none in the quasi-steady mode).
+    pub fn broken(&self) -> Mask {
+        self.memory.dynamic.broken
+    }
+
     /// Replaces the memory (an FMU state restored).
     pub fn set_memory(&mut self, memory: StepMemory) {
         self.memory = memory;
@@ -393,7 +405,7 @@ impl Stepper {
     ) -> Result<StepResult, StepError> {
         self.keep_support(&settings.config);
         let mut memory = self.memory;
-        let result = self.compute(settings, deck, None, &mut memory, checks);
+        let result = self.compute(settings, deck, None, &mut memory, checks, None);
         if result.is_ok() {
             self.memory.seed = memory.seed;
         }
@@ -418,6 +430,29 @@ impl Stepper {
         self.step_with(&settings.0, deck, h, Checks::Derived)
     }
 
+    /// [`Stepper::step_checked`] from time `t`, ended early at the first event of the dynamic mode (when
+    /// `obs` locates events) or where `obs` asks ([`crate::models::helideck::dynamic::events`]); how it
+    /// ended in the second value. The quasi-steady mode, and the dynamic mode with
+    /// `ship.differentiateAngles` (its rates are differences over the whole step), run the whole step.
+    pub fn step_watched(
+        &mut self,
+        settings: &CheckedSettings,
+        deck: &DeckState,
+        t: f64,
+        h: f64,
+        obs: &mut dyn Observer,
+    ) -> Result<(StepResult, Ended), StepError> {
+        self.keep_support(&settings.0.config);
+        let mut memory = self.memory;
+        let mut ended = Ended { tau_s: h, at_event: false };
+        let watch = (!settings.0.differentiate_angles).then_some(Watch { t, obs, ended: &mut ended });
+        let result = self.compute(&settings.0, deck, Some(h), &mut memory, Checks::Derived, watch);
+        if result.is_ok() {
+            self.memory = memory;
+        }
+        result.map(|r| (r, ended))
+    }
+
     fn step_with(
         &mut self,
         settings: &StepSettings,
@@ -427,7 +462,7 @@ impl Stepper {
     ) -> Result<StepResult, StepError> {
         self.keep_support(&settings.config);
         let mut memory = self.memory;
-        let result = self.compute(settings, deck, Some(h), &mut memory, checks);
+        let result = self.compute(settings, deck, Some(h), &mut memory, checks, None);
         if result.is_ok() {
             self.memory = memory;
         }
@@ -453,6 +488,7 @@ impl Stepper {
         step: Option<f64>,
         memory: &mut StepMemory,
         checks: Checks,
+        watch: Option<Watch<'_>>,
     ) -> Result<StepResult, StepError> {
         if checks == Checks::All {
             settings.config.validate()?;
@@ -516,7 +552,13 @@ impl Stepper {
                 if memory.dynamic.started { memory.dynamic } else { plant.start(&self.aircraft, cfg, &deck, params) };
             if let Some(h) = step {
                 let before = (state.tipped, state.off_deck);
-                plant.advance(&mut state, h, params.step_s)?;
+                match watch {
+                    None => plant.advance(&mut state, h, params.step_s)?,
+                    Some(w) => {
+                        let t = w.t;
+                        *w.ended = plant.advance_until(&mut state, h, params.step_s, |tau| (t + tau) - t, w.obs)?;
+                    }
+                }
                 tipped_now = state.tipped && !before.0;
                 off_deck_now = state.off_deck && !before.1;
                 memory.dynamic = state;

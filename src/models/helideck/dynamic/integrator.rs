@@ -11,6 +11,21 @@ impl Plant<'_> {
     /// One communication step of `h` seconds from `st` (inputs held), in `ceil(h / step_s)` equal internal
     /// steps. A tipped-over state, or one with a wheel off the deck's edge, does not move.
     pub fn advance(&self, st: &mut DynamicState, h: f64, step_s: f64) -> Result<(), DynamicError> {
+        self.advance_observed(st, h, step_s, |_, _| false)
+    }
+
+    /// [`Plant::advance`], with `stop(state, k)` asked after internal step `k` (1-based): `true` ends the
+    /// communication step there (the state after `k` internal steps; [`super::events`] uses it to find
+    /// the internal step in which an event happens). With a `stop` that never stops, the same bits as
+    /// [`Plant::advance`].
+    #[inline]
+    pub fn advance_observed(
+        &self,
+        st: &mut DynamicState,
+        h: f64,
+        step_s: f64,
+        mut stop: impl FnMut(&DynamicState, u64) -> bool,
+    ) -> Result<(), DynamicError> {
         if st.tipped || st.off_deck || h <= 0.0 {
             return Ok(());
         }
@@ -21,7 +36,7 @@ impl Plant<'_> {
         let (v0, w0) = (st.velocity_mps, st.omega_b_radps);
         let mut e = self.evaluate(st, &v0, &w0, &rot, 0.0, false);
         st.slipped = 0;
-        for _ in 0..n {
+        for k in 1..=n {
             let (anchors, contact, u0) = (st.anchor_m, st.contact, st.displacement_m);
             // kick: the velocity-free accelerations, with the Coriolis and gyroscopic terms at the step's start
             let v_half = st.velocity_mps + 0.5 * dt * (e.accel_h - self.coriolis(&st.velocity_mps));
@@ -54,7 +69,7 @@ impl Plant<'_> {
             if self.tipped_over(st, &rot, &e.applied_h) {
                 st.tipped = true;
             }
-            if st.tipped || st.off_deck {
+            if stop(st, k) || st.tipped || st.off_deck {
                 break;
             }
         }

@@ -44,7 +44,7 @@
 //!   inertia and aerodynamics) through the c.g. meeting the deck plane beyond the line of the wheels still on
 //!   it, away from the lifted ones. The state then freezes and the outputs hold.
 //!
-//! Files: [`state`] the state and where it starts, [`plant`] the gear, mass and held inputs and the forces
+//! Files: [`state`] the state and where it starts, [`events`] the events inside a step, located, [`plant`] the gear, mass and held inputs and the forces
 //! they give, [`integrator`] the Verlet step and its events, [`report`] what a state reports,
 //! [`edges`] the deck's edges.
 
@@ -52,12 +52,14 @@ use super::aircraft::Aircraft;
 use super::conditions::{Config, DeckState};
 
 pub mod edges;
+pub mod events;
 pub mod integrator;
 pub mod plant;
 pub mod report;
 pub mod state;
 
 pub use edges::DeckEdges;
+pub use events::{EVENT_TOLERANCE_S, Ended, Observer};
 pub use plant::Plant;
 pub use report::{DynamicReport, Energy};
 pub use state::{DynamicState, initial_equilibrium};

@@ -59,20 +59,13 @@ impl Plant<'_> {
         st.slide_m.norm()
     }
 
-    /// The report of a state (after [`Plant::start`] or [`Plant::advance`]).
-    pub fn report(&self, ac: &Aircraft, st: &DynamicState) -> DynamicReport {
+    /// The discrete part of a state's report: its status, and whether the helicopter slides and has a
+    /// wheel off the deck (the one rule [`Plant::report`] and the event location of [`super::events`] share).
+    pub fn verdict(&self, st: &DynamicState) -> (Status, bool, bool) {
         let all = gear::all(self.n);
         let on_deck = st.contact != 0;
         let liftoff_active = on_deck && st.contact != all;
         let slide_active = st.gross_slide;
-        let slide_margin = if on_deck { clamp(1.0 - st.friction_use) } else { 0.0 };
-        let liftoff_margin =
-            clamp((0..self.n).map(|i| st.gear_force_n[i].z / self.contacts[i].preload).fold(f64::INFINITY, f64::min));
-        let mut worst = st.broken_peak_ratio;
-        for j in 0..self.nl {
-            worst = worst.max(st.tension_n[j] / self.ties[j].tb);
-        }
-        let securing_margin = if self.nl == 0 { 1.0 } else { clamp(1.0 - worst) };
         let status = if st.off_deck {
             Status::OffDeck
         } else if st.tipped {
@@ -86,6 +79,21 @@ impl Plant<'_> {
         } else {
             Status::Secure
         };
+        (status, slide_active, liftoff_active)
+    }
+
+    /// The report of a state (after [`Plant::start`] or [`Plant::advance`]).
+    pub fn report(&self, ac: &Aircraft, st: &DynamicState) -> DynamicReport {
+        let on_deck = st.contact != 0;
+        let (status, slide_active, liftoff_active) = self.verdict(st);
+        let slide_margin = if on_deck { clamp(1.0 - st.friction_use) } else { 0.0 };
+        let liftoff_margin =
+            clamp((0..self.n).map(|i| st.gear_force_n[i].z / self.contacts[i].preload).fold(f64::INFINITY, f64::min));
+        let mut worst = st.broken_peak_ratio;
+        for j in 0..self.nl {
+            worst = worst.max(st.tension_n[j] / self.ties[j].tb);
+        }
+        let securing_margin = if self.nl == 0 { 1.0 } else { clamp(1.0 - worst) };
         let (roll, pitch, yaw) = st.attitude.euler_angles();
         DynamicReport {
             gear_force_n: st.gear_force_n,

@@ -344,6 +344,16 @@ fn write_step_outputs(v: &mut Values, out: &StepOutputs, layout: &Layout) {
     i[slot::STATUS] = out.status.code();
 }
 
+/// The slide.active output.
+pub fn slide_active(v: &Values) -> bool {
+    v.boolean[slot::SLIDE_ACTIVE]
+}
+
+/// The liftoff.active output.
+pub fn liftoff_active(v: &Values) -> bool {
+    v.boolean[slot::LIFTOFF_ACTIVE]
+}
+
 /// The status output (0 secure .. 5 off the deck).
 pub fn status(v: &Values) -> i32 {
     v.integer[slot::STATUS]

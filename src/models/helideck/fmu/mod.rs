@@ -30,7 +30,10 @@ use crate::fmi::core::instance::fnv1a;
 use crate::fmi::core::log::Logger;
 use crate::fmi::core::model::FmiModel;
 use crate::fmi::core::snapshot;
+use crate::fmi::core::step::StepWatch;
 use crate::fmi::core::uri;
+use crate::models::helideck::dynamic::Observer;
+use crate::models::helideck::dynamic::events::event_code;
 
 /// The aircraft data file an FMU packaged for another aircraft carries in `resources/` (`helideck package
 /// --aircraft FILE`); an instance reads it when present, else [`DEFAULT_RESOURCE`].
@@ -295,6 +298,24 @@ fn read_dynamic(r: &mut Bytes<'_>) -> Result<DynamicState, String> {
     Ok(d)
 }
 
+/// The core's step watch in the dynamic mode's terms: times from the step's start `t`.
+struct Watched<'a> {
+    t: f64,
+    watch: &'a mut dyn StepWatch,
+}
+
+impl Observer for Watched<'_> {
+    fn locate_events(&self) -> bool {
+        self.watch.early_return_allowed()
+    }
+    fn observes(&self) -> bool {
+        self.watch.wants_intermediate()
+    }
+    fn reached(&mut self, tau: f64, event: bool) -> Option<f64> {
+        self.watch.intermediate(self.t + tau, event).map(|stop| stop - self.t)
+    }
+}
+
 /// Format version of helideck's serialized FMU states ([`FmiModel::STATE_VERSION`]).
 pub const STATE_FORMAT_VERSION: u32 = <Helideck as FmiModel>::STATE_VERSION;
 /// Length of every serialized helideck state.
@@ -415,6 +436,40 @@ impl FmiModel for Helideck {
         binding::write_outputs(values, &result, &self.table.layout);
         Ok(())
     }
+
+    /// The dynamic mode's located steps ([`crate::models::helideck::dynamic::events`]) when the importer
+    /// allows an early return or watches the internal steps; the whole step otherwise (as
+    /// [`FmiModel::evaluate`]), and always in the quasi-steady mode.
+    fn evaluate_watched(
+        &mut self,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        watch: &mut dyn StepWatch,
+    ) -> Result<f64, String> {
+        if !watch.early_return_allowed() && !watch.wants_intermediate() {
+            return self.evaluate(values, t + h, Some(h)).map(|()| h);
+        }
+        let settings = self.settings.as_ref().map_err(binding::describe_input)?;
+        let deck = binding::deck(values);
+        let mut obs = Watched { t, watch };
+        let (result, ended) =
+            self.stepper.step_watched(settings, &deck, t, h, &mut obs).map_err(|e| binding::describe_step(&e))?;
+        binding::write_outputs(values, &result, &self.table.layout);
+        Ok(ended.tau_s)
+    }
+
+    /// Status, slide and lift-off flags (outputs) and the broken lashings (memory): what an event changes.
+    fn discrete_code(&self, values: &Values) -> u64 {
+        event_code(
+            binding::status(values),
+            binding::slide_active(values),
+            binding::liftoff_active(values),
+            self.stepper.broken(),
+        )
+    }
+
+    const RETURNS_EARLY: bool = true;
 
     fn event_code(values: &Values) -> i32 {
         binding::status(values)
