@@ -7,14 +7,18 @@
 //!   angles off and on; internal step 0.002 s (167 internal steps).
 //! - `dynamic/model_hour_ss6`: one hour of sea state 6 at 3 Hz (10,800 communication steps) through the
 //!   model's stepping core, limit angles off: what `helideck simulate --mode dynamic` spends.
+//! - `dynamic/10min_ss6_wet/{plain,early_return}`: ten minutes of it on a wet deck (friction 0.3: it slides on
+//!   and off), through the plant: every step run to its end, or ended at each located event (FMI 3.0
+//!   earlyReturnAllowed) and continued to the 1/3-s grid point.
 
 #[path = "../common/mod.rs"]
 mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use helideck::fmi::fmi2::types::fmi2OK;
+use helideck::models::helideck::dynamic::{Observer, Plant};
 use helideck::models::helideck::fmu::variables::vr;
-use helideck::models::helideck::{Aircraft, Config, DynamicParams, Mode, StepSettings, Stepper};
+use helideck::models::helideck::{Aircraft, Config, DeckEdges, DynamicParams, Mode, StepSettings, Stepper};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -59,7 +63,53 @@ fn bench(c: &mut Criterion) {
             black_box(last)
         })
     });
+    // Event location (src/models/helideck/dynamic/events.rs): ten minutes of sea state 6 at 3 Hz on a wet
+    // deck (friction 0.3: the helicopter slides on and off; a deck 1 km wide, so it never slides off and
+    // freezes), each step plain, and ended at every event as an FMI 3.0 step with earlyReturnAllowed is (the
+    // master then steps on to its grid point).
+    let record = &record[..1800];
+    let wide = DeckEdges { forward_m: 500.0, aft_m: 500.0, port_m: 500.0, starboard_m: 500.0 };
+    let wet = Config { friction: 0.3, ..Config::reference(ac.friction_efficiency) };
+    let step_s = DynamicParams::default().step_s;
+    let run = |early: bool| {
+        let mut st = Plant::new(&ac, &wet, &record[0]).start(&ac, &wet, &record[0], &DynamicParams::default());
+        let mut returns = 0u32;
+        for (k, d) in record.iter().enumerate() {
+            let plant = Plant::new(&ac, &wet, d).with_edges(wide);
+            let (t_end, mut t) = ((k + 1) as f64 * h, k as f64 * h);
+            while t < t_end - 1e-12 {
+                let e = plant
+                    .advance_until(&mut st, t_end - t, step_s, |tau| (t + tau) - t, &mut Early(early))
+                    .expect("step");
+                returns += u32::from(e.tau_s < t_end - t);
+                t = if e.tau_s < t_end - t { t + e.tau_s } else { t_end };
+            }
+        }
+        assert!(!st.off_deck && !st.tipped, "the run must keep moving to measure");
+        (st.slide_m.norm(), returns)
+    };
+    let (slid, returns) = run(true);
+    eprintln!("10 min of sea state 6 on a wet deck: {returns} early returns, {slid:.3} m slid");
+    for early in [false, true] {
+        let name = if early { "10min_ss6_wet/early_return" } else { "10min_ss6_wet/plain" };
+        group.bench_function(name, |b| b.iter(|| black_box(run(early))));
+    }
     group.finish();
+}
+
+/// An FMI 3.0 importer's allowance, as the model sees it: early return or not, no intermediate updates.
+struct Early(bool);
+
+impl Observer for Early {
+    fn locate_events(&self) -> bool {
+        self.0
+    }
+    fn observes(&self) -> bool {
+        false
+    }
+    fn reached(&mut self, _tau: f64, _event: bool) -> Option<f64> {
+        None
+    }
 }
 
 criterion_group!(benches, bench);
