@@ -282,3 +282,60 @@ fn without_early_return_a_watched_step_is_the_plain_step_bit_for_bit() {
         assert_eq!(a.state, b.state, "step {k}");
     }
 }
+
+/// An importer's intermediate-update callback: records every call, and asks once for the step to end at
+/// `stop` (earlyReturnTime) when it is first called at or after `ask_at`.
+struct Callback {
+    calls: Vec<(f64, bool)>,
+    ask_at: f64,
+    stop: f64,
+    early: bool,
+    asked: bool,
+}
+
+impl Observer for Callback {
+    fn locate_events(&self) -> bool {
+        self.early
+    }
+    fn observes(&self) -> bool {
+        true
+    }
+    fn reached(&mut self, tau: f64, event: bool) -> Option<f64> {
+        self.calls.push((tau, event));
+        let ask = tau >= self.ask_at && !self.asked;
+        self.asked |= ask;
+        ask.then_some(self.stop)
+    }
+}
+
+#[test]
+fn an_intermediate_update_is_called_after_every_internal_step_and_an_early_return_request_cuts_the_step() {
+    let ac = Aircraft::sh2f();
+    let cfg = wet_deck(&ac);
+    let deck = DeckState { roll_rad: 5f64.to_radians(), ..Default::default() };
+    let plant = Plant::new(&ac, &cfg, &deck).with_edges(DeckEdges::FRIGATE);
+    let params = DynamicParams::default();
+    let s0 = plant.start(&ac, &cfg, &deck, &params);
+    let t = 3.0;
+    // a whole 0.1-s step: one call per internal step (50 of 2 ms), none at an event (none happens)
+    let mut cb = Callback { calls: Vec::new(), ask_at: f64::INFINITY, stop: 0.0, early: true, asked: false };
+    let mut st = s0;
+    let e = plant.advance_until(&mut st, 0.1, params.step_s, |tau| (t + tau) - t, &mut cb).expect("a step");
+    assert_eq!(e.tau_s, 0.1);
+    assert_eq!(cb.calls.len(), 50);
+    assert!(cb.calls.iter().enumerate().all(|(k, c)| !c.1 && (c.0 - (k + 1) as f64 * 0.002).abs() < 1e-12));
+    let mut plain = s0;
+    plant.advance(&mut plain, 0.1, params.step_s).expect("a step");
+    assert_eq!(st, plain, "a watched step that runs to its end is the plain step");
+    // asked at 0.02 s for an end at 0.0437 s: the step ends there, as a step of 0.0437 s would
+    let mut cb = Callback { calls: Vec::new(), ask_at: 0.02, stop: 0.0437, early: true, asked: false };
+    let mut st = s0;
+    let e = plant.advance_until(&mut st, 0.1, params.step_s, |tau| (t + tau) - t, &mut cb).expect("a step");
+    let cut = (t + 0.0437) - t;
+    assert_eq!(e.tau_s, cut);
+    assert!(!e.at_event);
+    let mut short = s0;
+    plant.advance(&mut short, cut, params.step_s).expect("a step");
+    assert_eq!(st, short, "the cut step is the step to the requested time");
+    assert!(cb.calls.iter().all(|c| c.0 <= 0.0437 + 0.002), "no call past the requested end: {:?}", cb.calls.last());
+}
