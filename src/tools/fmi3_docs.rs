@@ -4,6 +4,7 @@
 //! unchanged as `documentation/fmi2.html` (the model, its variables, limits and misuse table).
 
 use helideck::fmi::fmi3::description::{Capabilities3, TIME_VALUE_REFERENCE};
+use helideck::models::helideck::dynamic::EVENT_TOLERANCE_S;
 
 use super::fmu_docs::page;
 
@@ -100,15 +101,19 @@ parameter), as in FMI 2.0.</li>
         caps = capabilities_html(caps),
     );
     let semantics = match model {
-        Model::Helideck => {
+        Model::Helideck => format!(
             r#"<h2>Events</h2>
 <p>An event is a change of <code>slide.active</code>, <code>liftoff.active</code> or <code>status</code>, or a
 lashing breaking.</p>
 <ul>
-<li>Dynamic mode (<code>model.mode</code> = 2): the FMU locates the event inside the internal step
-(<code>dynamic.stepSize</code>) where it happens, by bisection on that step: the state at the internal step's
-start is restored and re-integrated to each trial time, until the event time is bracketed to within 1e-6 s; the
-state is then the one integrated to the event time.
+<li>Dynamic mode (<code>model.mode</code> = 2): the FMU compares the event flags after each internal step
+(<code>dynamic.stepSize</code>) and locates the first change inside the internal step where it happens, by
+bisection on that step: each trial restores the state at the communication step's start and re-integrates to
+the trial time, until the event time is bracketed to within {tolerance:e} s (the accuracy promised is 1e-6 s); the step
+ends at the bracket's upper end, with the state integrated there, so the flags have changed at the reported time
+and a run continued from it is the run whose communication points include that time, bit for bit. With
+<code>ship.differentiateAngles</code> the rates are differences over the whole step, so such a step is never cut:
+its events fall on its end.
 <ul>
 <li>With <code>earlyReturnAllowed = true</code>: <code>fmi3DoStep</code> returns <code>earlyReturn = true</code>
 and <code>lastSuccessfulTime</code> = the event time, the outputs at that time. The master should continue from
@@ -134,10 +139,10 @@ and at the end of every internal step, with <code>intermediateStepFinished = tru
 true</code>. An <code>earlyReturnRequested</code> with an <code>earlyReturnTime</code> inside the step ends the
 step there (the internal step cut at that time): <code>earlyReturn = true</code>, <code>lastSuccessfulTime</code>
 = that time.</p>
-"#
-        }
-        Model::Shipmotion => {
-            r#"<h2>Events</h2>
+"#,
+            tolerance = EVENT_TOLERANCE_S
+        ),
+        Model::Shipmotion => r#"<h2>Events</h2>
 <p>None: the outputs are a sampled record (the sample at each communication point), with no discrete state.
 A step never returns early (<code>mightReturnEarlyFromDoStep="false"</code>), calls no intermediate update and
 never sets <code>eventHandlingNeeded</code>. It accepts Event Mode (<code>hasEventMode="true"</code>): a master
@@ -146,7 +151,7 @@ that runs its system with <code>eventModeUsed = true</code> (for helideck's even
 <code>fmi3EnterStepMode</code> at the same times. The outputs equal the FMI 2.0 FMU's bit for bit for the same
 call sequence.</p>
 "#
-        }
+        .to_string(),
     };
     let body = format!(
         r#"<h1>{name}: FMI 3.0 Co-Simulation</h1>

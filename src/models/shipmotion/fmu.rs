@@ -51,7 +51,7 @@ pub const MODEL_DESCRIPTION_XML: &str =
 /// with one that has events) and never asks for it (`eventHandlingNeeded` stays false).
 pub const CAPABILITIES_FMI3: Capabilities3 = Capabilities3 {
     has_event_mode: true,
-    might_return_early_from_do_step: false,
+    might_return_early_from_do_step: <ShipMotion as FmiModel>::RETURNS_EARLY,
     can_return_early_after_intermediate_update: false,
     provides_intermediate_update: false,
 };

@@ -151,7 +151,8 @@ pub fn model_description_xml(table: &Table) -> String {
 /// accepts Event Mode and asks for it (`eventHandlingNeeded`) when a flag changed.
 pub const CAPABILITIES_FMI3: Capabilities3 = Capabilities3 {
     has_event_mode: true,
-    might_return_early_from_do_step: true,
+    // the model says whether its steps may end early; this declares it
+    might_return_early_from_do_step: <super::Helideck as crate::fmi::FmiModel>::RETURNS_EARLY,
     can_return_early_after_intermediate_update: true,
     provides_intermediate_update: true,
 };
