@@ -72,12 +72,19 @@ fn the_helideck_model_does_not_import_the_ship() {
 }
 
 #[test]
-fn every_fmu_member_is_a_few_lines_that_export_one_model() {
+fn every_fmu_member_is_the_export_lines_of_the_faces_for_one_model_and_nothing_else() {
     for model in ["helideck", "shipmotion"] {
         let lib = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/fmus").join(model).join("src/lib.rs");
         let code = code(&lib);
         let lines: Vec<&str> = code.lines().filter(|l| !l.trim().is_empty()).collect();
-        assert_eq!(lines.len(), 1, "{}: {lines:?}", lib.display());
-        assert!(lines[0].starts_with("helideck::export_fmi2!(helideck::models::"), "{}", lines[0]);
+        assert_eq!(lines.len(), 2, "{}: {lines:?}", lib.display());
+        let exported = |face: &str| {
+            lines[..].iter().position(|l| l.starts_with(&format!("helideck::export_{face}!(helideck::models::")))
+        };
+        assert_eq!(exported("fmi2"), Some(0), "{}: {lines:?}", lib.display());
+        assert_eq!(exported("fmi3"), Some(1), "{}: {lines:?}", lib.display());
+        // both faces export the same model
+        let model_of = |l: &str| l.split_once('(').map(|(_, m)| m.to_string());
+        assert_eq!(model_of(lines[0]), model_of(lines[1]), "{}", lib.display());
     }
 }

@@ -12,21 +12,24 @@
 //! | 0 | 8 | the model's magic (helideck `HDKSTATE`, shipmotion `SHMSTATE`) |
 //! | 8 | 4 | the model's format version (u32) |
 //! | 12 | 36 | the FMU's GUID (ASCII) |
-//! | 48 | 4 | payload length (u32) |
-//! | 52 | n | payload: call state, flags, times, last step, the model's memory (helideck: angle history, limit seed, the dynamic mode's motion), resource digest, value counts, values |
-//! | 52 + n | 8 | FNV-1a 64 of every byte before it |
+//! | 48 | 4 | the face's tag: `FMI2` (fmi2SerializeFMUstate), `FMI3` (fmi3SerializeFMUState) |
+//! | 52 | 4 | payload length (u32) |
+//! | 56 | n | payload: call state, flags, times, last step, the model's memory (helideck: angle history, limit seed, the dynamic mode's motion), resource digest, value counts, values |
+//! | 56 + n | 8 | FNV-1a 64 of every byte before it |
 //!
 //! Bytes that are truncated, padded, corrupted, of another format version or of another FMU are
 //! refused with the reason; values that pass the checksum are still validated like set values, so
-//! no byte string can bring a NaN or an out-of-range parameter into an instance.
+//! no byte string can bring a NaN or an out-of-range parameter into an instance. A state serialized
+//! through one FMI version's face is refused by another's ([`face_refusal`]): the call states and the
+//! standards' rules differ (FMI 3.0's Event Mode has no FMI 2.0 twin), so neither face restores the other's.
 
 use super::instance::{Core, fnv1a};
 use super::model::{FmiModel, ValueArrays};
-use super::state::CallState;
+use super::state::{CallState, Words};
 use super::variable::VarType;
 
-/// Bytes before the payload: magic, format version, GUID, payload length.
-pub const HEADER: usize = 8 + 4 + 36 + 4;
+/// Bytes before the payload: magic, format version, GUID, face tag, payload length.
+pub const HEADER: usize = 8 + 4 + 36 + 4 + 4;
 /// The layer's part of the payload before the model's memory: call state, dirty flag, start time, time,
 /// last step (flag, t, h).
 const CORE_BYTES: usize = 1 + 1 + 8 + 8 + (1 + 8 + 8);
@@ -46,6 +49,8 @@ pub struct Snapshot<M: FmiModel> {
     /// The model's memory (for helideck: angle history, limit seed).
     pub memory: M::Memory,
     pub digest: u64,
+    /// The tag of the face that made it ([`Words::state_tag`]; zeros for a state no face made).
+    pub tag: [u8; 4],
 }
 
 // By hand: a derive would ask the model type itself to be Debug / PartialEq / Clone.
@@ -55,6 +60,7 @@ impl<M: FmiModel> std::fmt::Debug for Snapshot<M> {
             .field("core", &self.core)
             .field("memory", &self.memory)
             .field("digest", &self.digest)
+            .field("tag", &self.tag)
             .finish()
     }
 }
@@ -65,6 +71,7 @@ impl<M: FmiModel> PartialEq for Snapshot<M> {
             && self.core == other.core
             && self.memory == other.memory
             && self.digest == other.digest
+            && self.tag == other.tag
     }
 }
 
@@ -80,8 +87,14 @@ pub fn serialized_size<M: FmiModel>() -> usize {
 }
 
 impl<M: FmiModel> Snapshot<M> {
+    /// A state no face made (tests): its tag is zeros.
     pub fn new(core: Core<M::Values>, memory: M::Memory, digest: u64) -> Snapshot<M> {
-        Snapshot { magic: M::SNAPSHOT_MAGIC, core, memory, digest }
+        Snapshot { magic: M::SNAPSHOT_MAGIC, core, memory, digest, tag: [0; 4] }
+    }
+
+    /// A state made through the face whose words are `words` (tagged with its [`Words::state_tag`]).
+    pub fn of_face(core: Core<M::Values>, memory: M::Memory, digest: u64, words: &Words) -> Snapshot<M> {
+        Snapshot { tag: words.state_tag, ..Snapshot::new(core, memory, digest) }
     }
 
     pub fn is_live(&self) -> bool {
@@ -99,6 +112,7 @@ impl<M: FmiModel> Snapshot<M> {
             *d = s;
         }
         b.extend_from_slice(&g);
+        b.extend_from_slice(&self.tag);
         b.extend_from_slice(&(payload::<M>(counts::<M>()) as u32).to_le_bytes());
         let c = &self.core;
         b.push(c.state.code());
@@ -161,6 +175,7 @@ impl<M: FmiModel> Snapshot<M> {
                 model.guid()
             ));
         }
+        let tag: [u8; 4] = r.take(4)?.try_into().expect("4 bytes");
         let capacity = counts::<M>();
         let (expected_payload, size) = (payload::<M>(capacity), serialized_size::<M>());
         let payload = r.u32()? as usize;
@@ -206,8 +221,28 @@ impl<M: FmiModel> Snapshot<M> {
             }
         }
         let core = Core { state, values, dirty, start_time, time, last_step: has_step.then_some((t, h)) };
-        Ok(Snapshot::new(core, memory, digest))
+        Ok(Snapshot { tag, ..Snapshot::new(core, memory, digest) })
     }
+}
+
+/// Why a face whose words are `words` refuses a state with face tag `tag`, if it does: the state was
+/// serialized through another face (named from `faces`, every face of the binary) or none.
+pub fn face_refusal(tag: [u8; 4], words: &Words, faces: &[&Words]) -> Option<String> {
+    if tag == words.state_tag {
+        return None;
+    }
+    Some(match faces.iter().find(|f| f.state_tag == tag) {
+        Some(f) => format!(
+            "it was serialized by the {} face ({}); this is {}, whose states are not interchangeable with it",
+            f.version, f.serialize_function, words.version
+        ),
+        None => format!(
+            "its face tag {:?} is no FMI face's; this is {} (tag {:?})",
+            String::from_utf8_lossy(&tag),
+            words.version,
+            String::from_utf8_lossy(&words.state_tag)
+        ),
+    })
 }
 
 fn put_f64(b: &mut Vec<u8>, x: f64) {

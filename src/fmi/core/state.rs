@@ -50,6 +50,13 @@ pub struct Words {
     pub states: [&'static str; 6],
     /// The names of the Real, Integer, Boolean and String types ("Real", or FMI 3.0's "Float64").
     pub types: [&'static str; 4],
+    /// The standard's name and version, for messages: "FMI 2.0".
+    pub version: &'static str,
+    /// The face's tag in its serialized FMU states (after the GUID): a state serialized through one face
+    /// is refused by another, with the reason ([`super::snapshot::face_refusal`]).
+    pub state_tag: [u8; 4],
+    /// The function that serializes a state through this face, for that reason: "fmi2SerializeFMUstate".
+    pub serialize_function: &'static str,
 }
 
 impl Words {

@@ -12,6 +12,10 @@
 //!
 //! `?` and `#` are kept as part of the path: an importer that does not escape them would otherwise
 //! lose the end of a real folder name, and an escaped one decodes to the same path.
+//!
+//! FMI 3.0 (section 2.3.1, `resourcePath`) passes the folder's absolute native path instead, with a
+//! trailing separator: [`path_uri`] turns it into the file URI that names it, so a model reads its
+//! resources one way whatever the face.
 
 use std::path::PathBuf;
 
@@ -46,6 +50,45 @@ pub fn resource_dir(location: &str) -> Result<PathBuf, String> {
             .map(PathBuf::from)
             .map_err(|_| format!("resource location \"{location}\" does not decode to UTF-8 text"))
     }
+}
+
+/// The file URI of an absolute native path (FMI 3.0's `resourcePath`: `/dir/resources/`, `C:\dir\resources\`,
+/// `\\server\share\resources\`), every byte but unreserved characters and separators percent-escaped, so
+/// that [`resource_dir`] of it is the path again; a `file:` URI (as FMI 2.0 passes) is taken as it is.
+pub fn path_uri(path: &str) -> Result<String, String> {
+    path_uri_in(path, NATIVE)
+}
+
+fn path_uri_in(path: &str, style: Style) -> Result<String, String> {
+    let b = path.as_bytes();
+    if b.len() >= 5 && b[..5].eq_ignore_ascii_case(b"file:") {
+        return Ok(path.to_string());
+    }
+    let windows = style == Style::Windows;
+    let separator = |c: Option<&u8>| c == Some(&b'/') || (windows && c == Some(&b'\\'));
+    let (mut uri, rest) =
+        if windows && b.len() >= 3 && b[0].is_ascii_alphabetic() && b[1] == b':' && separator(b.get(2)) {
+            // C:\dir -> file:///C:/dir
+            (format!("file:///{}:", b[0] as char), &path[2..])
+        } else if windows && separator(b.first()) && separator(b.get(1)) {
+            // a UNC share \\server\share\dir -> file://server/share/dir
+            ("file:".to_string(), path)
+        } else if separator(b.first()) {
+            // /dir -> file:///dir (//dir -> file:////dir, an empty authority, as ecos writes it)
+            ("file://".to_string(), path)
+        } else {
+            return Err(format!(
+                "resource path \"{path}\" is not an absolute path (FMI 3.0 passes the resources folder's absolute path)"
+            ));
+        };
+    for &c in rest.as_bytes() {
+        match c {
+            b'\\' if windows => uri.push('/'),
+            c if c.is_ascii_alphanumeric() || b"/-._~".contains(&c) => uri.push(c as char),
+            c => uri.push_str(&format!("%{c:02X}")),
+        }
+    }
+    Ok(uri)
 }
 
 /// The path `location` names, in `style`'s spelling, as bytes (UTF-8 for [`Style::Windows`]).
@@ -240,6 +283,28 @@ mod tests {
             let ecos = resource_dir("file:////tmp").unwrap();
             assert_eq!(ecos.canonicalize().unwrap(), PathBuf::from("/tmp").canonicalize().unwrap());
         }
+    }
+
+    #[test]
+    fn a_native_path_becomes_the_file_uri_that_names_it_again() {
+        for path in ["/tmp/my fmu/resources/", "/tmp/100%25 ?#/ö/船/", "/", "//tmp/x/"] {
+            let uri = path_uri_in(path, Style::Posix).unwrap();
+            assert!(uri.starts_with("file:///") || uri.starts_with("file:////"), "{uri}");
+            assert_eq!(posix(&uri).unwrap(), path, "{uri}");
+        }
+        for path in [r"C:\Program Files\helideck fmu 100%\resources\", r"\\server\share\fmu\resources\", r"\dir\r"] {
+            let uri = path_uri_in(path, Style::Windows).unwrap();
+            assert_eq!(windows(&uri).unwrap(), path, "{uri}");
+        }
+        assert_eq!(path_uri_in("C:/fmu/resources/", Style::Windows).unwrap(), "file:///C:/fmu/resources/");
+        assert_eq!(path_uri_in(r"\\server\share\r", Style::Windows).unwrap(), "file://server/share/r");
+        // a URI is taken as it is; a relative path is refused
+        assert_eq!(path_uri_in("file:///tmp/r", Style::Posix).unwrap(), "file:///tmp/r");
+        for style in [Style::Posix, Style::Windows] {
+            assert!(path_uri_in("resources/", style).unwrap_err().contains("not an absolute path"));
+            assert!(path_uri_in("", style).unwrap_err().contains("not an absolute path"));
+        }
+        assert!(path_uri_in(r"C:\fmu", Style::Posix).unwrap_err().contains("not an absolute path"));
     }
 
     #[test]

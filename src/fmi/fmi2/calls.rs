@@ -39,6 +39,9 @@ pub static WORDS: Words = Words {
         "Event Mode (FMI 3.0 only)",
     ],
     types: ["Real", "Integer", "Boolean", "String"],
+    version: "FMI 2.0",
+    state_tag: *b"FMI2",
+    serialize_function: "fmi2SerializeFMUstate",
 };
 
 fn bit(state: CallState) -> u16 {

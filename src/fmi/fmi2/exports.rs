@@ -14,7 +14,7 @@ use super::types::*;
 use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, Wire, guid_matches};
 use crate::fmi::core::log::{self, Logger, Sink, c_text};
 use crate::fmi::core::model::FmiModel;
-use crate::fmi::core::snapshot::{Snapshot, serialized_size};
+use crate::fmi::core::snapshot::{Snapshot, face_refusal, serialized_size};
 use crate::fmi::core::state::CallState;
 use crate::fmi::core::status::Status;
 
@@ -87,7 +87,7 @@ fn log_without_instance(
 /// # Safety
 /// `p` is non-NULL and, by the FMI contract, points to an object this FMU made (which begins with its
 /// marker); a foreign pointer is refused here, where possible, before anything else of it is read.
-unsafe fn marker(p: *const std::ffi::c_void) -> u64 {
+pub(crate) unsafe fn marker(p: *const std::ffi::c_void) -> u64 {
     // SAFETY: see above; read unaligned, since a foreign pointer need not be aligned.
     unsafe { std::ptr::read_unaligned(p as *const u64) }
 }
@@ -97,7 +97,7 @@ fn report_without_logger<M: FmiModel>(function: &str, message: &str) {
     eprintln!("{}: {function}: {message}", M::IDENTIFIER);
 }
 
-fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
         .or_else(|| p.downcast_ref::<String>().cloned())
@@ -199,7 +199,7 @@ unsafe fn arrays_mut<'a, A, B>(vr: *const A, n: usize, values: *mut B) -> Result
     Ok((v, unsafe { std::slice::from_raw_parts_mut(values, n) }))
 }
 
-fn text(p: *const c_char) -> Option<String> {
+pub(crate) fn text(p: *const c_char) -> Option<String> {
     // SAFETY: a non-NULL fmi2String is a NUL-terminated C string (FMI contract).
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
@@ -550,7 +550,7 @@ pub unsafe fn fmi2GetFMUstate<M: FmiModel>(c: fmi2Component, FMUstate: *mut fmi2
         if FMUstate.is_null() {
             return Err("the FMUstate pointer is NULL".into());
         }
-        let snap = Snapshot::<M>::new(inst.core, inst.model.memory(), inst.model.digest());
+        let snap = Snapshot::<M>::of_face(inst.core, inst.model.memory(), inst.model.digest(), &WORDS);
         // SAFETY: non-NULL pointer to the importer's fmi2FMUstate variable.
         let slot = unsafe { &mut *FMUstate };
         if slot.is_null() {
@@ -659,6 +659,9 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: FmiModel>(
             let (_, bytes) = unsafe { arrays(serializedState, size, serializedState as *const u8)? };
             let snap =
                 Snapshot::deserialize(bytes, &inst.model).map_err(|e| format!("serialized state refused: {e}"))?;
+            if let Some(why) = face_refusal(snap.tag, &WORDS, &crate::fmi::FACES) {
+                return Err(format!("serialized state refused: {why}"));
+            }
             if snap.digest != inst.model.digest() {
                 return Err(format!("serialized state refused: it was made with other {}", M::RESOURCE_WORDS));
             }

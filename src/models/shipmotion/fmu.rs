@@ -172,7 +172,9 @@ impl FmiModel for ShipMotion {
     const INSTANCE_MAGIC: u64 = 0x7368_6970_6d6f_7469; // "shipmoti"
     const SNAPSHOT_MAGIC: u64 = 0x7368_6d5f_7374_6174;
     const STATE_MAGIC: [u8; 8] = *b"SHMSTATE";
-    const STATE_VERSION: u32 = 1;
+    /// Version 2 adds the face tag to the header (a state of the FMI 2.0 face is refused by the FMI 3.0
+    /// face's and the other way round); version 1 had none. Older versions are refused with their number.
+    const STATE_VERSION: u32 = 2;
     const MEMORY_BYTES: usize = 0;
     const LOG_CATEGORIES: crate::fmi::core::log::Categories = &LOG_CATEGORIES;
     const RESOURCE_WORDS: &'static str = "ship data (another shipmotion binary)";

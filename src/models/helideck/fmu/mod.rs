@@ -309,11 +309,12 @@ impl FmiModel for Helideck {
     const INSTANCE_MAGIC: u64 = 0x6865_6c69_6465_636b; // "helideck"
     const SNAPSHOT_MAGIC: u64 = 0x6864_6b5f_7374_6174;
     const STATE_MAGIC: [u8; 8] = *b"HDKSTATE";
-    /// Version 4 adds the dynamic mode's deck-edge latch, slip and rolling masks, gross-slide flag, booked
+    /// Version 5 adds the face tag to the header (a state of the FMI 2.0 face is refused by the FMI 3.0
+    /// face's and the other way round); version 4 adds the dynamic mode's deck-edge latch, slip and rolling masks, gross-slide flag, booked
     /// slide and edge margin; version 3 adds the dynamic mode's motion to the memory (MODEL.md section 9); version 2: per-aircraft
     /// tables (value arrays of REAL_CAPACITY, INTEGER_CAPACITY and BOOLEAN_CAPACITY); version 1 held the
     /// default table's counts only. Older versions are refused with their number.
-    const STATE_VERSION: u32 = 4;
+    const STATE_VERSION: u32 = 5;
     const MEMORY_BYTES: usize = MEMORY_BYTES;
     const LOG_CATEGORIES: crate::fmi::core::log::Categories = &variables::LOG_CATEGORIES;
     const RESOURCE_WORDS: &'static str = "aircraft data (the aircraft file in resources/ differs)";
