@@ -6,6 +6,7 @@
 
 #[path = "../../src/tools/fmu.rs"]
 pub mod fmu;
+pub mod fmu3;
 pub mod layouts;
 
 use fmu::{Instance, Library, file_uri};
