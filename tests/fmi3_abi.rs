@@ -540,3 +540,45 @@ fn a_state_of_one_face_is_refused_by_the_other_with_the_reason() {
     // an instance pointer of the other face
     assert_eq!(unsafe { (library3().api.fmi3Terminate)(two.c) }, fmi3Error);
 }
+
+// -------------------------------------------------------------------------------------------------
+// Early return (the dynamic mode locates its events inside a step)
+
+#[test]
+fn in_the_dynamic_mode_a_step_returns_early_at_the_first_event_and_the_next_starts_there() {
+    let o =
+        Options { early_return_allowed: true, event_mode_used: true, intermediate_update: true, ..Options::default() };
+    let inst = instance3("early", o);
+    assert_eq!(inst.set_int32(&[vr::MODEL_MODE], &[2]), fmi3OK, "{}", inst.last_message());
+    assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[false]), fmi3OK);
+    assert_eq!(inst.initialize(), fmi3OK, "{}", inst.last_message());
+    assert_eq!(inst.enter_step_mode(), fmi3OK);
+    let (h, rate) = (0.1, 1f64.to_radians());
+    let (mut t, mut early) = (0.0, None);
+    while t < 30.0 && early.is_none() {
+        assert_eq!(inst.set_float64(&[vr::SHIP_ROLL, vr::SHIP_ROLL_RATE], &[rate * (t + h), rate]), fmi3OK);
+        let before = inst.updates().len();
+        let s = inst.do_step(t, h);
+        assert_eq!(s.status, fmi3OK, "{}", inst.last_message());
+        for u in &inst.updates()[before..] {
+            assert!(u.time >= t && u.time <= t + h && u.can_return_early, "{u:?}");
+        }
+        if s.early_return {
+            assert!(s.last_successful_time > t && s.last_successful_time < t + h, "{s:?}");
+            assert!(s.event_handling_needed, "an event at the early return, with eventModeUsed");
+            early = Some(s.last_successful_time);
+        }
+        if s.event_handling_needed {
+            assert_eq!(inst.enter_event_mode(), fmi3OK);
+            assert_eq!(inst.update_discrete_states(), (fmi3OK, [false; 5]));
+            assert_eq!(inst.enter_step_mode(), fmi3OK);
+        }
+        t = s.last_successful_time;
+    }
+    let te = early.expect("an early return on the ramp");
+    eprintln!("first early return at t = {te} s");
+    // the next step starts where the last one ended
+    let s = inst.do_step(te, h);
+    assert_eq!(s.status, fmi3OK, "{}", inst.last_message());
+    assert!(s.last_successful_time > te);
+}
