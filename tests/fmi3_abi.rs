@@ -331,10 +331,14 @@ fn model_exchange_scheduled_execution_a_wrong_token_and_intermediate_variables_a
 }
 
 #[test]
-fn with_logging_off_the_logger_is_never_called_and_refusals_still_answer_fmi3error() {
+fn with_logging_off_no_debug_message_is_sent_but_a_refusal_still_gives_its_reason() {
     let inst = instance3("quiet", Options { logging_on: false, ..Options::default() });
+    assert!(inst.messages().is_empty(), "no logEvents message with loggingOn = false: {:?}", inst.messages());
     assert_eq!(inst.do_step(0.0, 0.1).status, fmi3Error);
-    assert!(inst.messages().is_empty(), "FMI 3.0: loggingOn = false, no logMessage call: {:?}", inst.messages());
+    let m = inst.messages();
+    assert_eq!(m.len(), 1, "{m:?}");
+    assert_eq!((m[0].status, m[0].category.as_str()), (fmi3Error, "logStatusError"));
+    assert!(m[0].message.contains("fmi3DoStep") && m[0].message.contains("Instantiated"), "{:?}", m[0]);
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -581,4 +585,24 @@ fn in_the_dynamic_mode_a_step_returns_early_at_the_first_event_and_the_next_star
     let s = inst.do_step(te, h);
     assert_eq!(s.status, fmi3OK, "{}", inst.last_message());
     assert!(s.last_successful_time > te);
+}
+
+#[test]
+fn time_reads_the_communication_point_and_cannot_be_set() {
+    use helideck::fmi::fmi3::description::TIME_VALUE_REFERENCE as TIME;
+    let inst = ready3("time", Options::default());
+    assert_eq!(inst.get_float64(&[TIME]), (fmi3OK, vec![0.0]));
+    for k in 0..3 {
+        assert_eq!(inst.do_step(k as f64 * 0.25, 0.25).status, fmi3OK);
+    }
+    // time among other value references, in the order asked
+    let (s, v) = inst.get_float64(&[vr::SHIP_ROLL, TIME, vr::SHIP_ROLL]);
+    assert_eq!((s, v[1]), (fmi3OK, 0.75));
+    assert_eq!(v[0], v[2]);
+    assert_eq!(inst.set_float64(&[TIME], &[3.0]), fmi3Error);
+    assert!(
+        inst.last_message().contains("time") && inst.last_message().contains("cannot be set"),
+        "{}",
+        inst.last_message()
+    );
 }

@@ -93,8 +93,10 @@ def test_simulate_fmu_with_event_mode_only_flags_the_event_at_the_step_end(fmi3_
     res = simulate_fmu(fmi3_path, stop_time=14.0, output_interval=0.1, start_values=START, input=ramp_signal(14.0),
                        use_event_mode=True, output=["slide.active", "status"])
     assert off_grid(res["time"], 0.1) == [], "no early return when it is not allowed"
+    # on the grid: the step holding the onset (the roll held at its start) ends at 11.9 or, when the first
+    # slip stops again within it, at the next step that slides
     onset = res["time"][np.argmax(res["slide.active"])]
-    assert 11.7 < onset < 12.0 and res["slide.active"].any()
+    assert res["slide.active"].any() and 11.8 < onset < 12.05, onset
 
 
 def test_fmu3slave_call_by_call_returns_early_then_handles_the_event(fmi3_path, tmp_path):

@@ -31,7 +31,7 @@
 //! `&mut Instance` (through the raw pointer the handle keeps), back to false after. A call that finds
 //! `busy` set (a call back from the callback, or from the importer's logger, or from another thread
 //! breaking the FMI contract) never touches the instance: it is refused with fmi3Error, logged through
-//! the importer's logger copy the handle keeps (or stderr), and the running call continues unchanged.
+//! the importer's logger copy the handle keeps (stderr without one), and the running call continues unchanged.
 //! The FMU declares no intermediate variables (`intermediateVariableGetAllowed` and
 //! `intermediateVariableSetRequested` are always false), so the standard allows no such call anyway.
 #![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc, clippy::too_many_arguments)]
@@ -42,6 +42,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::calls::{Function, WORDS};
+use super::description::TIME_VALUE_REFERENCE;
 use super::types::*;
 use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, Wire, guid_matches};
 use crate::fmi::core::log::{self, Logger, Sink, c_text};
@@ -93,8 +94,8 @@ pub struct Face {
     pub intermediate: Option<fmi3IntermediateUpdateCallback>,
     pub log_message: Option<fmi3LogMessageCallback>,
     pub environment: fmi3InstanceEnvironment,
-    /// Whether the importer's logger may be called (FMI 3.0: with `loggingOn = fmi3False` it must not be,
-    /// errors included; they go to stderr then). Shared with the logger's sink.
+    /// Whether the importer's logger gets the debug categories (logEvents, logCalls); warnings and errors
+    /// reach it always, as the FMI 2.0 face sends them. Shared with the logger's sink.
     pub logging: Arc<AtomicBool>,
     pub logging_on_at_start: bool,
 }
@@ -123,7 +124,9 @@ struct Fmi3Sink {
 impl Sink for Fmi3Sink {
     fn send(&self, status: Status, category: &str, message: &str) {
         match self.callback {
-            Some(callback) if self.logging.load(Ordering::Relaxed) => {
+            // warnings and errors always (the logStatusWarning and logStatusError categories say so), the
+            // debug categories while logging is on
+            Some(callback) if status >= Status::Warning || self.logging.load(Ordering::Relaxed) => {
                 let category = c_text(category);
                 let message = c_text(message);
                 // SAFETY: the importer gave this function for exactly this use; both strings are valid and
@@ -146,8 +149,9 @@ fn log_without_instance<M: FmiModel>(
     logging_on: bool,
     message: &str,
 ) {
+    let _ = logging_on; // an error is always sent (logStatusError)
     match callback {
-        Some(callback) if logging_on => {
+        Some(callback) => {
             let category = c_text(log::STATUS_ERROR);
             let message = c_text(message);
             // SAFETY: as in Fmi3Sink::send.
@@ -786,6 +790,8 @@ absent_types! {
     fmi3GetString fmi3SetString fmi3String, "String";
 }
 
+/// Float64 values through the core, and the independent variable `time` ([`TIME_VALUE_REFERENCE`], FMI 3.0's
+/// own: no FMI 2.0 twin, not in the core's table): the present communication point.
 pub unsafe fn fmi3GetFloat64<M: FmiModel>(
     instance: fmi3Instance,
     valueReferences: *const fmi3ValueReference,
@@ -793,6 +799,33 @@ pub unsafe fn fmi3GetFloat64<M: FmiModel>(
     values: *mut fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
+    // SAFETY: the count is checked against nValues and the pointer against NULL before it is read.
+    let asks_time = nValueReferences > 0
+        && nValueReferences == nValues
+        && !valueReferences.is_null()
+        && !values.is_null()
+        && nValueReferences <= isize::MAX as usize / 8
+        && unsafe { std::slice::from_raw_parts(valueReferences, nValueReferences) }.contains(&TIME_VALUE_REFERENCE);
+    if asks_time {
+        return call::<M>(
+            instance,
+            Function::fmi3GetFloat64,
+            || format!("nValueReferences = {nValueReferences}, nValues = {nValues} (time among them)"),
+            |inst, _| {
+                let (vrs, out) = unsafe { arrays_mut(valueReferences, nValueReferences, values)? };
+                let mut status = Status::Ok;
+                for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+                    if *vr == TIME_VALUE_REFERENCE {
+                        *slot = inst.core.time;
+                    } else {
+                        status =
+                            status.max(inst.get::<f64, f64>(std::slice::from_ref(vr), std::slice::from_mut(slot))?);
+                    }
+                }
+                Ok(status)
+            },
+        );
+    }
     unsafe {
         get::<M, f64, fmi3Float64>(
             instance,
@@ -812,6 +845,19 @@ pub unsafe fn fmi3SetFloat64<M: FmiModel>(
     values: *const fmi3Float64,
     nValues: usize,
 ) -> fmi3Status {
+    // SAFETY: as in fmi3GetFloat64.
+    let sets_time = nValueReferences > 0
+        && !valueReferences.is_null()
+        && nValueReferences <= isize::MAX as usize / 8
+        && unsafe { std::slice::from_raw_parts(valueReferences, nValueReferences) }.contains(&TIME_VALUE_REFERENCE);
+    if sets_time {
+        return call::<M>(instance, Function::fmi3SetFloat64, String::new, |_, _| {
+            Err(format!(
+                "value reference {TIME_VALUE_REFERENCE} (time, independent Float64) cannot be set: time advances only in \
+                 fmi3DoStep; nothing was set"
+            ))
+        });
+    }
     unsafe {
         set::<M, f64, fmi3Float64>(
             instance,
