@@ -18,6 +18,7 @@ import helideck_fmu as h
 #: Where the snippets live: (file, section heading), each section up to the next `## ` heading.
 README = ("README.md", "## One minute per importer")
 FMU_MD = ("docs/FMU.md", "## Running the FMU in importers")
+FMI3 = ("README.md", "## FMI 3.0: the instant it slides")
 
 
 def section(where: tuple[str, str]) -> str:
@@ -39,6 +40,22 @@ def test_readme_has_one_snippet_per_importer_and_docs_the_dynamic_mode_call_by_c
         assert f"from {module}" in code, "the README's snippets are fmpy, libcosimpy, ecospy in that order"
     (dynamic,) = snippets(FMU_MD)
     assert "from fmpy.fmi2 import FMU2Slave" in dynamic and "model.mode" in dynamic
+
+
+def test_the_fmi3_snippet_returns_early_at_the_slide_onset(fmu_path, tmp_path):
+    """The README's FMI 3.0 example as printed: fmpy with early return on the 1 deg/s ramp prints an onset
+    off the 0.1-s grid, where tests/python/test_fmi3_events.py's FMI 2.0 fine run puts it (11.9034 s)."""
+    (code,) = snippets(FMI3)
+    assert "early_return_allowed=True" in code and "helideck-fmi3.fmu" in code
+    script = tmp_path / "snippet_fmi3.py"
+    script.write_text(code)
+    run = subprocess.run([sys.executable, str(script)], cwd=h.REPO, capture_output=True, text=True,
+                         timeout=300, stdin=subprocess.DEVNULL, env=dict(os.environ))
+    assert run.returncode == 0, f"README FMI 3.0 snippet failed:\n{run.stdout}\n{run.stderr}"
+    m = re.search(r"slides from t = ([\d.]+) s \(([\d.]+) s into its 0.1-s step\)", run.stdout)
+    assert m, run.stdout
+    onset, into = float(m.group(1)), float(m.group(2))
+    assert 11.85 < onset < 11.95 and 1e-6 < into < 0.1 - 1e-6, run.stdout
 
 
 @pytest.mark.parametrize("where, index, importer", [
