@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite, from a bare Debian 12 machine with the Rust toolchain and Python 3.11:
 #   bash tests/run_all.sh
-# Phases: apt packages, Python venv (.venv, pinned), release build, lint (cargo fmt --check, clippy with
+# Phases: apt packages, Python venv (.venv, pinned), tools (fmi-sim from crates.io), release build, lint (cargo fmt --check, clippy with
 # warnings as errors), FMU packaging, win64 cross build and packaging of both platforms (build/win64.sh),
 # the unit tests on win64 under wine, cargo test, valgrind memcheck of the ABI tests (tests/memcheck.sh,
 # when present), pytest over tests/python (fmpy, libcosimpy, ecospy), standalone (the committed HEAD cloned
@@ -20,9 +20,13 @@ REQ=$ROOT/tests/python/requirements.txt
 # objdump check of the FMU's glibc needs; python3-venv in case python3 is Debian's own; the win64 binary
 # (build/win64.sh, tests/python/test_win64.py): rustc-web, cargo-web and rust-web-src (Rust 1.96 with the
 # standard library's source for -Z build-std), gcc-mingw-w64-x86-64 (linker, and the C harness of tests/wine),
-# wine64 (runs it), gcc (the same harness natively).
+# wine64 (runs it), gcc (the same harness natively); libclang-dev for fmi-sim's bindgen (the independent
+# FMI simulator of tests/python/test_fmi_sim.py, cargo-installed below).
 APT_PACKAGES=(libtbb12 valgrind pkg-config libfontconfig1-dev fonts-dejavu-core binutils python3-venv
-    rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 gcc)
+    rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64 gcc libclang-dev)
+# fmi-sim (crates.io, the pure-Rust FMI 2.0 / 3.0 simulator), pinned, installed under target/tools
+FMI_SIM_VERSION=0.7.0
+FMI_SIM_ROOT=$ROOT/target/tools/fmi-sim
 
 PHASES=()
 CURRENT=""
@@ -97,6 +101,16 @@ else
 fi
 "$VENV/bin/python" -c 'import fmpy, libcosimpy.CosimExecution, ecospy, pytest; print("fmpy", fmpy.__version__, "| pytest", pytest.__version__)'
 
+section "tools"
+# fmi-sim, an importer independent of this project's code, from crates.io (reinstalled only when missing)
+if [[ -x $FMI_SIM_ROOT/bin/fmi-sim ]] && "$FMI_SIM_ROOT/bin/fmi-sim" --version | grep -q "$FMI_SIM_VERSION"; then
+    echo "reusing $FMI_SIM_ROOT/bin/fmi-sim"
+else
+    cargo install --locked fmi-sim --version "$FMI_SIM_VERSION" --root "$FMI_SIM_ROOT"
+fi
+"$FMI_SIM_ROOT/bin/fmi-sim" --version
+export HELIDECK_FMI_SIM=$FMI_SIM_ROOT/bin/fmi-sim
+
 section "build"
 # the command line and both FMU binaries (the workspace members src/fmus/*), in one target folder
 cargo build --release --locked
@@ -108,10 +122,10 @@ cargo clippy --release --all-targets --locked -- -D warnings
 section "package"
 # helideck.fmu, shipmotion.fmu and the system target/ssp/helideck-frigate.ssp
 cargo run --release --locked -- package
-for f in target/fmu/helideck.fmu target/fmu/shipmotion.fmu target/ssp/helideck-frigate.ssp; do
+for f in target/fmu/helideck.fmu target/fmu/helideck-fmi3.fmu target/fmu/shipmotion.fmu target/fmu/shipmotion-fmi3.fmu target/ssp/helideck-frigate.ssp; do
     test -s "$f" || { echo "cargo run --release -- package wrote no $f"; exit 1; }
 done
-ls -l target/fmu/helideck.fmu target/fmu/shipmotion.fmu target/ssp/helideck-frigate.ssp
+ls -l target/fmu/*.fmu target/ssp/helideck-frigate.ssp
 # an FMU per shipped aircraft file (tests/python/test_fmpy_aircraft.py packages its own copies too)
 for aircraft in sh60b nh90; do
     cargo run --release --locked -- package --aircraft "src/models/helideck/data/$aircraft.toml"
@@ -126,6 +140,9 @@ section "win64"
 bash build/win64.sh
 python3 -m zipfile -l target/fmu/helideck.fmu | grep -E 'binaries/(linux64|win64)/'
 python3 -m zipfile -l target/fmu/shipmotion.fmu | grep -E 'binaries/(linux64|win64)/'
+for f in helideck-fmi3 shipmotion-fmi3; do
+    python3 -m zipfile -l "target/fmu/$f.fmu" | grep -E 'binaries/x86_64-(linux|windows)/'
+done
 
 section "win64 tests"
 # the library's unit tests (resource-URI forms with their Windows expectations, model, FMI layer) built for

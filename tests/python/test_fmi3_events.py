@@ -141,3 +141,43 @@ def test_fmu3slave_call_by_call_returns_early_then_handles_the_event(fmi3_path, 
     assert len(returns) == 1 and 11.7 < returns[0] < 12.0, returns
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_the_intermediate_update_callback_sees_every_internal_step_and_can_end_the_step(fmi3_path, tmp_path):
+    """fmpy's FMU3Slave with an intermediateUpdate callback: called at the end of each of the 50 internal
+    steps of a 0.1-s step (2 ms, the SH-2F's dynamic.stepSize), intermediateStepFinished and canReturnEarly
+    true; asking for an early return at 0.0437 s into a step ends the step there."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi3 import FMU3Slave
+
+    md = read_model_description(fmi3_path)
+    assert md.coSimulation.providesIntermediateUpdate and md.coSimulation.canReturnEarlyAfterIntermediateUpdate
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    calls = []
+    ask = {"at": None}
+
+    def update(env, time, set_requested, get_allowed, step_finished, can_return_early, early_requested, early_time):
+        calls.append((time, bool(step_finished), bool(can_return_early), bool(set_requested), bool(get_allowed)))
+        if ask["at"] is not None and time >= ask["at"] - 0.03:
+            early_requested[0] = True
+            early_time[0] = ask["at"]
+            ask["at"] = None
+
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(fmi3_path, unzipdir=str(tmp_path)),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="intermediate")
+    fmu.instantiate(earlyReturnAllowed=True, intermediateUpdate=update)
+    fmu.setInt32([vr["model.mode"]], [2])
+    fmu.enterInitializationMode(startTime=0.0)
+    fmu.exitInitializationMode()
+    _, _, early, last = fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.1)
+    assert not early and last == pytest.approx(0.1, abs=1e-15)
+    assert len(calls) == 50, len(calls)
+    assert [c[1:] for c in calls] == [(True, True, False, False)] * 50
+    assert all(abs(c[0] - 0.002 * (k + 1)) < 1e-12 for k, c in enumerate(calls)), calls[:3]
+    calls.clear()
+    ask["at"] = 0.1437
+    _, _, early, last = fmu.doStep(currentCommunicationPoint=0.1, communicationStepSize=0.1)
+    assert early and last == pytest.approx(0.1437, abs=1e-12), (early, last)
+    assert max(c[0] for c in calls) <= 0.1437 + 1e-12
+    fmu.terminate()
+    fmu.freeInstance()
