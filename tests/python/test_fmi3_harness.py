@@ -123,8 +123,9 @@ def test_the_early_returns_are_the_same_on_both_platforms_and_fall_at_the_slide_
     early_b = [r for r in b if r[0] == "early"]
     assert len(early_a) == len(early_b) >= 1, (early_a, early_b)
     onset = float(early_a[0][1])
-    # tests/events.rs: the 1 deg/s ramp on a wet deck starts to slide at 11.8034 s; status 1, slide.active
-    assert 11.75 < onset < 11.85 and early_a[0][2:] == ["1", "1", "0"], early_a[0]
+    # the 1 deg/s ramp on a wet deck, the roll held at its value at each step's start, starts to slide at
+    # 11.9034 s (test_fmi3_events.py's fmpy run and its 1e-4-s FMI 2.0 reference); status 1, slide.active
+    assert 11.85 < onset < 11.95 and early_a[0][2:] == ["1", "1", "0"], early_a[0]
     assert abs(onset * 10 - round(onset * 10)) > 1e-6, "an early return inside a step, not at a grid point"
     for ra, rb in zip(early_a, early_b):
         assert abs(float(ra[1]) - float(rb[1])) <= 1e-9 * float(ra[1]) and ra[2:] == rb[2:]
