@@ -95,7 +95,15 @@ fn check(what: &str, fmi2_xml: &str, fmi3_xml: &str, caps: Capabilities3) {
     let order: Vec<&str> = md3.children.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(
         order,
-        ["CoSimulation", "UnitDefinitions", "LogCategories", "DefaultExperiment", "ModelVariables", "ModelStructure"],
+        [
+            "CoSimulation",
+            "UnitDefinitions",
+            "TypeDefinitions",
+            "LogCategories",
+            "DefaultExperiment",
+            "ModelVariables",
+            "ModelStructure"
+        ],
         "{what}"
     );
 
@@ -157,14 +165,24 @@ fn check(what: &str, fmi2_xml: &str, fmi3_xml: &str, caps: Capabilities3) {
         assert_eq!(v3.name, ty3, "{what}: {name}: FMI 2.0 {} is FMI 3.0 {ty3}", ty2.name);
         assert!(v3.children.is_empty(), "{what}: {name}: an FMI 3.0 scalar has no child element");
         // the same attributes, FMI 2.0's split over ScalarVariable and its type element
-        let mut keys2: Vec<&str> = v2.keys().into_iter().chain(ty2.keys()).collect();
+        // (the unit and display unit through FMI 3.0's declaredType)
+        let mut keys2: Vec<&str> =
+            v2.keys().into_iter().chain(ty2.keys()).filter(|k| !matches!(*k, "unit" | "displayUnit")).collect();
+        if ty2.attr("unit").is_some() {
+            keys2.push("declaredType");
+        }
         keys2.sort_unstable();
         assert_eq!(v3.keys(), keys2, "{what}: {name}: attributes");
         for key in ["valueReference", "causality", "variability", "initial"] {
             assert_eq!(v3.attr(key), v2.attr(key), "{what}: {name}: {key}");
         }
+        let declared = v3.attr("declaredType").map(|t| {
+            md3.child("TypeDefinitions")
+                .and_then(|d| d.children.iter().find(|c| c.name == "Float64Type" && c.attr("name") == Some(t)))
+                .unwrap_or_else(|| panic!("{what}: {name}: declaredType {t} is not defined"))
+        });
         for key in ["unit", "displayUnit"] {
-            assert_eq!(v3.attr(key), ty2.attr(key), "{what}: {name}: {key}");
+            assert_eq!(declared.and_then(|d| d.attr(key)), ty2.attr(key), "{what}: {name}: {key}");
         }
         for key in ["start", "min", "max"] {
             match (v3.attr(key), ty2.attr(key)) {

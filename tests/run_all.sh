@@ -103,12 +103,14 @@ fi
 
 section "tools"
 # fmi-sim, an importer independent of this project's code, from crates.io (reinstalled only when missing)
-if [[ -x $FMI_SIM_ROOT/bin/fmi-sim ]] && "$FMI_SIM_ROOT/bin/fmi-sim" --version | grep -q "$FMI_SIM_VERSION"; then
+# (fmi-sim 0.7.0 prints its version through its error path and exits non-zero: read it, not its status)
+fmi_sim_version() { "$FMI_SIM_ROOT/bin/fmi-sim" --version 2>&1 | head -1 || true; }
+if [[ -x $FMI_SIM_ROOT/bin/fmi-sim ]] && [[ $(fmi_sim_version) == *"fmi-sim $FMI_SIM_VERSION"* ]]; then
     echo "reusing $FMI_SIM_ROOT/bin/fmi-sim"
 else
     cargo install --locked fmi-sim --version "$FMI_SIM_VERSION" --root "$FMI_SIM_ROOT"
 fi
-"$FMI_SIM_ROOT/bin/fmi-sim" --version
+fmi_sim_version
 export HELIDECK_FMI_SIM=$FMI_SIM_ROOT/bin/fmi-sim
 
 section "build"

@@ -110,8 +110,12 @@ def test_the_fmi3_variables_are_the_fmi2_ones(model):
         v3 = vars3.pop(v2.name, None)
         assert v3 is not None, f"{v2.name} has no FMI 3.0 twin"
         assert v3.type == TYPES[v2.type], v2.name
-        for key in ("valueReference", "causality", "variability", "initial", "unit", "displayUnit"):
+        for key in ("valueReference", "causality", "variability", "initial"):
             assert getattr(v3, key) == getattr(v2, key), f"{v2.name}: {key}"
+        # FMI 3.0 names the unit through declaredType (a Float64Type of TypeDefinitions)
+        declared = v3.declaredType
+        for key in ("unit", "displayUnit"):
+            assert (getattr(declared, key) if declared else None) == getattr(v2, key), f"{v2.name}: {key}"
         for key in ("start", "min", "max"):
             assert same_value(getattr(v3, key), getattr(v2, key)), f"{v2.name}: {key}"
         assert v3.description.replace("fmi3", "fmi2") == v2.description, v2.name

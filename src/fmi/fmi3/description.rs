@@ -6,9 +6,13 @@
 //!
 //! - one element per row, named by FMI 3.0's type ([`type_name`]: Real -> `Float64`, Integer -> `Int32`,
 //!   Boolean -> `Boolean`), with the row's name, value reference, causality, variability, initial (omitted
-//!   when FMI 2.0 omits it), description, unit, displayUnit, start, min and max;
+//!   when FMI 2.0 omits it), description, start, min and max, and its unit and display unit through
+//!   `declaredType` ([`declared_type`]);
+//! - `<TypeDefinitions>` after the unit definitions: one `<Float64Type>` per unit and display unit the
+//!   variables use (the Reference FMUs' form; a `unit` attribute on the variable is valid FMI 3.0 too, but
+//!   fmi-sim 0.7 refuses it);
 //! - before them the independent variable FMI 3.0 requires (section 2.4.7: exactly one), `time`, Float64,
-//!   continuous, no start, unit `s` when the units declare it, at [`TIME_VALUE_REFERENCE`];
+//!   continuous, no start, unit `s` (declared type `s`) when the units declare it, at [`TIME_VALUE_REFERENCE`];
 //! - ModelStructure: an `<Output>` per output and an `<InitialUnknown>` per initial unknown, by value
 //!   reference, the same unknowns in the same order as FMI 2.0's ModelStructure
 //!   ([`crate::fmi::fmi2::description::structure`], one rule for both). FMI 2.0 lists no dependencies
@@ -222,6 +226,44 @@ const CO_SIMULATION: [(&str, Option<&str>); 11] = [
 /// `numberOfEventIndicators` (FMI 3.0: Model Exchange's) are handled apart.
 const ROOT_KEPT: [&str; 6] = ["description", "author", "version", "copyright", "license", "variableNamingConvention"];
 
+/// The name of the `<Float64Type>` that carries a unit and display unit (FMI 3.0 section 2.4.3): a
+/// variable names its unit through `declaredType`, as the Reference FMUs do, so that importers whose
+/// parsers read units only from type definitions (fmi-sim 0.7) load the FMU; `None` without a unit.
+pub fn declared_type(unit: Option<&str>, display_unit: Option<&str>) -> Option<String> {
+    let u = unit?;
+    Some(match display_unit {
+        Some(d) => format!("{u} ({d})"),
+        None => u.to_string(),
+    })
+}
+
+/// The `<TypeDefinitions>` block: one `<Float64Type>` per unit and display unit the variables use, in order of
+/// first use.
+fn type_definitions<S: AsRef<str>>(variables: &[Variable<S>], seconds: bool) -> String {
+    let mut seen: Vec<(&str, Option<&str>)> = Vec::new();
+    if seconds {
+        seen.push(("s", None));
+    }
+    for v in variables.iter().filter(|v| v.ty == VarType::Real) {
+        if let Some(u) = v.unit {
+            if !seen.contains(&(u, v.display_unit)) {
+                seen.push((u, v.display_unit));
+            }
+        }
+    }
+    let mut s = String::from("<TypeDefinitions>\n");
+    for (u, d) in &seen {
+        let name = declared_type(Some(u), *d).expect("a unit");
+        s.push_str(&format!("    <Float64Type name=\"{}\" unit=\"{}\"", attr(&name), attr(u)));
+        if let Some(d) = d {
+            s.push_str(&format!(" displayUnit=\"{}\"", attr(d)));
+        }
+        s.push_str("/>\n");
+    }
+    s.push_str("  </TypeDefinitions>");
+    s
+}
+
 /// One variable's element.
 fn variable<S: AsRef<str>>(s: &mut String, v: &Variable<S>) -> Result<(), String> {
     if v.ty == VarType::String {
@@ -245,11 +287,8 @@ fn variable<S: AsRef<str>>(s: &mut String, v: &Variable<S>) -> Result<(), String
         s.push_str(&format!(" initial=\"{i}\""));
     }
     s.push_str(&format!("\n      description=\"{}\"", attr(&fmi3_words(v.description.as_ref()))));
-    if let Some(u) = v.unit {
-        s.push_str(&format!(" unit=\"{}\"", attr(u)));
-    }
-    if let Some(d) = v.display_unit {
-        s.push_str(&format!(" displayUnit=\"{}\"", attr(d)));
+    if let Some(t) = declared_type(v.unit, v.display_unit) {
+        s.push_str(&format!(" declaredType=\"{}\"", attr(&t)));
     }
     match v.start {
         Some(Value::Real(x)) => s.push_str(&format!(" start=\"{}\"", number(x))),
@@ -339,12 +378,15 @@ pub fn model_description_xml<S: AsRef<str>>(
     s.push_str("/>\n");
     for block in &head.blocks {
         s.push_str(&format!("\n  {block}\n"));
+        if block.starts_with("<UnitDefinitions") {
+            s.push_str(&format!("\n  {}\n", type_definitions(variables, head.has_seconds)));
+        }
     }
 
     s.push_str("\n  <ModelVariables>\n");
     s.push_str(&format!(
         "    <Float64 name=\"time\" valueReference=\"{TIME_VALUE_REFERENCE}\" causality=\"independent\" variability=\"continuous\"\n      description=\"Simulation time (FMI 3.0's independent variable; no FMI 2.0 twin)\"{}/>\n",
-        if head.has_seconds { " unit=\"s\"" } else { "" }
+        if head.has_seconds { " declaredType=\"s\"" } else { "" }
     ));
     for v in variables {
         variable(&mut s, v)?;
