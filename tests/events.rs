@@ -5,23 +5,8 @@
 
 mod common;
 
-use helideck::models::helideck::dynamic::{EVENT_TOLERANCE_S, Ended, Observer, Plant};
+use helideck::models::helideck::dynamic::{EVENT_TOLERANCE_S, EarlyReturn, Ended, Observer, Plant};
 use helideck::models::helideck::{Aircraft, Config, DeckEdges, DeckState, DynamicParams, DynamicReport, DynamicState};
-
-/// An importer that allows early returns (or not) and gives no intermediate-update callback.
-struct Early(bool);
-
-impl Observer for Early {
-    fn locate_events(&self) -> bool {
-        self.0
-    }
-    fn observes(&self) -> bool {
-        false
-    }
-    fn reached(&mut self, _tau: f64, _event: bool) -> Option<f64> {
-        None
-    }
-}
 
 /// A master over the model: `deck(t)` held over each step, steps to the next point of a grid of `grid` s,
 /// or to the event where one ends the step early.
@@ -45,7 +30,7 @@ impl<'a> Master<'a> {
         let plant = Plant::new(self.ac, &self.cfg, deck).with_edges(DeckEdges::FRIGATE);
         let t = self.t;
         let ended = plant
-            .advance_until(&mut self.state, h, self.step_s, |tau| (t + tau) - t, &mut Early(early))
+            .advance_until(&mut self.state, h, self.step_s, |tau| (t + tau) - t, &mut EarlyReturn(early))
             .expect("a step");
         self.t = if ended.tau_s < h { t + ended.tau_s } else { t + h };
         (plant.report(self.ac, &self.state), ended)

@@ -16,7 +16,7 @@ mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use helideck::fmi::fmi2::types::fmi2OK;
-use helideck::models::helideck::dynamic::{Observer, Plant};
+use helideck::models::helideck::dynamic::{EarlyReturn, Plant};
 use helideck::models::helideck::fmu::variables::vr;
 use helideck::models::helideck::{Aircraft, Config, DeckEdges, DynamicParams, Mode, StepSettings, Stepper};
 use std::hint::black_box;
@@ -79,7 +79,7 @@ fn bench(c: &mut Criterion) {
             let (t_end, mut t) = ((k + 1) as f64 * h, k as f64 * h);
             while t < t_end - 1e-12 {
                 let e = plant
-                    .advance_until(&mut st, t_end - t, step_s, |tau| (t + tau) - t, &mut Early(early))
+                    .advance_until(&mut st, t_end - t, step_s, |tau| (t + tau) - t, &mut EarlyReturn(early))
                     .expect("step");
                 returns += u32::from(e.tau_s < t_end - t);
                 t = if e.tau_s < t_end - t { t + e.tau_s } else { t_end };
@@ -88,6 +88,39 @@ fn bench(c: &mut Criterion) {
         assert!(!st.off_deck && !st.tipped, "the run must keep moving to measure");
         (st.slide_m.norm(), returns)
     };
+    // The same ten minutes through the FMI 3.0 C ABI (the cdylib loaded with dlopen): a new deck state and
+    // one fmi3DoStep to each 1/3-s grid point, with earlyReturnAllowed off and on (then continued from
+    // lastSuccessfulTime to the grid point after each early return).
+    let lib3 = common::fmu3::Library::load(&common::library_path()).expect("the FMI 3.0 binary");
+    let path = format!("{}/", common::resources_dir().display());
+    for early in [false, true] {
+        let o = common::fmu3::Options { logging_on: false, early_return_allowed: early, ..Default::default() };
+        let inst = common::fmu3::Instance::new(&lib3, "bench", helideck::models::helideck::fmu::GUID, Some(&path), o)
+            .expect("instance");
+        assert_eq!(inst.set_int32(&[vr::MODEL_MODE], &[2]), 0);
+        assert_eq!(inst.set_float64(&[vr::DECK_FRICTION], &[0.3]), 0);
+        // a deck 1 km wide, as the plant runs above: the helicopter never slides off it and freezes
+        let edges = [vr::DECK_EDGE_FORWARD, vr::DECK_EDGE_AFT, vr::DECK_EDGE_PORT, vr::DECK_EDGE_STARBOARD];
+        assert_eq!(inst.set_float64(&edges, &[500.0; 4]), 0);
+        assert_eq!(inst.initialize(), 0);
+        let mut t = 0.0;
+        let mut k = 0usize;
+        let name = if early { "fmi3_10min_ss6_wet/early_return" } else { "fmi3_10min_ss6_wet/plain" };
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                // one communication interval of 1/3 s (two calls or more when it returns early)
+                let end = (k + 1) as f64 * h;
+                let v = common::deck_values(&record[k % record.len()]);
+                while t < end - 1e-12 {
+                    assert_eq!(inst.set_float64(&inputs, &v), 0);
+                    let s = inst.do_step(t, end - t);
+                    t = if s.early_return { s.last_successful_time } else { end };
+                }
+                k += 1;
+                black_box(t)
+            })
+        });
+    }
     let (slid, returns) = run(true);
     eprintln!("10 min of sea state 6 on a wet deck: {returns} early returns, {slid:.3} m slid");
     for early in [false, true] {
@@ -95,21 +128,6 @@ fn bench(c: &mut Criterion) {
         group.bench_function(name, |b| b.iter(|| black_box(run(early))));
     }
     group.finish();
-}
-
-/// An FMI 3.0 importer's allowance, as the model sees it: early return or not, no intermediate updates.
-struct Early(bool);
-
-impl Observer for Early {
-    fn locate_events(&self) -> bool {
-        self.0
-    }
-    fn observes(&self) -> bool {
-        false
-    }
-    fn reached(&mut self, _tau: f64, _event: bool) -> Option<f64> {
-        None
-    }
 }
 
 criterion_group!(benches, bench);

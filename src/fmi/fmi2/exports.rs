@@ -6,11 +6,12 @@
 //! the boundary; no array is read or written beyond the count the importer passed.
 #![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
-use std::ffi::{CStr, c_char};
+use std::ffi::c_char;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::calls::{Function, WORDS};
 use super::types::*;
+use crate::fmi::core::boundary::{self, ArrayNames, marker, panic_text, text};
 use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, Wire, guid_matches};
 use crate::fmi::core::log::{self, Logger, Sink, c_text};
 use crate::fmi::core::model::FmiModel;
@@ -80,28 +81,9 @@ fn log_without_instance(
     unsafe { callback(environment, name, fmi2Error, category.as_ptr(), c"%s".as_ptr(), message.as_ptr()) }
 }
 
-/// The liveness marker a pointer the importer passed points to, read through the raw pointer (no
-/// reference is formed until the marker is known to be this model's): the first 8 bytes of a live
-/// instance or FMU state.
-///
-/// # Safety
-/// `p` is non-NULL and, by the FMI contract, points to an object this FMU made (which begins with its
-/// marker); a foreign pointer is refused here, where possible, before anything else of it is read.
-pub(crate) unsafe fn marker(p: *const std::ffi::c_void) -> u64 {
-    // SAFETY: see above; read unaligned, since a foreign pointer need not be aligned.
-    unsafe { std::ptr::read_unaligned(p as *const u64) }
-}
-
 /// Last-resort report when there is no instance (hence no logger) to report through.
 fn report_without_logger<M: FmiModel>(function: &str, message: &str) {
     eprintln!("{}: {function}: {message}", M::IDENTIFIER);
-}
-
-pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "unknown panic".into())
 }
 
 /// The guard every instance function runs through.
@@ -167,41 +149,19 @@ fn call<M: FmiModel>(
     }
 }
 
-/// The importer's (vr, value) arrays as slices, refusing NULL arrays with a non-zero count.
-///
+/// FMI 2.0's names of the get and set functions' array arguments.
+const NAMES: ArrayNames = ArrayNames { refs: "vr", count: "nvr", values: "value" };
+
 /// # Safety
-/// Non-NULL pointers must point to at least `n` elements (the FMI contract).
+/// As [`boundary::arrays`].
 unsafe fn arrays<'a, A, B>(vr: *const A, n: usize, values: *const B) -> Result<(&'a [A], &'a [B]), String> {
-    if n == 0 {
-        return Ok((&[], &[]));
-    }
-    if vr.is_null() {
-        return Err(format!("vr[] is NULL but nvr = {n}"));
-    }
-    if values.is_null() {
-        return Err(format!("value[] is NULL but nvr = {n}"));
-    }
-    if n > (isize::MAX as usize) / std::mem::size_of::<B>().max(std::mem::size_of::<A>()).max(1) {
-        return Err(format!("nvr = {n} is not a possible array length"));
-    }
-    // SAFETY: checked non-NULL and length-representable; the importer guarantees n elements.
-    Ok(unsafe { (std::slice::from_raw_parts(vr, n), std::slice::from_raw_parts(values, n)) })
+    unsafe { boundary::arrays(NAMES, vr, n, values) }
 }
 
 /// # Safety
-/// As [`arrays`], with `values` writable.
+/// As [`boundary::arrays_mut`].
 unsafe fn arrays_mut<'a, A, B>(vr: *const A, n: usize, values: *mut B) -> Result<(&'a [A], &'a mut [B]), String> {
-    // SAFETY: same checks; the importer guarantees n writable elements.
-    let (v, _) = unsafe { arrays(vr, n, values as *const B)? };
-    if n == 0 {
-        return Ok((v, &mut []));
-    }
-    Ok((v, unsafe { std::slice::from_raw_parts_mut(values, n) }))
-}
-
-pub(crate) fn text(p: *const c_char) -> Option<String> {
-    // SAFETY: a non-NULL fmi2String is a NUL-terminated C string (FMI contract).
-    (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+    unsafe { boundary::arrays_mut(NAMES, vr, n, values) }
 }
 
 // -------------------------------------------------------------------------------------------------

@@ -44,6 +44,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use super::calls::{Function, WORDS};
 use super::description::TIME_VALUE_REFERENCE;
 use super::types::*;
+use crate::fmi::core::boundary::{self, ArrayNames, marker, panic_text, text};
 use crate::fmi::core::instance::{Answer, Instance, OK, Scalar, Wire, guid_matches};
 use crate::fmi::core::log::{self, Logger, Sink, c_text};
 use crate::fmi::core::model::FmiModel;
@@ -52,7 +53,6 @@ use crate::fmi::core::state::CallState;
 use crate::fmi::core::status::Status;
 use crate::fmi::core::step::StepWatch;
 use crate::fmi::core::uri;
-use crate::fmi::fmi2::exports::{marker, panic_text, text};
 
 /// The core's status as FMI 3.0's.
 pub fn fmi3_status(s: Status) -> fmi3Status {
@@ -293,36 +293,19 @@ fn scalars(n_value_references: usize, n_values: usize) -> Result<(), String> {
     Ok(())
 }
 
-/// The importer's (valueReferences, values) arrays as slices, refusing NULL arrays with a non-zero count.
-///
+/// FMI 3.0's names of the get and set functions' array arguments.
+const NAMES: ArrayNames = ArrayNames { refs: "valueReferences", count: "nValueReferences", values: "values" };
+
 /// # Safety
-/// Non-NULL pointers must point to at least `n` elements (the FMI contract).
+/// As [`boundary::arrays`].
 unsafe fn arrays<'a, A, B>(vr: *const A, n: usize, values: *const B) -> Result<(&'a [A], &'a [B]), String> {
-    if n == 0 {
-        return Ok((&[], &[]));
-    }
-    if vr.is_null() {
-        return Err(format!("valueReferences[] is NULL but nValueReferences = {n}"));
-    }
-    if values.is_null() {
-        return Err(format!("values[] is NULL but nValueReferences = {n}"));
-    }
-    if n > (isize::MAX as usize) / std::mem::size_of::<B>().max(std::mem::size_of::<A>()).max(1) {
-        return Err(format!("nValueReferences = {n} is not a possible array length"));
-    }
-    // SAFETY: checked non-NULL and length-representable; the importer guarantees n elements.
-    Ok(unsafe { (std::slice::from_raw_parts(vr, n), std::slice::from_raw_parts(values, n)) })
+    unsafe { boundary::arrays(NAMES, vr, n, values) }
 }
 
 /// # Safety
-/// As [`arrays`], with `values` writable.
+/// As [`boundary::arrays_mut`].
 unsafe fn arrays_mut<'a, A, B>(vr: *const A, n: usize, values: *mut B) -> Result<(&'a [A], &'a mut [B]), String> {
-    // SAFETY: same checks; the importer guarantees n writable elements.
-    let (v, _) = unsafe { arrays(vr, n, values as *const B)? };
-    if n == 0 {
-        return Ok((v, &mut []));
-    }
-    Ok((v, unsafe { std::slice::from_raw_parts_mut(values, n) }))
+    unsafe { boundary::arrays_mut(NAMES, vr, n, values) }
 }
 
 /// Writes through an out-pointer the importer passed, checked non-NULL by the caller.

@@ -43,6 +43,23 @@ pub trait Observer {
     fn reached(&mut self, tau: f64, event: bool) -> Option<f64>;
 }
 
+/// An importer that allows an early return at events (`true`) or not, and watches no internal step: what
+/// a master without an intermediate-update callback asks of a step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct EarlyReturn(pub bool);
+
+impl Observer for EarlyReturn {
+    fn locate_events(&self) -> bool {
+        self.0
+    }
+    fn observes(&self) -> bool {
+        false
+    }
+    fn reached(&mut self, _tau: f64, _event: bool) -> Option<f64> {
+        None
+    }
+}
+
 /// How a watched step ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ended {

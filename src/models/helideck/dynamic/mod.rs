@@ -59,7 +59,7 @@ pub mod report;
 pub mod state;
 
 pub use edges::DeckEdges;
-pub use events::{EVENT_TOLERANCE_S, Ended, Observer};
+pub use events::{EVENT_TOLERANCE_S, EarlyReturn, Ended, Observer};
 pub use plant::Plant;
 pub use report::{DynamicReport, Energy};
 pub use state::{DynamicState, initial_equilibrium};
