@@ -15,7 +15,7 @@
 # plotters, rayon, ...). Cargo's output is target/win64/x86_64-pc-windows-gnu/release/<model>.dll (its own
 # target folder keeps it apart from the native build: another compiler, another fingerprint): the workspace
 # members src/fmus/<model> (packages <model>-fmu) in one cargo call, which writes <model>_fmu.dll; the FMU
-# gets target/win64/<model>.dll, that DLL stripped of its symbol table, checked for its 34 exports.
+# gets target/win64/<model>.dll, that DLL stripped of its symbol table, checked for its 34 FMI 2.0 and 75 FMI 3.0 exports.
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -72,19 +72,21 @@ env "${CROSS_ENV[@]}" "$CARGO" build --release --locked -p helideck-fmu -p shipm
 t1=$EPOCHREALTIME
 
 # ship_dll MODEL: strips MODEL's DLL into $TARGET_DIR/MODEL.dll and checks that it exports the 34 FMI 2.0
-# functions
+# functions and the 75 of FMI 3.0 (one binary, both faces)
 ship_dll() {
     local model=$1
     local built=$TARGET_DIR/$TRIPLE/release/${model}_fmu.dll out=$TARGET_DIR/$model.dll
     test -s "$built" || { echo "build/win64.sh: cargo wrote no $built" >&2; exit 1; }
     x86_64-w64-mingw32-strip -o "$out" "$built"
-    local exports
-    exports=$(x86_64-w64-mingw32-objdump -p "$out" | grep -cE '\]\s+fmi2[A-Za-z]+$' || true)
-    if [[ $exports != 34 ]]; then
-        echo "build/win64.sh: $out exports $exports FMI 2.0 functions, not 34" >&2
+    local table fmi2 fmi3
+    table=$(x86_64-w64-mingw32-objdump -p "$out")
+    fmi2=$(grep -cE '\]\s+fmi2[A-Za-z0-9]+$' <<<"$table" || true)
+    fmi3=$(grep -cE '\]\s+fmi3[A-Za-z0-9]+$' <<<"$table" || true)
+    if [[ $fmi2 != 34 || $fmi3 != 75 ]]; then
+        echo "build/win64.sh: $out exports $fmi2 FMI 2.0 functions (not 34) and $fmi3 FMI 3.0 ones (not 75)" >&2
         exit 1
     fi
-    awk -v f="$out" -v s="$(stat -c %s "$out")" 'BEGIN { printf "%s, %d bytes, 34 fmi2 exports\n", f, s }'
+    awk -v f="$out" -v s="$(stat -c %s "$out")" 'BEGIN { printf "%s, %d bytes, 34 fmi2 and 75 fmi3 exports\n", f, s }'
 }
 
 awk -v a="$t0" -v b="$t1" 'BEGIN { printf "win64 cross build: %.1f s\n", b - a }'

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The FMUs' C-ABI test suites under valgrind memcheck: tests/fmi_abi.rs (helideck's cdylib loaded with
-# dlopen and driven through all 34 functions, misuse included) and tests/shipmotion_fmu.rs (the shipmotion
+# The FMUs' C-ABI test suites under valgrind memcheck: tests/fmi_abi.rs and tests/fmi3_abi.rs (helideck's
+# cdylib loaded with dlopen and driven through both faces, FMI 2.0's 34 functions and FMI 3.0's, misuse
+# included) and tests/shipmotion_fmu.rs (the shipmotion
 # binary, the same generic layer: records, misuse, states, foreign pointers). Fails on any memory error or
 # any definitely-lost byte. Needs Debian's `valgrind`. Run from anywhere: `bash tests/memcheck.sh`.
 #
@@ -22,7 +23,7 @@ if [[ "${MEMCHECK_PROFILE:-release}" == "debug" ]]; then
 fi
 
 status=0
-for suite in fmi_abi shipmotion_fmu; do
+for suite in fmi_abi fmi3_abi shipmotion_fmu; do
     # Build the test binary and the cdylib beside it, and find the binary cargo made.
     build_log=$(cargo test "${profile_flag[@]}" --test "$suite" --no-run 2>&1) || { echo "$build_log" >&2; exit 1; }
     bin=$(printf '%s\n' "$build_log" | sed -n "s/.*Executable tests\/$suite\.rs (\(.*\))\$/\1/p" | tail -n 1)
