@@ -518,16 +518,16 @@ fn a_state_of_one_face_is_refused_by_the_other_with_the_reason() {
     // serialized through FMI 2.0, deserialized through FMI 3.0
     let two = instance("face2");
     assert_eq!(two.initialize(), fmi2OK);
-    let (_, st2) = two.get_state();
+    let (_, mut st2) = two.get_state();
     let bytes2 = two.serialize(st2).expect("serialize");
     assert_eq!(&bytes2[48..52], b"FMI2");
-    let three = ready3("face3", Options::default());
-    let (s, _) = three.deserialize(&bytes2);
-    assert_refused(&three, s, &["serialized by the FMI 2.0 face (fmi2SerializeFMUstate)", "this is FMI 3.0"]);
+    let three_a = ready3("face3", Options::default());
+    let (s, _) = three_a.deserialize(&bytes2);
+    assert_refused(&three_a, s, &["serialized by the FMI 2.0 face (fmi2SerializeFMUstate)", "this is FMI 3.0"]);
     // and back
-    let three = ready3("face3b", Options::default());
-    let (_, st3) = three.get_state();
-    let bytes3 = three.serialize(st3).expect("serialize");
+    let three_b = ready3("face3b", Options::default());
+    let (_, mut st3) = three_b.get_state();
+    let bytes3 = three_b.serialize(st3).expect("serialize");
     let (s, _) = two.deserialize(&bytes3);
     assert_eq!(s, fmi2Error);
     let m = two.last_message();
@@ -536,13 +536,16 @@ fn a_state_of_one_face_is_refused_by_the_other_with_the_reason() {
         "{m}"
     );
     // an FMU state pointer of the other face: refused before anything of it is read
-    let three = ready3("face3c", Options::default());
-    assert_refused(&three, three.set_state(st2), &["FMI 2.0 state", "fmi2GetFMUstate"]);
-    let two = instance("face2b");
-    assert_eq!(two.initialize(), fmi2OK);
-    assert_eq!(two.set_state(st3), fmi2Error);
+    let three_c = ready3("face3c", Options::default());
+    assert_refused(&three_c, three_c.set_state(st2), &["FMI 2.0 state", "fmi2GetFMUstate"]);
+    let two_b = instance("face2b");
+    assert_eq!(two_b.initialize(), fmi2OK);
+    assert_eq!(two_b.set_state(st3), fmi2Error);
     // an instance pointer of the other face
-    assert_eq!(unsafe { (library3().api.fmi3Terminate)(two.c) }, fmi3Error);
+    assert_eq!(unsafe { (library3().api.fmi3Terminate)(two_b.c) }, fmi3Error);
+    // each state freed by its own face (the instances that refused them are in the Error state)
+    assert_eq!(two.free_state(&mut st2), fmi2OK);
+    assert_eq!(three_b.free_state(&mut st3), fmi3OK);
 }
 
 // -------------------------------------------------------------------------------------------------
