@@ -46,9 +46,16 @@ fn dl_error() -> String {
     }
 }
 
-impl Library {
-    /// dlopen + dlsym of all 34 functions; names the first that is missing.
-    pub fn load(path: &Path) -> Result<Library, String> {
+/// A binary loaded with dlopen (never unloaded, as [`Library`]) and its symbols by name: the one loader of
+/// both FMI faces' importers (this file's FMI 2.0 one, the tests' FMI 3.0 one).
+pub struct Symbols<'a> {
+    handle: *mut c_void,
+    path: &'a Path,
+}
+
+impl<'a> Symbols<'a> {
+    /// dlopen(path, RTLD_NOW | RTLD_LOCAL), or why not.
+    pub fn open(path: &'a Path) -> Result<Symbols<'a>, String> {
         let c_path = CString::new(path.as_os_str().as_encoded_bytes())
             .map_err(|_| format!("{}: NUL in path", path.display()))?;
         // SAFETY: loading a shared library runs its initialisers; that is what an importer does.
@@ -56,16 +63,25 @@ impl Library {
         if handle.is_null() {
             return Err(format!("cannot load {}: {}", path.display(), dl_error()));
         }
+        Ok(Symbols { handle, path })
+    }
+
+    /// The address of an exported symbol, or which is missing.
+    pub fn resolve(&self, name: &str) -> Result<*mut c_void, String> {
+        let c_name = CString::new(name).map_err(|_| format!("NUL in symbol name {name:?}"))?;
+        // SAFETY: handle is a live library handle (never closed).
+        let p = unsafe { libc::dlsym(self.handle, c_name.as_ptr()) };
+        if p.is_null() { Err(format!("{} does not export {name}", self.path.display())) } else { Ok(p) }
+    }
+}
+
+impl Library {
+    /// dlopen + dlsym of all 34 functions; names the first that is missing.
+    pub fn load(path: &Path) -> Result<Library, String> {
+        let symbols = Symbols::open(path)?;
         // SAFETY: each symbol is the FMU's exported function of that name, whose signature the FMI 2.0
         // headers fix and the list repeats.
-        let api = unsafe {
-            Api::resolve(|name| {
-                let c_name = CString::new(name).expect("no NUL");
-                // SAFETY: handle is a live library handle.
-                let p = libc::dlsym(handle, c_name.as_ptr());
-                if p.is_null() { Err(format!("{} does not export {name}", path.display())) } else { Ok(p) }
-            })?
-        };
+        let api = unsafe { Api::resolve(|name| symbols.resolve(name))? };
         Ok(Library { api })
     }
 }

@@ -17,35 +17,13 @@ pub struct Library {
     pub api: Api,
 }
 
-fn dl_error() -> String {
-    // SAFETY: dlerror returns NULL or a C string valid until the next dl* call on this thread.
-    let e = unsafe { libc::dlerror() };
-    if e.is_null() {
-        "unknown dlopen error".into()
-    } else {
-        unsafe { CStr::from_ptr(e) }.to_string_lossy().into_owned()
-    }
-}
-
 impl Library {
-    /// dlopen + dlsym of all 75 functions; names the first that is missing.
+    /// dlopen + dlsym of all 75 functions (src/tools/fmu.rs's loader); names the first that is missing.
     pub fn load(path: &Path) -> Result<Library, String> {
-        let c_path = CString::new(path.as_os_str().as_encoded_bytes())
-            .map_err(|_| format!("{}: NUL in path", path.display()))?;
-        // SAFETY: loading a shared library runs its initialisers; that is what an importer does.
-        let handle = unsafe { libc::dlopen(c_path.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if handle.is_null() {
-            return Err(format!("cannot load {}: {}", path.display(), dl_error()));
-        }
+        let symbols = super::fmu::Symbols::open(path)?;
         // SAFETY: each symbol is the FMU's exported function of that name, whose signature the FMI 3.0
         // headers fix and the list repeats.
-        let api = unsafe {
-            Api::resolve(|name| {
-                let c_name = CString::new(name).expect("no NUL");
-                let p = libc::dlsym(handle, c_name.as_ptr());
-                if p.is_null() { Err(format!("{} does not export {name}", path.display())) } else { Ok(p) }
-            })?
-        };
+        let api = unsafe { Api::resolve(|name| symbols.resolve(name))? };
         Ok(Library { api })
     }
 }
