@@ -30,6 +30,10 @@ fn bench(c: &mut Criterion) {
         assert_eq!(inst.set_integer(&[vr::MODEL_MODE], &[2]), fmi2OK);
         assert_eq!(inst.set_boolean(&[vr::OUTPUT_LIMITS], &[limits]), fmi2OK);
         assert_eq!(inst.set_real(&[vr::WIND_SPEED, vr::WIND_DIRECTION], &[10.3, 1.0]), fmi2OK);
+        // a deck 1 km wide: criterion runs this for many simulated hours, and a helicopter that slid off a
+        // frigate's deck would freeze (status 5) and measure nothing
+        let edges = [vr::DECK_EDGE_FORWARD, vr::DECK_EDGE_AFT, vr::DECK_EDGE_PORT, vr::DECK_EDGE_STARBOARD];
+        assert_eq!(inst.set_real(&edges, &[500.0; 4]), fmi2OK);
         assert_eq!(inst.initialize(), fmi2OK);
         let mut k = 0usize;
         c.bench_function(&format!("dynamic/fmu_step_1_3s/{name}/set_deck+doStep"), |b| {
