@@ -324,3 +324,16 @@ fn an_intermediate_update_is_called_after_every_internal_step_and_an_early_retur
     assert_eq!(st, short, "the cut step is the step to the requested time");
     assert!(cb.calls.iter().all(|c| c.0 <= 0.0437 + 0.002), "no call past the requested end: {:?}", cb.calls.last());
 }
+
+#[test]
+fn on_the_nh90_with_its_castoring_nose_gear_the_events_are_located_as_on_the_sh2f() {
+    let ac = Aircraft::from_toml_str(helideck::models::helideck::NH90_TOML).expect("the shipped NH90");
+    let cfg = Config { friction: 0.3, ..Config::reference(ac.friction_efficiency) };
+    let deck = ramp(1.0, 0.1);
+    let step_s = 1e-4;
+    let run = early_run(&ac, cfg, &deck, 0.1, step_s, 30.0);
+    assert!(run.events.iter().any(|e| e.after & 0x100 != 0), "it slides: {:?}", run.events.len());
+    assert_located(&ac, &cfg, &deck, step_s, &run.events);
+    let fine = fine_changes(&ac, cfg, &deck, 1e-4, step_s, 30.0);
+    assert_matches_fine(&run.events, &fine, 1e-4, 1e-5);
+}
